@@ -1,0 +1,111 @@
+#include "run_command.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "atomic_file.hpp"
+#include "rfem/scene.hpp"
+#include "trace_csv.hpp"
+
+namespace rfem::app {
+namespace {
+
+struct Peak {
+    double value = 0.0, time = 0.0;
+    void update(double v, double t) {
+        if (std::abs(v) > value) value = std::abs(v), time = t;
+    }
+};
+
+// A one-line bar on stderr, redrawn at most every 1% of the run.
+class ProgressBar {
+public:
+    explicit ProgressBar(double end) : end_(end), enabled_(::isatty(STDERR_FILENO) != 0) {}
+    void update(double t) {
+        if (!enabled_) return;
+        const int percent = static_cast<int>(100.0 * t / end_);
+        if (percent == last_) return;
+        last_ = percent;
+        const int width = 40, filled = width * percent / 100;
+        std::fprintf(stderr, "\r[%.*s%*s] %3d%%  t = %.2f s", filled, "########################################",
+                     width - filled, "", percent, t);
+        std::fflush(stderr);
+    }
+    ~ProgressBar() {
+        if (enabled_ && last_ >= 0) std::fprintf(stderr, "\n");
+    }
+
+private:
+    double end_;
+    bool enabled_;
+    int last_ = -1;
+};
+
+void printSummary(const Scene& scene, const Model& model, const RunResult& r) {
+    Peak u2, u3, th, u;
+    for (const Sample& s : r.samples) {
+        u2.update(s.tip.U2, s.t);
+        u3.update(s.tip.U3, s.t);
+        th.update(s.tip.theta, s.t);
+        u.update(s.tip.U, s.t);
+    }
+    const double simulated = r.samples.empty() ? 0.0 : r.samples.back().t;
+    std::printf("scene     %s\n", scene.title.c_str());
+    std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
+                model.rfeCount(), model.dofs(), model.division().length);
+    std::printf("method    %s", r.method.c_str());
+    if (r.method == "rk4")
+        std::printf(", dt = %.6g s\n", r.stats.lastStepSize);
+    else
+        std::printf(", rtol = %.3g, atol = %.3g, jacobian %s\n", scene.solver.rtol, scene.solver.atol,
+                    scene.solver.jacobian.c_str());
+    std::printf("status    %s, t = %.6g of %.6g s\n", statusName(r.status).c_str(), simulated, scene.time.end);
+    std::printf("steps     %ld accepted, %ld rejected; %ld RHS, %ld Jacobian evaluations, %ld Newton iterations\n",
+                r.stats.steps, r.stats.rejectedSteps, r.stats.rhsEvaluations, r.stats.jacobianEvaluations,
+                r.stats.newtonIterations);
+    std::printf("cpu       %.4f s (%.0f× faster than real time)\n", r.stats.cpuSeconds,
+                r.stats.cpuSeconds > 0 ? simulated / r.stats.cpuSeconds : 0.0);
+    std::printf("peak |U2| %.6e m at t = %.4g s\n", u2.value, u2.time);
+    std::printf("peak |U3| %.6e m at t = %.4g s\n", u3.value, u3.time);
+    std::printf("peak |θ|  %.6e rad at t = %.4g s\n", th.value, th.time);
+    std::printf("peak |U|  %.6e m at t = %.4g s\n", u.value, u.time);
+}
+
+}  // namespace
+
+int runCommand(const RunCommandOptions& options) {
+    Scene scene;
+    try {
+        scene = loadScene(options.scenePath, options.overrides);
+    } catch (const SceneError& e) {
+        std::cerr << "rfem run: " << e.what() << "\n";
+        return 2;
+    }
+    const Model model(scene.model);
+    RunResult result;
+    {
+        ProgressBar bar(scene.time.end);
+        RunControl control;
+        control.onSample = [&](const Sample& s) { bar.update(s.t); };
+        result = integrate(model, scene.solver, scene.time, control);
+    }
+    if (!options.outputPath.empty()) {
+        try {
+            writeFileAtomically(options.outputPath, traceCsv(result));
+        } catch (const std::exception& e) {
+            std::cerr << "rfem run: " << e.what() << "\n";
+            return 2;
+        }
+    }
+    if (!options.quiet) printSummary(scene, model, result);
+    if (result.status != RunStatus::Ok) {
+        std::cerr << "rfem run: " << statusName(result.status) << ": " << result.message << "\n";
+        return 3;
+    }
+    return 0;
+}
+
+}  // namespace rfem::app

@@ -1,0 +1,95 @@
+// Time integration of the equations of motion and the sampled outputs of a run.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rfem/model.hpp"
+
+namespace rfem {
+
+/// How to integrate. Every field is a scene key `solver.<name>` or `time.<name>`.
+struct SolverOptions {
+    std::string method = "cvode-bdf";  ///< "rk4" (fixed dt, the paper's) or "cvode-bdf".
+    double rtol = 1e-8;                ///< Relative tolerance of adaptive methods, in (0, 1).
+    double atol = 1e-10;               ///< Absolute tolerance [m, rad, m/s, rad/s], in (0, 1).
+    double dt = 1e-4;                  ///< Step of fixed-step methods [s]; rounded down so
+                                       ///< that it divides the output interval.
+    std::string jacobian = "analytic"; ///< Implicit methods: "analytic" or "difference" (banded).
+    long maxSteps = 10'000'000;        ///< Step budget over the whole run.
+    double divergenceLimit = 0.0;      ///< Tip displacement [m] taken as divergence; 0: the
+                                       ///< link length L (the small-deflection model has left
+                                       ///< its range long before).
+};
+
+/// The time grid of a run.
+struct TimeGrid {
+    double end = 30.0;           ///< Final time [s], > 0.
+    double outputInterval = 0.01;  ///< Output interval [s], in (0, end].
+};
+
+/// Counters of one run (all methods fill what applies to them).
+struct RunStats {
+    long steps = 0;                ///< Accepted steps.
+    long rejectedSteps = 0;        ///< Error-test and convergence failures.
+    long rhsEvaluations = 0;       ///< Right-hand-side evaluations (incl. for difference Jacobians).
+    long jacobianEvaluations = 0;  ///< Jacobian evaluations.
+    long newtonIterations = 0;     ///< Nonlinear iterations of implicit methods.
+    double cpuSeconds = 0.0;       ///< CPU time of the integration [s].
+    double lastStepSize = 0.0;     ///< Last step size used [s].
+};
+
+/// One output sample.
+struct Sample {
+    double t = 0.0;           ///< Time [s].
+    TipDisplacement tip;      ///< U2, U3, θ, U.
+    Energies energy;          ///< Kinetic (in {0}) and elastic energy [J].
+    std::vector<double> y;    ///< Full state [q_1, q̇_1, …] (12n); empty unless requested.
+};
+
+enum class RunStatus {
+    Ok,         ///< Reached the end time.
+    Diverged,   ///< The solution left the model's range (non-finite or tip beyond the limit).
+    Failed,     ///< The integrator could not continue (e.g. step size underflow).
+    Cancelled,  ///< The caller asked to stop.
+};
+std::string statusName(RunStatus s);
+
+/// Result of a run. Samples are those computed before any failure; they are never altered.
+struct RunResult {
+    RunStatus status = RunStatus::Ok;
+    std::string message;   ///< For any status but Ok: what happened, where, and the likely cause.
+    std::string method;
+    RunStats stats;
+    std::vector<Sample> samples;
+};
+
+/// Called with each new sample, in time order, on the integrating thread. The sample is valid
+/// only during the call; copy what you keep.
+using SampleCallback = std::function<void(const Sample&)>;
+
+/// What a caller controls about one run besides the method.
+struct RunControl {
+    bool keepStates = false;                 ///< Store the full state in every sample (12n doubles each).
+    SampleCallback onSample;                 ///< Optional, called with each new sample.
+    const std::atomic<bool>* cancel = nullptr;  ///< Optional, polled once per output interval.
+    std::vector<double> initialState;        ///< y(0) (12n); empty: at rest, undeformed.
+};
+
+/// Integrates from t = 0 up to grid.end, sampling every grid.outputInterval.
+RunResult integrate(const Model& model, const SolverOptions& options, const TimeGrid& grid,
+                    const RunControl& control = {});
+
+/// Names of the available methods.
+std::vector<std::string> methodNames();
+
+/// Estimate of the highest natural frequency ω_max [rad/s] of the undamped link: the largest
+/// eigenvalue of M⁻¹K by power iteration (accurate to about 1e-6 relative).
+double estimateOmegaMax(const Model& model);
+
+/// Largest stable step of classical RK4 on undamped modes up to ω_max: 2√2 / ω_max [s].
+double rk4StabilityLimit(double omegaMax);
+
+}  // namespace rfem

@@ -1,0 +1,160 @@
+// The equations of motion (38) of MODEL.md §4 for a flexible link on a moving base:
+//   M q̈ + (B(t) + L) q̇ + (C(t) + K) q + F(t) + Ω(q) = Q.
+// A Model is compiled once from a ModelDefinition and never changes; all state (t, q, q̇) is
+// passed in. Every member function is const and thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "rfem/base_motion.hpp"
+#include "rfem/link.hpp"
+
+namespace rfem {
+
+/// The paper's special cases of (38) (MODEL.md §4).
+enum class Variant {
+    StaticLinear,     ///< B = C = 0, F = 0, Ω = 0: vibrations about static equilibrium.
+    StaticNonlinear,  ///< B = C = 0, F = 0: large deflections about static equilibrium.
+    Linear,           ///< Moving base, Ω = 0.
+    Nonlinear,        ///< All terms (the paper's results).
+    Rigid,            ///< n = 0: the link moves rigidly with the base.
+};
+/// Scene spelling of a variant ("static-linear", ..., "rigid").
+std::string variantName(Variant v);
+/// Parses a scene spelling; returns false if unknown.
+bool parseVariant(const std::string& name, Variant& out);
+
+/// Rayleigh damping αM + βK, added to the SDE dampers of the segments (MODEL.md §4).
+struct RayleighDamping {
+    double alpha = 0.0;  ///< Mass-proportional coefficient α [1/s]. Typical: 0.
+    double beta = 0.0;   ///< Stiffness-proportional coefficient β [s]. Typical: 1e-4.
+};
+
+/// A point load on the link, at the point (0, 0, x3) of the undeformed link.
+struct PointLoad {
+    double x3 = 0.0;                               ///< Position along axis 3 of {r} [m].
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< Force in {r} axes [N].
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< Moment in {r} axes [N m].
+};
+
+/// Everything that defines a model; compiled into a Model.
+struct ModelDefinition {
+    std::vector<Segment> segments;                        ///< Along axis 3 from the clamp.
+    int n = 6;                                            ///< Number of moving RFEs (0: rigid).
+    Variant variant = Variant::Nonlinear;
+    BaseChain base;                                       ///< Prescribed motion of {r}.
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< g in {0} [m/s²]. Example: (0,0,−9.81).
+    std::vector<PointLoad> loads;
+    RayleighDamping rayleigh;
+};
+
+/// Kinetic terms of one RFE (closed forms (20)–(22)).
+struct KineticBlock {
+    Eigen::Matrix<double, 6, 1> M;  ///< Diagonal of M_i [kg, kg m²].
+    Eigen::Matrix<double, 6, 6> B;  ///< B_i(t), velocity-proportional (Coriolis) [kg/s, ...].
+    Eigen::Matrix<double, 6, 6> C;  ///< C_i(t), displacement-proportional (centrifugal) [N/m, ...].
+    Eigen::Matrix<double, 6, 1> F;  ///< F_i(t), inertial forces of the base motion [N, N m].
+};
+
+/// Closed forms (20)–(22) for RFE `element` whose undeformed frame {i'} has pose A_i0 in {0},
+/// with V = Ȧ_i0ᵀ A_i0 and W = Ä_i0ᵀ A_i0.
+KineticBlock kineticBlock(const RigidElement& element, const Eigen::Matrix4d& V,
+                          const Eigen::Matrix4d& W);
+
+/// Deformation of one SDE from the linearised positions (34): Δx = x^e_p − x^e_l [m] and
+/// Δφ = φ_p − φ_l [rad], in {r} axes. qL is null for RFE 0 (clamped).
+struct SdeDeformation {
+    Eigen::Vector3d dx;
+    Eigen::Vector3d dphi;
+};
+SdeDeformation sdeDeformation(const SpringDampingElement& sde, const double* qL, const double* qP);
+
+/// Generalised elastic forces ∂V_e/∂q of one SDE on its two RFEs, (32)–(35).
+struct SdeForce {
+    Eigen::Matrix<double, 6, 1> onL;  ///< On RFE l [N, N m].
+    Eigen::Matrix<double, 6, 1> onP;  ///< On RFE p [N, N m].
+};
+/// Force of SDE `sde` for coordinates q_l, q_p. `withOmega` adds the quadratic part Ω.
+/// `c` and `k` are the stiffnesses to use (the SDE's springs, or its dampers with rates).
+SdeForce sdeForce(const SpringDampingElement& sde, const std::array<double, 3>& c,
+                  const std::array<double, 3>& k, const double* qL, const double* qP,
+                  bool withOmega);
+/// ∂(sdeForce)/∂[q_l, q_p], 12×12 (rows: onL then onP).
+Eigen::Matrix<double, 12, 12> sdeTangent(const SpringDampingElement& sde,
+                                         const std::array<double, 3>& c,
+                                         const std::array<double, 3>& k, const double* qL,
+                                         const double* qP, bool withOmega);
+
+/// Tip displacement reported as in the paper's figures (MODEL.md §5).
+struct TipDisplacement {
+    double U2 = 0.0;     ///< −u1 [m].
+    double U3 = 0.0;     ///< −u2 [m].
+    double theta = 0.0;  ///< Twist φ_n3 [rad].
+    double U = 0.0;      ///< Longitudinal u3 [m].
+};
+
+/// Energies of the link [J].
+struct Energies {
+    double kinetic = 0.0;  ///< Kinetic energy in the inertial frame {0}, all RFEs.
+    double elastic = 0.0;  ///< Strain energy of the SDEs (linearised strain measure (34)).
+};
+
+/// Jacobian of the state derivative in 12×12 blocks per RFE (block tridiagonal).
+struct BlockJacobian {
+    std::vector<Eigen::Matrix<double, 12, 12>> lower;  ///< ∂ẏ_i/∂y_{i−1}; lower[0] unused.
+    std::vector<Eigen::Matrix<double, 12, 12>> diag;   ///< ∂ẏ_i/∂y_i.
+    std::vector<Eigen::Matrix<double, 12, 12>> upper;  ///< ∂ẏ_i/∂y_{i+1}; upper[n−1] unused.
+};
+
+/// The compiled, immutable model. State y = [q_1, q̇_1, q_2, q̇_2, …] (12 per RFE,
+/// interleaved so that the Jacobian is banded: 17 above and 23 below the diagonal).
+class Model {
+public:
+    explicit Model(const ModelDefinition& definition);
+
+    const ModelDefinition& definition() const { return def_; }
+    const LinkDivision& division() const { return div_; }
+    Variant variant() const { return def_.variant; }
+    int rfeCount() const { return div_.n; }         ///< n.
+    int dofs() const { return 6 * div_.n; }         ///< 6n generalised coordinates.
+    int stateSize() const { return 12 * div_.n; }   ///< 12n first-order states.
+    static constexpr int kUpperBandwidth = 17;
+    static constexpr int kLowerBandwidth = 23;
+
+    /// Base pose as the equations see it (static variants: the pose at t with zero derivatives).
+    BasePose basePose(double t) const;
+    /// Kinetic blocks of every moving RFE at t (static variants: M only).
+    std::vector<KineticBlock> kineticBlocks(const BasePose& base) const;
+
+    /// ẏ(t, y): the equations of motion solved for q̈ (M is diagonal). Costs O(n).
+    void stateDerivative(double t, const double* y, double* ydot) const;
+    /// ∂ẏ/∂y in blocks (analytic, including the tangent of Ω). Costs O(n).
+    void stateJacobian(double t, const double* y, BlockJacobian& out) const;
+
+    /// K q + Ω(q) (Ω only in the nonlinear variants): generalised elastic forces, 6n.
+    void elasticForces(const double* q, double* out) const;
+    /// Linear damping forces L q̇, 6n.
+    void dampingForces(const double* qdot, double* out) const;
+    /// External loads Q at t (gravity and point loads), 6n.
+    void externalLoads(double t, double* out) const;
+
+    /// Tip displacement for coordinates q (6n).
+    TipDisplacement tipDisplacement(const double* q) const;
+    /// Kinetic and elastic energy at (t, y).
+    Energies energies(double t, const double* y) const;
+    /// Pose in {0} of RFE i (0..n) for coordinates q (linearised A_i of (5)); for drawing.
+    Eigen::Matrix4d elementPose(double t, int i, const double* q) const;
+
+private:
+    bool hasOmega() const;
+    bool movingBase() const;
+
+    ModelDefinition def_;
+    LinkDivision div_;
+    std::vector<int> loadElement_;  // RFE index of each point load (0: on the clamp, ignored)
+};
+
+}  // namespace rfem

@@ -1,0 +1,308 @@
+// Assembly of the equations of motion (38): O(n) right-hand side and block Jacobian.
+#include <Eigen/Dense>
+#include <cmath>
+#include <stdexcept>
+
+#include "rfem/model.hpp"
+
+namespace rfem {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct VariantSpelling {
+    Variant variant;
+    const char* name;
+};
+constexpr VariantSpelling kVariants[] = {
+    {Variant::StaticLinear, "static-linear"}, {Variant::StaticNonlinear, "static-nonlinear"},
+    {Variant::Linear, "linear"},              {Variant::Nonlinear, "nonlinear"},
+    {Variant::Rigid, "rigid"},
+};
+
+// Pose of the undeformed frame {i'} of an RFE: A0 · translation(0, 0, x3c), and likewise for
+// the derivatives (the translation is constant).
+Eigen::Matrix4d shiftAlongAxis3(const Eigen::Matrix4d& A, double x3c) {
+    Eigen::Matrix4d out = A;
+    out.col(3) += A.col(2) * x3c;
+    return out;
+}
+
+// Scratch space per thread, so that a const Model can be shared by threads without allocating
+// in the right-hand side.
+std::vector<double>& scratch(size_t size) {
+    thread_local std::vector<double> buffer;
+    if (buffer.size() < size) buffer.resize(size);
+    return buffer;
+}
+
+Eigen::Matrix3d rotationFromVector(const Eigen::Vector3d& phi) {
+    const double angle = phi.norm();
+    if (angle < 1e-12) return Eigen::Matrix3d::Identity();
+    return Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix();
+}
+
+}  // namespace
+
+std::string variantName(Variant v) {
+    for (const auto& s : kVariants)
+        if (s.variant == v) return s.name;
+    return "?";
+}
+
+bool parseVariant(const std::string& name, Variant& out) {
+    for (const auto& s : kVariants)
+        if (name == s.name) {
+            out = s.variant;
+            return true;
+        }
+    return false;
+}
+
+Model::Model(const ModelDefinition& definition) : def_(definition) {
+    if (def_.variant == Variant::Rigid) def_.n = 0;
+    div_ = divideLink(def_.segments, def_.n);
+    // Rayleigh βK joins the SDE dampers: both are linear in the rates with K's pattern
+    for (SpringDampingElement& s : div_.springs)
+        for (int j = 0; j < 3; ++j) {
+            s.dc[j] += def_.rayleigh.beta * s.c[j];
+            s.dk[j] += def_.rayleigh.beta * s.k[j];
+        }
+    for (const PointLoad& load : def_.loads) {
+        int owner = 0;
+        for (int i = 0; i <= div_.n; ++i)
+            if (load.x3 >= div_.elements[i].x3begin && load.x3 <= div_.elements[i].x3end) owner = i;
+        loadElement_.push_back(owner);
+    }
+}
+
+bool Model::hasOmega() const {
+    return def_.variant == Variant::Nonlinear || def_.variant == Variant::StaticNonlinear;
+}
+
+bool Model::movingBase() const {
+    return def_.variant == Variant::Linear || def_.variant == Variant::Nonlinear ||
+           def_.variant == Variant::Rigid;
+}
+
+BasePose Model::basePose(double t) const {
+    BasePose pose = evaluateBase(def_.base, t);
+    if (!movingBase()) {
+        pose.A0dot.setZero();
+        pose.A0ddot.setZero();
+    }
+    return pose;
+}
+
+std::vector<KineticBlock> Model::kineticBlocks(const BasePose& base) const {
+    std::vector<KineticBlock> blocks;
+    blocks.reserve(div_.n);
+    for (int i = 1; i <= div_.n; ++i) {
+        const RigidElement& el = div_.elements[i];
+        const Eigen::Matrix4d A = shiftAlongAxis3(base.A0, el.x3c);
+        const Eigen::Matrix4d Ad = shiftAlongAxis3(base.A0dot, el.x3c);
+        const Eigen::Matrix4d Add = shiftAlongAxis3(base.A0ddot, el.x3c);
+        blocks.push_back(kineticBlock(el, Ad.transpose() * A, Add.transpose() * A));
+    }
+    return blocks;
+}
+
+void Model::elasticForces(const double* q, double* out) const {
+    std::fill(out, out + dofs(), 0.0);
+    const bool omega = hasOmega();
+    for (int i = 1; i <= div_.n; ++i) {
+        const SpringDampingElement& s = div_.springs[i - 1];
+        const double* qL = i > 1 ? q + 6 * (i - 2) : nullptr;
+        const SdeForce f = sdeForce(s, s.c, s.k, qL, q + 6 * (i - 1), omega);
+        if (qL)
+            for (int j = 0; j < 6; ++j) out[6 * (i - 2) + j] += f.onL[j];
+        for (int j = 0; j < 6; ++j) out[6 * (i - 1) + j] += f.onP[j];
+    }
+}
+
+void Model::dampingForces(const double* qdot, double* out) const {
+    std::fill(out, out + dofs(), 0.0);
+    for (int i = 1; i <= div_.n; ++i) {
+        const SpringDampingElement& s = div_.springs[i - 1];
+        const double* vL = i > 1 ? qdot + 6 * (i - 2) : nullptr;
+        const SdeForce f = sdeForce(s, s.dc, s.dk, vL, qdot + 6 * (i - 1), false);
+        if (vL)
+            for (int j = 0; j < 6; ++j) out[6 * (i - 2) + j] += f.onL[j];
+        for (int j = 0; j < 6; ++j) out[6 * (i - 1) + j] += f.onP[j];
+    }
+    if (def_.rayleigh.alpha != 0.0)
+        for (int i = 1; i <= div_.n; ++i) {
+            const RigidElement& el = div_.elements[i];
+            const double Mi[6] = {el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2};
+            for (int j = 0; j < 6; ++j) out[6 * (i - 1) + j] += def_.rayleigh.alpha * Mi[j] * qdot[6 * (i - 1) + j];
+        }
+}
+
+void Model::externalLoads(double t, double* out) const {
+    std::fill(out, out + dofs(), 0.0);
+    if (div_.n == 0) return;
+    if (def_.gravity.squaredNorm() > 0.0) {
+        const Eigen::Matrix3d R0 = evaluateBase(def_.base, t).A0.topLeftCorner<3, 3>();
+        const Eigen::Vector3d gr = R0.transpose() * def_.gravity;  // g in {r} axes
+        for (int i = 1; i <= div_.n; ++i)
+            for (int j = 0; j < 3; ++j) out[6 * (i - 1) + j] += div_.elements[i].m * gr[j];
+    }
+    for (size_t k = 0; k < def_.loads.size(); ++k) {
+        const int i = loadElement_[k];
+        if (i == 0) continue;  // carried by the clamp
+        const PointLoad& load = def_.loads[k];
+        const Eigen::Vector3d eta(0.0, 0.0, load.x3 - div_.elements[i].x3c);
+        const Eigen::Vector3d moment = eta.cross(load.force) + load.moment;  // δu = δx + δφ × η
+        for (int j = 0; j < 3; ++j) {
+            out[6 * (i - 1) + j] += load.force[j];
+            out[6 * (i - 1) + 3 + j] += moment[j];
+        }
+    }
+}
+
+void Model::stateDerivative(double t, const double* y, double* ydot) const {
+    const int n = div_.n, nd = dofs();
+    if (n == 0) return;
+    std::vector<double>& work = scratch(4 * static_cast<size_t>(nd));
+    double *q = work.data(), *v = q + nd, *g = v + nd, *tmp = g + nd;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < 6; ++j) {
+            q[6 * i + j] = y[12 * i + j];
+            v[6 * i + j] = y[12 * i + 6 + j];
+        }
+    // g = Q − L q̇ − (K q + Ω)
+    externalLoads(t, g);
+    elasticForces(q, tmp);
+    for (int k = 0; k < nd; ++k) g[k] -= tmp[k];
+    dampingForces(v, tmp);
+    for (int k = 0; k < nd; ++k) g[k] -= tmp[k];
+
+    const bool moving = movingBase();
+    const BasePose base = moving ? basePose(t) : BasePose{};
+    const std::vector<KineticBlock> blocks = moving ? kineticBlocks(base) : std::vector<KineticBlock>{};
+    for (int i = 0; i < n; ++i) {
+        const RigidElement& el = div_.elements[i + 1];
+        Eigen::Map<const Vec6> qi(q + 6 * i), vi(v + 6 * i);
+        Eigen::Map<Vec6> gi(g + 6 * i);
+        Vec6 Mi;
+        if (moving) {
+            const KineticBlock& kb = blocks[i];
+            gi -= kb.B * vi + kb.C * qi + kb.F;
+            Mi = kb.M;
+        } else {
+            Mi << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;
+        }
+        for (int j = 0; j < 6; ++j) {
+            ydot[12 * i + j] = v[6 * i + j];
+            ydot[12 * i + 6 + j] = gi[j] / Mi[j];
+        }
+    }
+}
+
+void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
+    const int n = div_.n;
+    using Block = Eigen::Matrix<double, 12, 12>;
+    out.lower.assign(n, Block::Zero());
+    out.diag.assign(n, Block::Zero());
+    out.upper.assign(n, Block::Zero());
+    if (n == 0) return;
+    const bool omega = hasOmega(), moving = movingBase();
+    const std::vector<KineticBlock> blocks = moving ? kineticBlocks(basePose(t)) : std::vector<KineticBlock>{};
+
+    // −∂(elastic + damping force)/∂y, assembled SDE by SDE into the rows of q̈
+    for (int i = 1; i <= n; ++i) {
+        const SpringDampingElement& s = div_.springs[i - 1];
+        const double* qL = i > 1 ? y + 12 * (i - 2) : nullptr;
+        const double* qP = y + 12 * (i - 1);
+        const Eigen::Matrix<double, 12, 12> Ts = sdeTangent(s, s.c, s.k, qL, qP, omega);
+        const Eigen::Matrix<double, 12, 12> Td = sdeTangent(s, s.dc, s.dk, qL, qP, false);
+        // blocks of the SDE tangent: rows (l, p) × columns (l, p), each 6×6 in q; in the state
+        // the q columns are 0..5 and the q̇ columns 6..11 of each RFE
+        auto add = [&](Block& target, int r, int c) {
+            target.block<6, 6>(6, 0) -= Ts.block<6, 6>(6 * r, 6 * c);
+            target.block<6, 6>(6, 6) -= Td.block<6, 6>(6 * r, 6 * c);
+        };
+        const int p = i - 1;  // 0-based RFE index of p
+        add(out.diag[p], 1, 1);
+        if (qL) {
+            add(out.diag[p - 1], 0, 0);
+            add(out.upper[p - 1], 0, 1);
+            add(out.lower[p], 1, 0);
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        const RigidElement& el = div_.elements[i + 1];
+        Vec6 Mi;
+        Mi << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;
+        Block& D = out.diag[i];
+        D.block<6, 6>(0, 6).setIdentity();
+        D.block<6, 6>(6, 6).diagonal() -= def_.rayleigh.alpha * Mi;
+        if (moving) {
+            D.block<6, 6>(6, 0) -= blocks[i].C;
+            D.block<6, 6>(6, 6) -= blocks[i].B;
+        }
+        const Vec6 invM = Mi.cwiseInverse();
+        D.bottomRows<6>() = invM.asDiagonal() * D.bottomRows<6>();
+        out.lower[i].bottomRows<6>() = invM.asDiagonal() * out.lower[i].bottomRows<6>();
+        out.upper[i].bottomRows<6>() = invM.asDiagonal() * out.upper[i].bottomRows<6>();
+    }
+}
+
+TipDisplacement Model::tipDisplacement(const double* q) const {
+    TipDisplacement tip;
+    const int n = div_.n;
+    if (n == 0) return tip;
+    const double* qn = q + 6 * (n - 1);
+    const Eigen::Vector3d x(qn[0], qn[1], qn[2]), phi(qn[3], qn[4], qn[5]);
+    const Eigen::Vector3d eta(0.0, 0.0, div_.length - div_.elements[n].x3c);
+    const Eigen::Vector3d u = x + phi.cross(eta);
+    tip.U2 = -u[0];
+    tip.U3 = -u[1];
+    tip.theta = phi[2];
+    tip.U = u[2];
+    return tip;
+}
+
+Energies Model::energies(double t, const double* y) const {
+    Energies e;
+    const BasePose base = basePose(t);
+    for (int i = 0; i <= div_.n; ++i) {
+        const RigidElement& el = div_.elements[i];
+        Eigen::Matrix4d Ai = Eigen::Matrix4d::Identity(), Aidot = Eigen::Matrix4d::Zero();
+        if (i > 0) {
+            const double* q = y + 12 * (i - 1);
+            const double* v = q + 6;
+            Ai << 1, -q[5], q[4], q[0], q[5], 1, -q[3], q[1], -q[4], q[3], 1, q[2], 0, 0, 0, 1;
+            Aidot << 0, -v[5], v[4], v[0], v[5], 0, -v[3], v[1], -v[4], v[3], 0, v[2], 0, 0, 0, 0;
+        }
+        const Eigen::Matrix4d Bdot = shiftAlongAxis3(base.A0dot, el.x3c) * Ai +
+                                     shiftAlongAxis3(base.A0, el.x3c) * Aidot;
+        const Eigen::Vector4d H(el.h1, el.h2, el.h3, el.m);
+        e.kinetic += 0.5 * (Bdot * H.asDiagonal() * Bdot.transpose()).trace();
+    }
+    for (int i = 1; i <= div_.n; ++i) {
+        const SpringDampingElement& s = div_.springs[i - 1];
+        const double* qL = i > 1 ? y + 12 * (i - 2) : nullptr;
+        const double* qP = y + 12 * (i - 1);
+        const SdeDeformation d = sdeDeformation(s, qL, qP);  // V_e of (31) with (34)
+        for (int j = 0; j < 3; ++j)
+            e.elastic += 0.5 * (s.c[j] * d.dx[j] * d.dx[j] + s.k[j] * d.dphi[j] * d.dphi[j]);
+    }
+    return e;
+}
+
+Eigen::Matrix4d Model::elementPose(double t, int i, const double* q) const {
+    const RigidElement& el = div_.elements[i];
+    Eigen::Matrix4d local = Eigen::Matrix4d::Identity();
+    if (i > 0) {
+        const double* qi = q + 6 * (i - 1);
+        // drawing only: the exact rotation of the rotation vector, so that magnified
+        // deformations stay rigid boxes; it agrees with (5) to first order
+        local.topLeftCorner<3, 3>() = rotationFromVector(Eigen::Vector3d(qi[3], qi[4], qi[5]));
+        local.topRightCorner<3, 1>() = Eigen::Vector3d(qi[0], qi[1], qi[2]);
+    }
+    return shiftAlongAxis3(evaluateBase(def_.base, t).A0, el.x3c) * local;
+}
+
+}  // namespace rfem

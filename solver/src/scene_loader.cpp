@@ -1,0 +1,472 @@
+// Scene files: TOML → Scene, with every key validated (README.md, "Scene format").
+#include <Eigen/Dense>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "rfem/scene.hpp"
+
+namespace rfem {
+
+SceneError::SceneError(std::string file, int line, int column, std::string key, const std::string& message)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) + ":" + std::to_string(column) : "") +
+                         ": " + (key.empty() ? "" : key + ": ") + message),
+      file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
+
+namespace {
+
+size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string printed(const toml::node& node) {
+    std::ostringstream out;
+    node.visit([&](auto&& v) { out << v; });
+    std::string s = out.str();
+    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    return s;
+}
+
+std::string formatNumber(double v) {
+    std::ostringstream out;
+    out.precision(17);
+    out << v;
+    return out.str();
+}
+
+// A range a number must lie in, with its unit, for messages such as "must be > 0 Pa".
+struct Range {
+    double lo = -INFINITY, hi = INFINITY;
+    bool loOpen = false, hiOpen = false;
+    const char* unit = "";
+
+    bool contains(double v) const {
+        return std::isfinite(v) && (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+    }
+    std::string describe() const {
+        std::string u = *unit ? std::string(" ") + unit : "";
+        if (std::isinf(lo) && std::isinf(hi)) return "a finite number" + u;
+        if (std::isinf(hi)) return std::string("a finite number ") + (loOpen ? "> " : "≥ ") + formatNumber(lo) + u;
+        if (std::isinf(lo)) return std::string("a finite number ") + (hiOpen ? "< " : "≤ ") + formatNumber(hi) + u;
+        return std::string("a number in ") + (loOpen ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
+               (hiOpen ? ")" : "]") + u;
+    }
+};
+Range positive(const char* unit) { return {0.0, INFINITY, true, false, unit}; }
+Range nonNegative(const char* unit) { return {0.0, INFINITY, false, false, unit}; }
+Range any(const char* unit) { return {-INFINITY, INFINITY, false, false, unit}; }
+
+class Reader {
+public:
+    Reader(std::string file, const std::set<std::string>& overridden) : file_(std::move(file)), overridden_(overridden) {}
+
+    [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& message) const {
+        int line = 0, column = 0;
+        if (node && node->source().begin.line > 0) {
+            line = static_cast<int>(node->source().begin.line);
+            column = static_cast<int>(node->source().begin.column);
+        }
+        std::string where = file_;
+        if (line == 0 && overridden_.count(key)) where += " (--set " + key + ")";
+        const std::string value = node ? " = " + printed(*node) : "";
+        throw SceneError(where, line, column, key, (value.empty() ? "" : "value" + value + ": ") + message);
+    }
+
+    // Unknown keys are errors, with the nearest known key as a suggestion.
+    void checkKeys(const toml::table& t, const std::string& path, std::initializer_list<const char*> known) const {
+        for (auto&& [k, v] : t) {
+            const std::string key(k.str());
+            if (std::find_if(known.begin(), known.end(), [&](const char* s) { return key == s; }) != known.end()) continue;
+            std::string best;
+            size_t bestDistance = 4;
+            for (const char* s : known) {
+                const size_t d = editDistance(key, s);
+                if (d < bestDistance) bestDistance = d, best = s;
+            }
+            std::string known_list;
+            for (const char* s : known) known_list += (known_list.empty() ? "" : ", ") + std::string(s);
+            fail(&v, join(path, key),
+                 "unknown key" + (best.empty() ? "" : "; did you mean '" + best + "'?") + " (known: " + known_list + ")");
+        }
+    }
+
+    static std::string join(const std::string& path, const std::string& key) {
+        return path.empty() ? key : path + "." + key;
+    }
+
+    const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required) const {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) fail(nullptr, join(path, key), "missing required table");
+            return nullptr;
+        }
+        if (!n->is_table()) fail(n, join(path, key), "must be a table");
+        return n->as_table();
+    }
+
+    double number(const toml::table& t, const std::string& path, const char* key, const Range& range,
+                  const double* fallback) const {
+        const toml::node* n = t.get(key);
+        const std::string full = join(path, key);
+        if (!n) {
+            if (!fallback) fail(nullptr, full, "missing required key; expected " + range.describe());
+            return *fallback;
+        }
+        if (!n->is_number()) fail(n, full, "must be " + range.describe());
+        const double v = n->value<double>().value();
+        if (!range.contains(v)) fail(n, full, "must be " + range.describe());
+        return v;
+    }
+    double required(const toml::table& t, const std::string& path, const char* key, const Range& r) const {
+        return number(t, path, key, r, nullptr);
+    }
+    double optional(const toml::table& t, const std::string& path, const char* key, const Range& r, double def) const {
+        return number(t, path, key, r, &def);
+    }
+
+    long integer(const toml::table& t, const std::string& path, const char* key, long lo, long hi,
+                 const long* fallback) const {
+        const toml::node* n = t.get(key);
+        const std::string full = join(path, key);
+        const std::string valid = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (!n) {
+            if (!fallback) fail(nullptr, full, "missing required key; expected " + valid);
+            return *fallback;
+        }
+        if (!n->is_integer()) fail(n, full, "must be " + valid);
+        const long v = static_cast<long>(n->value<int64_t>().value());
+        if (v < lo || v > hi) fail(n, full, "must be " + valid);
+        return v;
+    }
+
+    std::string choice(const toml::table& t, const std::string& path, const char* key,
+                       const std::vector<std::string>& allowed, const std::string& def) const {
+        const toml::node* n = t.get(key);
+        const std::string full = join(path, key);
+        std::string list;
+        for (const auto& s : allowed) list += (list.empty() ? "\"" : ", \"") + s + "\"";
+        if (!n) return def;
+        if (!n->is_string()) fail(n, full, "must be one of " + list);
+        const std::string v = n->value<std::string>().value();
+        if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+            std::string best;
+            size_t bestDistance = 4;
+            for (const auto& s : allowed)
+                if (editDistance(v, s) < bestDistance) bestDistance = editDistance(v, s), best = s;
+            fail(n, full, "must be one of " + list + (best.empty() ? "" : "; did you mean \"" + best + "\"?"));
+        }
+        return v;
+    }
+
+    std::string text(const toml::table& t, const std::string& path, const char* key, const std::string& def) const {
+        const toml::node* n = t.get(key);
+        if (!n) return def;
+        if (!n->is_string()) fail(n, join(path, key), "must be a string");
+        return n->value<std::string>().value();
+    }
+
+    std::vector<double> numbers(const toml::table& t, const std::string& path, const char* key, size_t count,
+                                const Range& range, bool requiredKey) const {
+        const toml::node* n = t.get(key);
+        const std::string full = join(path, key);
+        const std::string shape = count ? "an array of " + std::to_string(count) + " numbers" : "an array of numbers";
+        if (!n) {
+            if (requiredKey) fail(nullptr, full, "missing required key; expected " + shape);
+            return {};
+        }
+        if (!n->is_array()) fail(n, full, "must be " + shape);
+        const toml::array& a = *n->as_array();
+        if (count && a.size() != count) fail(n, full, "must be " + shape);
+        std::vector<double> out;
+        for (size_t i = 0; i < a.size(); ++i) {
+            const toml::node& e = a[i];
+            const std::string ek = full + "[" + std::to_string(i) + "]";
+            if (!e.is_number()) fail(&e, ek, "must be " + range.describe());
+            const double v = e.value<double>().value();
+            if (!range.contains(v)) fail(&e, ek, "must be " + range.describe());
+            out.push_back(v);
+        }
+        return out;
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    std::string file_;
+    const std::set<std::string>& overridden_;
+};
+
+constexpr double kMaxRfes = 1'000'000;  // 12n states: beyond this the run does not fit in memory
+
+Segment readSegment(const Reader& r, const toml::table& t, const std::string& path) {
+    r.checkKeys(t, path, {"length", "E", "G", "rho", "F", "J1", "J2", "kappa", "a1", "a2", "e", "retardation"});
+    Segment s;
+    s.length = r.required(t, path, "length", positive("m"));
+    s.E = r.required(t, path, "E", positive("Pa"));
+    s.G = r.required(t, path, "G", positive("Pa"));
+    s.rho = r.required(t, path, "rho", positive("kg/m^3"));
+    s.F = r.required(t, path, "F", positive("m^2"));
+    s.J1 = r.required(t, path, "J1", positive("m^4"));
+    s.J2 = r.required(t, path, "J2", positive("m^4"));
+    s.kappa = r.required(t, path, "kappa", positive("m^4"));
+    s.a1 = r.optional(t, path, "a1", {1.0, INFINITY, false, false, "(shear form factor)"}, 1.0);
+    s.a2 = r.optional(t, path, "a2", {1.0, INFINITY, false, false, "(shear form factor)"}, 1.0);
+    s.e = r.optional(t, path, "e", any("m"), 0.0);
+    s.retardation = r.optional(t, path, "retardation", nonNegative("s"), 0.0);
+    return s;
+}
+
+JointProfile readProfile(const Reader& r, const toml::table& t, const std::string& path) {
+    JointProfile p;
+    const std::string kind = r.choice(t, path, "kind", {"constant", "cycloidal", "spin-up", "keyframes"}, "constant");
+    if (kind == "constant") {
+        r.checkKeys(t, path, {"kind", "value"});
+        p.kind = JointProfile::Kind::Constant;
+        p.initial = r.optional(t, path, "value", any("rad or m"), 0.0);
+    } else if (kind == "cycloidal") {
+        r.checkKeys(t, path, {"kind", "from", "to", "start", "duration"});
+        p.kind = JointProfile::Kind::Cycloidal;
+        p.initial = r.required(t, path, "from", any("rad or m"));
+        p.final = r.required(t, path, "to", any("rad or m"));
+        p.start = r.optional(t, path, "start", nonNegative("s"), 0.0);
+        p.duration = r.required(t, path, "duration", positive("s"));
+    } else if (kind == "spin-up") {
+        r.checkKeys(t, path, {"kind", "initial", "rate", "start", "duration"});
+        p.kind = JointProfile::Kind::SpinUp;
+        p.initial = r.optional(t, path, "initial", any("rad or m"), 0.0);
+        p.rate = r.required(t, path, "rate", any("rad/s or m/s"));
+        p.start = r.optional(t, path, "start", nonNegative("s"), 0.0);
+        p.duration = r.required(t, path, "duration", positive("s"));
+    } else {
+        r.checkKeys(t, path, {"kind", "times", "values", "velocities", "accelerations"});
+        p.kind = JointProfile::Kind::Keyframes;
+        p.times = r.numbers(t, path, "times", 0, nonNegative("s"), true);
+        p.values = r.numbers(t, path, "values", 0, any("rad or m"), true);
+        p.velocities = r.numbers(t, path, "velocities", 0, any("rad/s or m/s"), false);
+        p.accelerations = r.numbers(t, path, "accelerations", 0, any("rad/s^2 or m/s^2"), false);
+        const std::string problem = validateProfile(p);
+        if (!problem.empty()) r.fail(t.get("times"), Reader::join(path, "times"), problem);
+    }
+    return p;
+}
+
+Eigen::Matrix4d readRigidTransform(const Reader& r, const toml::table& t, const std::string& path, const char* key) {
+    const toml::node* n = t.get(key);
+    const std::string full = Reader::join(path, key);
+    if (!n) return Eigen::Matrix4d::Identity();
+    const std::string shape = "a 4×4 rigid transform as 4 rows of 4 numbers, last row [0, 0, 0, 1]";
+    if (!n->is_array() || n->as_array()->size() != 4) r.fail(n, full, "must be " + shape);
+    Eigen::Matrix4d T;
+    for (int i = 0; i < 4; ++i) {
+        const toml::node& row = (*n->as_array())[static_cast<size_t>(i)];
+        if (!row.is_array() || row.as_array()->size() != 4) r.fail(&row, full, "must be " + shape);
+        for (int j = 0; j < 4; ++j) {
+            const toml::node& e = (*row.as_array())[static_cast<size_t>(j)];
+            if (!e.is_number() || !std::isfinite(e.value<double>().value())) r.fail(&e, full, "must be " + shape);
+            T(i, j) = e.value<double>().value();
+        }
+    }
+    const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+    const bool rigid = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9 && R.determinant() > 0.0 &&
+                       T.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
+    if (!rigid) r.fail(n, full, "must be " + shape + " whose 3×3 block is a rotation (orthonormal, det +1)");
+    return T;
+}
+
+BaseChain readBase(const Reader& r, const toml::table* t) {
+    BaseChain chain;
+    if (!t) return chain;
+    const std::string path = "base";
+    r.checkKeys(*t, path, {"joints", "to_r"});
+    chain.lastToBase = readRigidTransform(r, *t, path, "to_r");
+    if (const toml::node* joints = t->get("joints")) {
+        if (!joints->is_array_of_tables()) r.fail(joints, "base.joints", "must be an array of tables [[base.joints]]");
+        const toml::array& a = *joints->as_array();
+        for (size_t i = 0; i < a.size(); ++i) {
+            const toml::table& jt = *a[i].as_table();
+            const std::string jp = "base.joints[" + std::to_string(i) + "]";
+            r.checkKeys(jt, jp, {"type", "a", "alpha", "d", "theta", "profile"});
+            DhJoint j;
+            j.type = r.choice(jt, jp, "type", {"rotary", "sliding"}, "rotary") == "rotary" ? DhJoint::Type::Rotary
+                                                                                           : DhJoint::Type::Sliding;
+            j.a = r.optional(jt, jp, "a", any("m"), 0.0);
+            j.alpha = r.optional(jt, jp, "alpha", any("rad"), 0.0);
+            j.d = r.optional(jt, jp, "d", any("m"), 0.0);
+            j.theta = r.optional(jt, jp, "theta", any("rad"), 0.0);
+            if (const toml::table* pt = r.table(jt, jp, "profile", false)) j.profile = readProfile(r, *pt, jp + ".profile");
+            chain.joints.push_back(j);
+        }
+    }
+    return chain;
+}
+
+Scene readScene(const Reader& r, const toml::table& root) {
+    r.checkKeys(root, "", {"title", "time", "beam", "model", "damping", "loads", "solver", "base"});
+    Scene s;
+    s.title = r.text(root, "", "title", "");
+
+    const toml::table& time = *r.table(root, "", "time", true);
+    r.checkKeys(time, "time", {"end", "output_dt"});
+    s.time.end = r.required(time, "time", "end", positive("s"));
+    s.time.outputInterval = r.optional(time, "time", "output_dt", {0.0, s.time.end, true, false, "s (≤ time.end)"}, 0.01);
+
+    const toml::table& beam = *r.table(root, "", "beam", true);
+    r.checkKeys(beam, "beam", {"n", "segments"});
+    const long maxN = static_cast<long>(kMaxRfes);
+    s.model.n = static_cast<int>(r.integer(beam, "beam", "n", 0, maxN, nullptr));
+    const toml::node* segs = beam.get("segments");
+    if (!segs) r.fail(nullptr, "beam.segments", "missing: at least one [[beam.segments]] table");
+    if (!segs->is_array_of_tables() || segs->as_array()->empty())
+        r.fail(segs, "beam.segments", "must be a non-empty array of tables [[beam.segments]]");
+    const toml::array& sa = *segs->as_array();
+    for (size_t i = 0; i < sa.size(); ++i)
+        s.model.segments.push_back(readSegment(r, *sa[i].as_table(), "beam.segments[" + std::to_string(i) + "]"));
+
+    if (const toml::table* model = r.table(root, "", "model", false)) {
+        r.checkKeys(*model, "model", {"variant", "gravity"});
+        const std::string v = r.choice(*model, "model", "variant",
+                                       {"static-linear", "static-nonlinear", "linear", "nonlinear", "rigid"}, "nonlinear");
+        parseVariant(v, s.model.variant);
+        const std::vector<double> g = r.numbers(*model, "model", "gravity", 3, any("m/s^2"), false);
+        if (!g.empty()) s.model.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+    }
+    if (const toml::table* d = r.table(root, "", "damping", false)) {
+        r.checkKeys(*d, "damping", {"alpha", "beta"});
+        s.model.rayleigh.alpha = r.optional(*d, "damping", "alpha", nonNegative("1/s"), 0.0);
+        s.model.rayleigh.beta = r.optional(*d, "damping", "beta", nonNegative("s"), 0.0);
+    }
+    double length = 0.0;
+    for (const Segment& g : s.model.segments) length += g.length;
+    if (const toml::node* loads = root.get("loads")) {
+        if (!loads->is_array_of_tables()) r.fail(loads, "loads", "must be an array of tables [[loads]]");
+        const toml::array& la = *loads->as_array();
+        for (size_t i = 0; i < la.size(); ++i) {
+            const toml::table& lt = *la[i].as_table();
+            const std::string lp = "loads[" + std::to_string(i) + "]";
+            r.checkKeys(lt, lp, {"x3", "force", "moment"});
+            PointLoad load;
+            load.x3 = r.required(lt, lp, "x3", {0.0, length, false, false, "m (on the link, 0 to L)"});
+            const auto f = r.numbers(lt, lp, "force", 3, any("N"), false);
+            const auto m = r.numbers(lt, lp, "moment", 3, any("N m"), false);
+            if (!f.empty()) load.force = Eigen::Vector3d(f[0], f[1], f[2]);
+            if (!m.empty()) load.moment = Eigen::Vector3d(m[0], m[1], m[2]);
+            s.model.loads.push_back(load);
+        }
+    }
+    if (const toml::table* sol = r.table(root, "", "solver", false)) {
+        r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_steps", "divergence_limit"});
+        s.solver.method = r.choice(*sol, "solver", "method", methodNames(), s.solver.method);
+        const Range unit{0.0, 1.0, true, true, ""};
+        s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
+        s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
+        s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, std::min(s.solver.dt, s.time.outputInterval));
+        s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
+        const long defSteps = s.solver.maxSteps;
+        s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", 1, 1'000'000'000'000L, &defSteps);
+        s.solver.divergenceLimit = r.optional(*sol, "solver", "divergence_limit", nonNegative("m (0: link length)"), 0.0);
+    }
+    s.model.base = readBase(r, r.table(root, "", "base", false));
+    return s;
+}
+
+// Splits "beam.segments[0].E" into ["beam", "segments", 0, "E"] (indices as strings "[0]").
+std::vector<std::string> splitPath(const std::string& path) {
+    std::vector<std::string> parts;
+    std::string cur;
+    for (size_t i = 0; i < path.size(); ++i) {
+        const char c = path[i];
+        if (c == '.') {
+            if (!cur.empty()) parts.push_back(cur);
+            cur.clear();
+        } else if (c == '[') {
+            if (!cur.empty()) parts.push_back(cur);
+            cur = "[";
+        } else if (c == ']') {
+            parts.push_back(cur + "]");
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.empty()) parts.push_back(cur);
+    return parts;
+}
+
+void applyOverride(toml::table& root, const std::string& assignment, const std::string& file,
+                   std::set<std::string>& overridden) {
+    const size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw SceneError(file, 0, 0, assignment, "--set takes key=value, e.g. --set beam.n=12");
+    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    toml::table holder;
+    try {
+        holder = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+        holder = toml::table{};
+        holder.insert("v", text);  // not TOML: take it as a string
+    }
+    const std::vector<std::string> parts = splitPath(key);
+    if (parts.empty()) throw SceneError(file, 0, 0, key, "--set needs a key path");
+    toml::node* node = &root;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+        const std::string& p = parts[i];
+        if (p.front() == '[') {
+            toml::array* a = node->as_array();
+            const size_t idx = static_cast<size_t>(std::strtoul(p.c_str() + 1, nullptr, 10));
+            if (!a || idx >= a->size()) throw SceneError(file + " (--set " + key + ")", 0, 0, key, "no element " + p + " to set");
+            node = a->get(idx);
+        } else {
+            toml::table* t = node->as_table();
+            if (!t) throw SceneError(file + " (--set " + key + ")", 0, 0, key, "'" + p + "' is not a table");
+            if (!t->contains(p)) t->insert(p, toml::table{});
+            node = t->get(p);
+        }
+    }
+    toml::table* target = node->as_table();
+    if (!target || parts.back().front() == '[')
+        throw SceneError(file + " (--set " + key + ")", 0, 0, key, "can only set a key of a table");
+    toml::node* value = holder.get("v");
+    value->visit([&](auto&& v) { target->insert_or_assign(parts.back(), v); });
+    overridden.insert(key);
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& sourceName, const std::vector<std::string>& overrides) {
+    toml::table root;
+    try {
+        root = toml::parse(text, sourceName);
+    } catch (const toml::parse_error& e) {
+        throw SceneError(sourceName, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column), "",
+                         "TOML syntax error: " + std::string(e.description()));
+    }
+    std::set<std::string> overridden;
+    for (const std::string& o : overrides) applyOverride(root, o, sourceName, overridden);
+    const Reader reader(sourceName, overridden);
+    return readScene(reader, root);
+}
+
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(path, 0, 0, "", "cannot open the scene file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseScene(text.str(), path, overrides);
+}
+
+}  // namespace rfem

@@ -1,0 +1,33 @@
+// Private interface of the time integrators: each one advances the state from one output time
+// to the next; the driver in integrate.cpp samples, checks divergence and reports.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "rfem/integrators.hpp"
+
+namespace rfem {
+
+/// A method could not continue; `what()` says why, `t` where.
+struct StepperFailure : std::runtime_error {
+    StepperFailure(const std::string& message, double time) : std::runtime_error(message), t(time) {}
+    double t;
+};
+
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    /// Advances y (12n) from the current time to tout > current time. Throws StepperFailure.
+    virtual void advanceTo(double tout, double* y) = 0;
+    /// Counters so far (cpuSeconds is filled by the driver).
+    virtual RunStats stats() const = 0;
+};
+
+std::unique_ptr<Stepper> makeRk4Stepper(const Model& model, const SolverOptions& options,
+                                        double outputInterval);
+std::unique_ptr<Stepper> makeCvodeBdfStepper(const Model& model, const SolverOptions& options,
+                                             const double* y0);
+
+}  // namespace rfem

@@ -1,0 +1,26 @@
+# Tests mirror the solver's sources; each file is one GoogleTest executable run by ctest.
+find_package(GTest CONFIG QUIET)
+rfem_require_package(GTest libgtest-dev)
+include(GoogleTest)
+
+function(rfem_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE rfem_solver rfem_warnings GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/solver/src .)
+  target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+                                             RFEM_BINARY="$<TARGET_FILE:rfem>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
+endfunction()
+
+rfem_test(link_division_test)
+rfem_test(joint_profile_test)
+rfem_test(base_motion_test)
+rfem_test(kinetic_terms_test)
+rfem_test(elastic_terms_test)
+rfem_test(equations_of_motion_test)
+rfem_test(statics_test)
+rfem_test(frequencies_test)
+rfem_test(rotating_beam_test)
+rfem_test(dynamics_test)
+rfem_test(scene_loader_test)
+rfem_test(cli_test)
