@@ -44,13 +44,15 @@ TEST_P(JacobianTest, AnalyticJacobianMatchesFiniteDifferences) {
         model.stateDerivative(t, x.data(), yd.data());
         return yd;
     };
-    const Eigen::MatrixXd fd = test::finiteDifferenceJacobian(f, y, 1e-7);
+    // ẏ is quadratic in q and linear in q̇, so central differences are exact up to rounding
+    // and a large step keeps rounding small
+    const Eigen::MatrixXd fd = test::finiteDifferenceJacobian(f, y, 1e-3);
     const Eigen::MatrixXd J = denseJacobian(model, t, y);
     EXPECT_LT(test::relativeError(J, fd), 1e-6) << "variant " << GetParam();
     // entry by entry, so that the small Coriolis and centrifugal entries are checked too
     for (int r = 0; r < J.rows(); ++r)
         for (int c = 0; c < J.cols(); ++c)
-            ASSERT_NEAR(J(r, c), fd(r, c), 1e-6 * std::abs(fd(r, c)) + 1e-4) << "entry " << r << ", " << c;
+            ASSERT_NEAR(J(r, c), fd(r, c), 1e-7 * std::abs(fd(r, c)) + 1e-6) << "entry " << r << ", " << c;
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, JacobianTest,

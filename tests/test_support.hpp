@@ -84,4 +84,83 @@ inline double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) 
     return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
 }
 
+/// Diagonal of M (6n).
+inline Eigen::VectorXd massDiagonal(const Model& model) {
+    Eigen::VectorXd M(model.dofs());
+    for (int i = 0; i < model.rfeCount(); ++i) {
+        const RigidElement& el = model.division().elements[i + 1];
+        M.segment<6>(6 * i) << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;
+    }
+    return M;
+}
+
+/// The equations linearised about a state y at time t: M δq̈ + damping δq̇ + stiffness δq = 0,
+/// with stiffness = C + ∂(K q + Ω)/∂q and damping = B + L, read off the model's Jacobian.
+struct Linearisation {
+    Eigen::VectorXd M;
+    Eigen::MatrixXd stiffness, damping;
+    Eigen::MatrixXd stateMatrix;  ///< ∂ẏ/∂y (12n × 12n), interleaved state order.
+};
+
+inline Linearisation linearise(const Model& model, double t, const Eigen::VectorXd& y) {
+    BlockJacobian bj;
+    model.stateJacobian(t, y.data(), bj);
+    const int n = model.rfeCount();
+    Linearisation lin;
+    lin.M = massDiagonal(model);
+    lin.stateMatrix = Eigen::MatrixXd::Zero(12 * n, 12 * n);
+    for (int i = 0; i < n; ++i) {
+        lin.stateMatrix.block<12, 12>(12 * i, 12 * i) = bj.diag[i];
+        if (i > 0) lin.stateMatrix.block<12, 12>(12 * i, 12 * (i - 1)) = bj.lower[i];
+        if (i + 1 < n) lin.stateMatrix.block<12, 12>(12 * i, 12 * (i + 1)) = bj.upper[i];
+    }
+    lin.stiffness.resize(6 * n, 6 * n);
+    lin.damping.resize(6 * n, 6 * n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int a = 0; a < 6; ++a)
+                for (int b = 0; b < 6; ++b) {
+                    const double m = lin.M[6 * i + a];
+                    lin.stiffness(6 * i + a, 6 * j + b) = -m * lin.stateMatrix(12 * i + 6 + a, 12 * j + b);
+                    lin.damping(6 * i + a, 6 * j + b) = -m * lin.stateMatrix(12 * i + 6 + a, 12 * j + 6 + b);
+                }
+    return lin;
+}
+
+/// K (6n × 6n), column by column from the elastic forces of unit displacements (Ω vanishes
+/// to rounding at unit scale 1e-30 and is scaled out).
+inline Eigen::MatrixXd stiffnessMatrix(const Model& model) {
+    const int nd = model.dofs();
+    Eigen::MatrixXd K(nd, nd);
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(nd), col(nd);
+    const double scale = 1e-30;
+    for (int c = 0; c < nd; ++c) {
+        unit.setZero();
+        unit[c] = scale;
+        model.elasticForces(unit.data(), col.data());
+        K.col(c) = col / scale;
+    }
+    return K;
+}
+
+/// Static solution of the static-linear variant: K q = Q(t).
+inline Eigen::VectorXd staticDeflection(const Model& model, double t = 0.0) {
+    const Eigen::MatrixXd K = stiffnessMatrix(model);
+    Eigen::VectorXd Q(model.dofs());
+    model.externalLoads(t, Q.data());
+    // K spans many decades (axial springs against bending of thin sections): refine the
+    // solution iteratively so that round-off does not hide the exactness the tests check
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(K);
+    Eigen::VectorXd q = lu.solve(Q);
+    for (int it = 0; it < 3; ++it) q += lu.solve(Q - K * q);
+    return q;
+}
+
+/// Interleaves q (6n) and q̇ (6n) into a state y (12n).
+inline Eigen::VectorXd stateOf(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    Eigen::VectorXd y(2 * q.size());
+    for (int i = 0; i < q.size() / 6; ++i) y.segment<12>(12 * i) << q.segment<6>(6 * i), v.segment<6>(6 * i);
+    return y;
+}
+
 }  // namespace rfem::test
