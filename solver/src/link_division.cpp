@@ -87,7 +87,7 @@ void checkSegments(const std::vector<Segment>& segments) {
     if (segments.empty()) throw std::invalid_argument("the link has no segments");
     for (size_t s = 0; s < segments.size(); ++s) {
         const Segment& g = segments[s];
-        const double positive[] = {g.length, g.E, g.G, g.rho, g.F, g.J1, g.J2, g.kappa};
+        const double positive[] = {g.length, g.E, g.G, g.rho, g.F, g.J1, g.J2, g.kappa, g.a1, g.a2};
         for (double v : positive)
             if (!(v > 0.0) || !std::isfinite(v))
                 throw std::invalid_argument("segment " + std::to_string(s + 1) +
