@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "rfem/base_motion.hpp"
 
@@ -170,10 +172,11 @@ TEST(JointProfile, SpinUpWithOffsetAndStart) {
     }
 }
 
-// Keyframes pass through every knot, with given velocities and accelerations honoured.
+// Keyframes pass through every knot, with given velocities and accelerations honoured (at the
+// end knots the acceleration as the limit from inside the knot range).
 TEST(JointProfile, KeyframesHonourKnotData) {
     const std::vector<double> ts = {-1.0, 0.5, 2.0, 2.2, 5.0}, ys = {1.0, 2.0, 1.5, 1.6, -0.5},
-                              vs = {0.3, -0.5, 0.2, 1.0, 0.0}, as = {0.0, 4.0, -1.0, 2.0, 0.0};
+                              vs = {0.3, -0.5, 0.2, 1.0, 0.0}, as = {1.5, 4.0, -1.0, 2.0, -3.0};
     const JointProfile full = keyframes(ts, ys, vs, as);
     const JointProfile valuesOnly = keyframes(ts, ys);
     for (size_t k = 0; k < ts.size(); ++k) {
@@ -187,6 +190,8 @@ TEST(JointProfile, KeyframesHonourKnotData) {
             EXPECT_NEAR(evaluateProfile(valuesOnly, ts[k]).acceleration, 0.0, 1e-11) << "knot " << k;
         }
     }
+    EXPECT_NEAR(oneSidedLimit(full, ts.front(), +1.0).acceleration, as.front(), 1e-6);
+    EXPECT_NEAR(oneSidedLimit(full, ts.back(), -1.0).acceleration, as.back(), 1e-6);
 }
 
 // Keyframes are C² at interior knots (left and right limits of ψ, ψ̇, ψ̈ agree), and C¹ at the

@@ -3,8 +3,11 @@
 // up in series, SDE offsets η, and rejection of bad input.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <string>
 
 #include "test_support.hpp"
 
@@ -116,7 +119,7 @@ TEST(LinkDivision, ElementExtentsTileTheLink) {
     }
 }
 
-// For any n (also n ≠ 3k, where RFEs span a boundary) the RFEs carry the link's mass, centre,
+// For any n (also n ≠ 3k, where RFEs span a boundary, and n = 0) the RFEs carry the link's mass, centre,
 // second moment ∫x3² dm (parallel axis) and ∫x1² dm, ∫x2² dm exactly.
 TEST(LinkDivision, MassMomentsOfWholeLinkAreConserved) {
     for (const auto& segs : {test::paperSegments(), threeSegments()}) {
@@ -134,7 +137,7 @@ TEST(LinkDivision, MassMomentsOfWholeLinkAreConserved) {
         const double S2 = integrateOverSegments(segs, 0, L, second);
         const double H1 = integrateOverSegments(segs, 0, L, j2);
         const double H2 = integrateOverSegments(segs, 0, L, j1);
-        for (int n = 1; n <= 13; ++n) {
+        for (int n = 0; n <= 13; ++n) {
             const LinkDivision div = divideLink(segs, n);
             double m = 0, s1 = 0, s2 = 0, h1 = 0, h2 = 0;
             for (const RigidElement& el : div.elements) {
