@@ -47,7 +47,7 @@ std::vector<JointProfile> allKinds() {
             spinUp(0.0, 6.0, 0.0, 15.0),
             spinUp(0.4, -2.5, 1.0, 3.0),
             keyframes({0.0, 1.0, 2.5, 4.0}, {0.0, 0.8, -0.4, 0.3}),
-            keyframes({-1.0, 0.5, 2.0}, {1.0, 2.0, 1.5}, {0.3, -0.5, 0.2}, {0.0, 4.0, -1.0})};
+            keyframes({-1.0, 0.5, 2.0}, {1.0, 2.0, 1.5}, {0.3, -0.5, 0.2}, {0.0, 4.0, 0.0})};
 }
 
 // ψ̇ and ψ̈ equal central differences of ψ and ψ̇ at times spread over and beyond the maneuver.
@@ -237,6 +237,8 @@ TEST(JointProfile, ValidateRejectsBadInput) {
     EXPECT_NE(validateProfile(keyframes({0, 1, 2}, {0, 1})), "") << "values size";
     EXPECT_NE(validateProfile(keyframes({0, 1, 2}, {0, 1, 2}, {0, 1})), "") << "velocities size";
     EXPECT_NE(validateProfile(keyframes({0, 1, 2}, {0, 1, 2}, {}, {0, 1, 2, 3})), "") << "accelerations size";
+    EXPECT_NE(validateProfile(keyframes({0, 1, 2}, {0, 1, 2}, {}, {1, 0, 0})), "") << "nonzero end acceleration breaks C²";
+    EXPECT_EQ(validateProfile(keyframes({0, 1, 2}, {0, 1, 2}, {}, {0, 5, 0})), "") << "interior accelerations are free";
     EXPECT_NE(validateProfile(keyframes({0}, {0})), "") << "a single knot";
     EXPECT_NE(validateProfile(keyframes({}, {})), "") << "no knots";
 }

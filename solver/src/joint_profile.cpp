@@ -98,6 +98,9 @@ std::string validateProfile(const JointProfile& p) {
         return "keyframe accelerations must be empty or one per knot";
     for (size_t k = 1; k < p.times.size(); ++k)
         if (!(p.times[k] > p.times[k - 1])) return "keyframe times must increase strictly";
+    // outside the knots ψ continues at constant rate: C² needs zero acceleration at the ends
+    if (!p.accelerations.empty() && (p.accelerations.front() != 0.0 || p.accelerations.back() != 0.0))
+        return "keyframe accelerations at the first and last knot must be 0 (the profile continues at constant rate beyond them)";
     return "";
 }
 
