@@ -8,6 +8,7 @@ add_library(rfem_solver STATIC
   src/equations_of_motion.cpp
   src/integrator_rk4.cpp
   src/integrator_cvode.cpp
+  src/newton_system.cpp
   src/integrate.cpp
   src/scene_loader.cpp
   src/scene_writer.cpp

@@ -1,14 +1,18 @@
-// SUNDIALS CVODE: variable-order BDF with Newton iteration and a band linear solver
-// (bandwidths of Model: 17 above, 23 below the diagonal). Jacobian analytic or banded
-// difference quotients. Every SUNDIALS call is checked; handles are owned by RAII wrappers.
+// SUNDIALS CVODE: variable-order BDF with Newton iteration. With the analytic Jacobian the
+// Newton systems are solved by a matrix-embedded linear solver of ours that uses the
+// structure of the equations (newton_system.hpp); with "difference" CVODE's band solver and
+// banded difference quotients (bandwidths of Model: 17 above, 23 below the diagonal).
+// Every SUNDIALS call is checked; handles are owned by RAII wrappers.
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunmatrix/sunmatrix_band.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
+#include "newton_system.hpp"
 #include "stepper.hpp"
 
 namespace rfem {
@@ -46,10 +50,14 @@ public:
         check(CVodeSetUserData(mem, this), "CVodeSetUserData");
         check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
         check(CVodeSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "CVodeSetMaxNumSteps");
-        matrix_.reset(checkHandle(SUNBandMatrix(N, Model::kUpperBandwidth, Model::kLowerBandwidth, ctx), "SUNBandMatrix"));
-        solver_.reset(checkHandle(SUNLinSol_Band(y_.get(), matrix_.get(), ctx), "SUNLinSol_Band"));
-        check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
-        if (options.jacobian == "analytic") check(CVodeSetJacFn(mem, &CvodeBdfStepper::jacobian), "CVodeSetJacFn");
+        if (options.jacobian == "analytic") {
+            solver_.reset(checkHandle(makeStructuredSolver(ctx), "SUNLinSolNewEmpty"));
+            check(CVodeSetLinearSolver(mem, solver_.get(), nullptr), "CVodeSetLinearSolver");
+        } else {
+            matrix_.reset(checkHandle(SUNBandMatrix(N, Model::kUpperBandwidth, Model::kLowerBandwidth, ctx), "SUNBandMatrix"));
+            solver_.reset(checkHandle(SUNLinSol_Band(y_.get(), matrix_.get(), ctx), "SUNLinSol_Band"));
+            check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+        }
     }
 
     void advanceTo(double tout, double* y) override {
@@ -76,7 +84,7 @@ public:
         s.steps = steps;
         s.rejectedSteps = errFails + convFails;
         s.rhsEvaluations = rhs + lsRhs;
-        s.jacobianEvaluations = jac;
+        s.jacobianEvaluations = jac + structuredJacobians_;
         s.newtonIterations = newton;
         s.lastStepSize = last;
         return s;
@@ -89,27 +97,53 @@ private:
         return 0;
     }
 
-    static int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* self, N_Vector,
-                        N_Vector, N_Vector) {
-        auto* me = static_cast<CvodeBdfStepper*>(self);
-        me->model_.stateJacobian(t, N_VGetArrayPointer(y), me->blocks_);
-        SUNMatZero(J);
-        const int n = me->model_.rfeCount();
-        auto put = [&](const Eigen::Matrix<double, 12, 12>& b, int rowBlock, int colBlock) {
-            for (int c = 0; c < 12; ++c) {
-                const sunindextype col = 12 * colBlock + c;
-                sunrealtype* column = SUNBandMatrix_Column(J, col);
-                for (int r = 0; r < 12; ++r) {
-                    const sunindextype row = 12 * rowBlock + r;
-                    if (b(r, c) == 0.0 || row - col > Model::kLowerBandwidth || col - row > Model::kUpperBandwidth) continue;
-                    column[row - col] = b(r, c);
-                }
-            }
+    // A matrix-embedded SUNLinearSolver. CVODE does not call a setup for these, so solve
+    // decides itself, as CVODE's own matrix-based path does: a new Jacobian after a
+    // convergence failure or every kJacobianAge steps, a new factorisation of I − γJ when γ
+    // has moved by more than kGammaChange since the last one.
+    static constexpr long kJacobianAge = 50;
+    static constexpr double kGammaChange = 0.3;
+
+    SUNLinearSolver makeStructuredSolver(SUNContext ctx) {
+        SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+        if (!S) return nullptr;
+        S->content = this;
+        S->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; };
+        S->ops->solve = [](SUNLinearSolver ls, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+            auto* me = static_cast<CvodeBdfStepper*>(ls->content);
+            if (me->refreshNewtonSystem() < 0) return -1;
+            N_VScale(1.0, b, x);
+            me->newton_.solve(N_VGetArrayPointer(x));
+            return 0;
         };
-        for (int i = 0; i < n; ++i) {
-            put(me->blocks_.diag[i], i, i);
-            if (i > 0) put(me->blocks_.lower[i], i, i - 1);
-            if (i + 1 < n) put(me->blocks_.upper[i], i, i + 1);
+        S->ops->free = [](SUNLinearSolver ls) {
+            ls->content = nullptr;
+            SUNLinSolFreeEmpty(ls);
+            return 0;
+        };
+        return S;
+    }
+
+    int refreshNewtonSystem() {
+        void* mem = memory_.get();
+        double gamma = 0.0, t = 0.0;
+        long steps = 0, convFails = 0;
+        N_Vector y = nullptr;
+        if (CVodeGetCurrentGamma(mem, &gamma) < 0 || CVodeGetNumSteps(mem, &steps) < 0 ||
+            CVodeGetNumNonlinSolvConvFails(mem, &convFails) < 0)
+            return -1;
+        const bool newJacobian = !factored_ || steps - jacobianStep_ >= kJacobianAge || convFails != convFails_;
+        if (newJacobian) {
+            if (CVodeGetCurrentTime(mem, &t) < 0 || CVodeGetCurrentState(mem, &y) < 0) return -1;
+            model_.stateJacobian(t, N_VGetArrayPointer(y), blocks_);
+            ++structuredJacobians_;
+            jacobianStep_ = steps;
+            convFails_ = convFails;
+        }
+        if (newJacobian || gamma != factoredGamma_) {
+            newton_.factor(blocks_, gamma);
+            factoredGamma_ = gamma;
+            factored_ = true;
         }
         return 0;
     }
@@ -126,6 +160,10 @@ private:
     std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix_;
     std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter> solver_;
     BlockJacobian blocks_;
+    NewtonSystem newton_;
+    bool factored_ = false;
+    double factoredGamma_ = 1.0;
+    long jacobianStep_ = 0, convFails_ = 0, structuredJacobians_ = 0;
     std::string lastError_;
 };
 
