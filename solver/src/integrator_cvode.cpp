@@ -50,6 +50,7 @@ public:
         check(CVodeSetUserData(mem, this), "CVodeSetUserData");
         check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
         check(CVodeSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "CVodeSetMaxNumSteps");
+        check(CVodeSetMaxOrd(mem, options.maxOrder), "CVodeSetMaxOrd");
         if (options.jacobian == "analytic") {
             solver_.reset(checkHandle(makeStructuredSolver(ctx), "SUNLinSolNewEmpty"));
             check(CVodeSetLinearSolver(mem, solver_.get(), nullptr), "CVodeSetLinearSolver");

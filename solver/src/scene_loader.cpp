@@ -369,13 +369,15 @@ Scene readScene(const Reader& r, const toml::table& root) {
         }
     }
     if (const toml::table* sol = r.table(root, "", "solver", false)) {
-        r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_steps", "divergence_limit"});
+        r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_order", "max_steps", "divergence_limit"});
         s.solver.method = r.choice(*sol, "solver", "method", methodNames(), s.solver.method);
         const Range unit{0.0, 1.0, true, true, ""};
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
         s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
         s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, std::min(s.solver.dt, s.time.outputInterval));
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
+        const long defOrder = s.solver.maxOrder;
+        s.solver.maxOrder = static_cast<int>(r.integer(*sol, "solver", "max_order", 1, 5, &defOrder));
         const long defSteps = s.solver.maxSteps;
         s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", 1, 1'000'000'000'000L, &defSteps);
         s.solver.divergenceLimit = r.optional(*sol, "solver", "divergence_limit", nonNegative("m (0: link length)"), 0.0);

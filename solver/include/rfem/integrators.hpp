@@ -18,6 +18,8 @@ struct SolverOptions {
     double dt = 1e-4;                  ///< Step of fixed-step methods [s]; rounded down so
                                        ///< that it divides the output interval.
     std::string jacobian = "analytic"; ///< Implicit methods: "analytic" or "difference" (banded).
+    int maxOrder = 5;                  ///< cvode-bdf: highest BDF order, 1..5. Orders 3–5 are not
+                                       ///< A-stable: on undamped stiff links 2 can be far cheaper.
     long maxSteps = 10'000'000;        ///< Step budget over the whole run.
     double divergenceLimit = 0.0;      ///< Tip displacement [m] taken as divergence; 0: the
                                        ///< link length L (the small-deflection model has left
