@@ -1,0 +1,71 @@
+// Timings of the solver's hot paths and of whole runs. Report ratios measured in one run:
+// e.g. RHS time per RFE at n = 60 against n = 6000 (the cost must be linear in n).
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "rfem/integrators.hpp"
+#include "rfem/scene.hpp"
+
+namespace {
+
+rfem::Scene spinupScene(int n) {
+    return rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/spinup.toml", {"beam.n=" + std::to_string(n)});
+}
+
+std::vector<double> smallState(const rfem::Model& model) {
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    std::vector<double> y(static_cast<size_t>(model.stateSize()));
+    for (double& v : y) v = u(rng);
+    return y;
+}
+
+// One right-hand side ẏ(t, y) of the nonlinear WII model; items = RFEs, so the report shows
+// the time per RFE.
+void BM_RightHandSide(benchmark::State& state) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0))).model);
+    const std::vector<double> y = smallState(model);
+    std::vector<double> ydot(y.size());
+    double t = 6.0;
+    for (auto _ : state) {
+        model.stateDerivative(t, y.data(), ydot.data());
+        benchmark::DoNotOptimize(ydot.data());
+        t += 1e-6;
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_RightHandSide)->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+
+// One analytic Jacobian in blocks (including the tangent of Ω).
+void BM_Jacobian(benchmark::State& state) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0))).model);
+    const std::vector<double> y = smallState(model);
+    rfem::BlockJacobian J;
+    for (auto _ : state) {
+        model.stateJacobian(6.0, y.data(), J);
+        benchmark::DoNotOptimize(J.diag.data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_Jacobian)->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+
+// A whole WII run, 30 s at n = 6, per method setting.
+void runSpinup(benchmark::State& state, const std::vector<std::string>& overrides) {
+    const rfem::Scene scene = rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/spinup.toml", overrides);
+    const rfem::Model model(scene.model);
+    for (auto _ : state) {
+        const rfem::RunResult r = rfem::integrate(model, scene.solver, scene.time);
+        if (r.status != rfem::RunStatus::Ok) state.SkipWithError(r.message.c_str());
+        state.counters["steps"] = static_cast<double>(r.stats.steps);
+        state.counters["rhs"] = static_cast<double>(r.stats.rhsEvaluations);
+    }
+}
+BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
