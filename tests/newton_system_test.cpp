@@ -21,9 +21,9 @@ TEST(NewtonSystem, MatchesDenseSolveForAllVariantsAndStepSizes) {
         const Eigen::MatrixXd dense = test::linearise(model, 7.0, y).stateMatrix;
         for (double gamma : {1e-5, 1e-3, 1e-1}) {
             NewtonSystem system;
-            system.factor(J, gamma);
+            system.factorFirstOrder(J, gamma);
             Eigen::VectorXd x = b;
-            system.solve(x.data());
+            system.solveFirstOrder(x.data());
             const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(y.size(), y.size()) - gamma * dense;
             const Eigen::VectorXd reference = A.partialPivLu().solve(b);
             // backward error at rounding level for any γ; forward error where A is well conditioned

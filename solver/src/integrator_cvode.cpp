@@ -114,7 +114,7 @@ private:
             auto* me = static_cast<CvodeBdfStepper*>(ls->content);
             if (me->refreshNewtonSystem() < 0) return -1;
             N_VScale(1.0, b, x);
-            me->newton_.solve(N_VGetArrayPointer(x));
+            me->newton_.solveFirstOrder(N_VGetArrayPointer(x));
             return 0;
         };
         S->ops->free = [](SUNLinearSolver ls) {
@@ -142,7 +142,7 @@ private:
             convFails_ = convFails;
         }
         if (newJacobian || gamma != factoredGamma_) {
-            newton_.factor(blocks_, gamma);
+            newton_.factorFirstOrder(blocks_, gamma);
             factoredGamma_ = gamma;
             factored_ = true;
         }
