@@ -76,15 +76,33 @@ public:
     Reader(std::string file, const std::set<std::string>& overridden) : file_(std::move(file)), overridden_(overridden) {}
 
     [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& message) const {
+        failAt(node, node, key, message);
+    }
+
+    // A required key is missing from table `parent`: the error points at the table.
+    [[noreturn]] void failMissing(const toml::table& parent, const std::string& key, const std::string& message) const {
+        failAt(nullptr, &parent, key, message);
+    }
+
+    // `value` is shown in the message (may be null); `location` gives line and column.
+    [[noreturn]] void failAt(const toml::node* value, const toml::node* location, const std::string& key,
+                             const std::string& message) const {
         int line = 0, column = 0;
-        if (node && node->source().begin.line > 0) {
-            line = static_cast<int>(node->source().begin.line);
-            column = static_cast<int>(node->source().begin.column);
+        if (location && location->source().begin.line > 0) {
+            line = static_cast<int>(location->source().begin.line);
+            column = static_cast<int>(location->source().begin.column);
         }
         std::string where = file_;
-        if (line == 0 && overridden_.count(key)) where += " (--set " + key + ")";
-        const std::string value = node ? " = " + printed(*node) : "";
-        throw SceneError(where, line, column, key, (value.empty() ? "" : "value" + value + ": ") + message);
+        if (line == 0) {
+            // Nodes made by --set have no source: name the override that made the key or a parent of it.
+            for (const std::string& o : overridden_)
+                if (key == o || key.rfind(o + ".", 0) == 0 || key.rfind(o + "[", 0) == 0) {
+                    where += " (--set " + o + ")";
+                    break;
+                }
+        }
+        const std::string shown = value ? " = " + printed(*value) : "";
+        throw SceneError(where, line, column, key, (shown.empty() ? "" : "value" + shown + ": ") + message);
     }
 
     // Unknown keys are errors, with the nearest known key as a suggestion.
@@ -112,7 +130,7 @@ public:
     const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required) const {
         const toml::node* n = t.get(key);
         if (!n) {
-            if (required) fail(nullptr, join(path, key), "missing required table");
+            if (required) failMissing(t, join(path, key), "missing required table");
             return nullptr;
         }
         if (!n->is_table()) fail(n, join(path, key), "must be a table");
@@ -124,7 +142,7 @@ public:
         const toml::node* n = t.get(key);
         const std::string full = join(path, key);
         if (!n) {
-            if (!fallback) fail(nullptr, full, "missing required key; expected " + range.describe());
+            if (!fallback) failMissing(t, full, "missing required key; expected " + range.describe());
             return *fallback;
         }
         if (!n->is_number()) fail(n, full, "must be " + range.describe());
@@ -145,7 +163,7 @@ public:
         const std::string full = join(path, key);
         const std::string valid = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
         if (!n) {
-            if (!fallback) fail(nullptr, full, "missing required key; expected " + valid);
+            if (!fallback) failMissing(t, full, "missing required key; expected " + valid);
             return *fallback;
         }
         if (!n->is_integer()) fail(n, full, "must be " + valid);
@@ -186,7 +204,7 @@ public:
         const std::string full = join(path, key);
         const std::string shape = count ? "an array of " + std::to_string(count) + " numbers" : "an array of numbers";
         if (!n) {
-            if (requiredKey) fail(nullptr, full, "missing required key; expected " + shape);
+            if (requiredKey) failMissing(t, full, "missing required key; expected " + shape);
             return {};
         }
         if (!n->is_array()) fail(n, full, "must be " + shape);
@@ -330,7 +348,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
     const long maxN = static_cast<long>(kMaxRfes);
     s.model.n = static_cast<int>(r.integer(beam, "beam", "n", 0, maxN, nullptr));
     const toml::node* segs = beam.get("segments");
-    if (!segs) r.fail(nullptr, "beam.segments", "missing: at least one [[beam.segments]] table");
+    if (!segs) r.failMissing(beam, "beam.segments", "missing: at least one [[beam.segments]] table");
     if (!segs->is_array_of_tables() || segs->as_array()->empty())
         r.fail(segs, "beam.segments", "must be a non-empty array of tables [[beam.segments]]");
     const toml::array& sa = *segs->as_array();
