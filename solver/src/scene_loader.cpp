@@ -42,6 +42,13 @@ std::string printed(const toml::node& node) {
     return s;
 }
 
+// A TOML number as a double. toml++'s value<double>() is empty for integers that a double
+// cannot hold exactly (beyond 2^53), so integers are converted here.
+double toDouble(const toml::node& n) {
+    if (n.is_integer()) return static_cast<double>(n.value_exact<int64_t>().value());
+    return n.value_exact<double>().value();
+}
+
 std::string formatNumber(double v) {
     std::ostringstream out;
     out.precision(17);
@@ -146,7 +153,7 @@ public:
             return *fallback;
         }
         if (!n->is_number()) fail(n, full, "must be " + range.describe());
-        const double v = n->value<double>().value();
+        const double v = toDouble(*n);
         if (!range.contains(v)) fail(n, full, "must be " + range.describe());
         return v;
     }
@@ -215,7 +222,7 @@ public:
             const toml::node& e = a[i];
             const std::string ek = full + "[" + std::to_string(i) + "]";
             if (!e.is_number()) fail(&e, ek, "must be " + range.describe());
-            const double v = e.value<double>().value();
+            const double v = toDouble(e);
             if (!range.contains(v)) fail(&e, ek, "must be " + range.describe());
             out.push_back(v);
         }
@@ -295,8 +302,8 @@ Eigen::Matrix4d readRigidTransform(const Reader& r, const toml::table& t, const 
         if (!row.is_array() || row.as_array()->size() != 4) r.fail(&row, full, "must be " + shape);
         for (int j = 0; j < 4; ++j) {
             const toml::node& e = (*row.as_array())[static_cast<size_t>(j)];
-            if (!e.is_number() || !std::isfinite(e.value<double>().value())) r.fail(&e, full, "must be " + shape);
-            T(i, j) = e.value<double>().value();
+            if (!e.is_number() || !std::isfinite(toDouble(e))) r.fail(&e, full, "must be " + shape);
+            T(i, j) = toDouble(e);
         }
     }
     const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
