@@ -285,7 +285,14 @@ JointProfile readProfile(const Reader& r, const toml::table& t, const std::strin
         p.velocities = r.numbers(t, path, "velocities", 0, any("rad/s or m/s"), false);
         p.accelerations = r.numbers(t, path, "accelerations", 0, any("rad/s^2 or m/s^2"), false);
         const std::string problem = validateProfile(p);
-        if (!problem.empty()) r.fail(t.get("times"), Reader::join(path, "times"), problem);
+        if (!problem.empty()) {
+            // Point at the key at fault: a list whose length does not match the times, else the times.
+            const char* key = "times";
+            if (p.times.size() >= 2 && p.values.size() != p.times.size()) key = "values";
+            else if (!p.velocities.empty() && p.velocities.size() != p.times.size()) key = "velocities";
+            else if (!p.accelerations.empty() && p.accelerations.size() != p.times.size()) key = "accelerations";
+            r.fail(t.get(key), Reader::join(path, key), problem);
+        }
     }
     return p;
 }
