@@ -416,35 +416,63 @@ Scene readScene(const Reader& r, const toml::table& root) {
     return s;
 }
 
-// Splits "beam.segments[0].E" into ["beam", "segments", 0, "E"] (indices as strings "[0]").
-std::vector<std::string> splitPath(const std::string& path) {
-    std::vector<std::string> parts;
-    std::string cur;
-    for (size_t i = 0; i < path.size(); ++i) {
-        const char c = path[i];
-        if (c == '.') {
-            if (!cur.empty()) parts.push_back(cur);
-            cur.clear();
-        } else if (c == '[') {
-            if (!cur.empty()) parts.push_back(cur);
-            cur = "[";
-        } else if (c == ']') {
-            parts.push_back(cur + "]");
-            cur.clear();
+// Splits "beam.segments[0].E" into ["beam", "segments", "[0]", "E"]. Returns an empty string,
+// or what is wrong with the path.
+std::string splitPath(const std::string& path, std::vector<std::string>& parts) {
+    size_t i = 0;
+    while (i < path.size()) {
+        if (path[i] == '[') {
+            if (parts.empty()) return "an index [k] must follow a key, as in beam.segments[0].E";
+            const size_t close = path.find(']', i);
+            if (close == std::string::npos) return "unclosed '[': an index is written [k], as in beam.segments[0].E";
+            const std::string digits = path.substr(i + 1, close - i - 1);
+            if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+                return "index [" + digits + "] must be a whole number k ≥ 0, as in beam.segments[0].E";
+            parts.push_back("[" + digits + "]");
+            i = close + 1;
         } else {
-            cur += c;
+            size_t end = path.find_first_of(".[]", i);
+            if (end == std::string::npos) end = path.size();
+            if (end == i) return path[i] == ']' ? "']' without '['" : "empty key name in the path";
+            parts.push_back(path.substr(i, end - i));
+            i = end;
+        }
+        if (i < path.size()) {
+            if (path[i] == ']') return "']' without '['";
+            if (path[i] == '.') {
+                ++i;
+                if (i == path.size() || path[i] == '.' || path[i] == '[') return "empty key name in the path";
+            }
         }
     }
-    if (!cur.empty()) parts.push_back(cur);
-    return parts;
+    return parts.empty() ? "empty key path" : "";
+}
+
+std::string kindOf(const toml::node& n) {
+    if (n.is_table()) return "a table";
+    if (n.is_array()) return "an array";
+    if (n.is_string()) return "a string";
+    if (n.is_integer()) return "an integer";
+    if (n.is_floating_point()) return "a float";
+    if (n.is_boolean()) return "a boolean";
+    return "a date or time";
+}
+
+std::string trimmed(const std::string& s) {
+    const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
 void applyOverride(toml::table& root, const std::string& assignment, const std::string& file,
                    std::set<std::string>& overridden) {
     const size_t eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0)
+    if (eq == std::string::npos || trimmed(assignment.substr(0, eq)).empty())
         throw SceneError(file, 0, 0, assignment, "--set takes key=value, e.g. --set beam.n=12");
-    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    const std::string key = trimmed(assignment.substr(0, eq)), text = assignment.substr(eq + 1);
+    const auto bad = [&](const std::string& message) {
+        throw SceneError(file + " (--set " + key + ")", 0, 0, key,
+                         message + " (--set takes key=value, e.g. --set beam.n=12 or --set beam.segments[0].E=7e10)");
+    };
     toml::table holder;
     try {
         holder = toml::parse("v = " + text);
@@ -452,26 +480,38 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
         holder = toml::table{};
         holder.insert("v", text);  // not TOML: take it as a string
     }
-    const std::vector<std::string> parts = splitPath(key);
-    if (parts.empty()) throw SceneError(file, 0, 0, key, "--set needs a key path");
+    std::vector<std::string> parts;
+    const std::string problem = splitPath(key, parts);
+    if (!problem.empty()) bad("--set needs a key path: " + problem);
     toml::node* node = &root;
+    std::string walked;  // the path up to `node`
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
         const std::string& p = parts[i];
         if (p.front() == '[') {
             toml::array* a = node->as_array();
-            const size_t idx = static_cast<size_t>(std::strtoul(p.c_str() + 1, nullptr, 10));
-            if (!a || idx >= a->size()) throw SceneError(file + " (--set " + key + ")", 0, 0, key, "no element " + p + " to set");
+            if (!a) bad("'" + walked + "' is " + kindOf(*node) + ", not an array: no element " + p + " to set");
+            const size_t idx = static_cast<size_t>(std::stoul(p.substr(1)));
+            if (idx >= a->size())
+                bad("no element " + p + " to set: '" + walked + "' has " + std::to_string(a->size()) + " element" +
+                    (a->size() == 1 ? "" : "s") +
+                    (a->empty() ? "" : " (indices 0 to " + std::to_string(a->size() - 1) + ")"));
             node = a->get(idx);
+            walked += p;
         } else {
             toml::table* t = node->as_table();
-            if (!t) throw SceneError(file + " (--set " + key + ")", 0, 0, key, "'" + p + "' is not a table");
-            if (!t->contains(p)) t->insert(p, toml::table{});
+            if (!t) bad("'" + walked + "' is " + kindOf(*node) + ", not a table: it has no key '" + p + "'");
+            walked += (walked.empty() ? "" : ".") + p;
+            if (!t->contains(p)) {
+                if (parts[i + 1].front() == '[')
+                    bad("no element " + parts[i + 1] + " to set: '" + walked + "' is not in the scene");
+                t->insert(p, toml::table{});
+            }
             node = t->get(p);
         }
     }
     toml::table* target = node->as_table();
-    if (!target || parts.back().front() == '[')
-        throw SceneError(file + " (--set " + key + ")", 0, 0, key, "can only set a key of a table");
+    if (parts.back().front() == '[') bad("can only set a key of a table, not a whole element " + parts.back());
+    if (!target) bad("'" + walked + "' is " + kindOf(*node) + ", not a table: it has no key '" + parts.back() + "'");
     toml::node* value = holder.get("v");
     value->visit([&](auto&& v) { target->insert_or_assign(parts.back(), v); });
     overridden.insert(key);
