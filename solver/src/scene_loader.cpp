@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -34,14 +35,6 @@ size_t editDistance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
-std::string printed(const toml::node& node) {
-    std::ostringstream out;
-    node.visit([&](auto&& v) { out << v; });
-    std::string s = out.str();
-    if (s.size() > 60) s = s.substr(0, 57) + "...";
-    return s;
-}
-
 // A TOML number as a double. toml++'s value<double>() is empty for integers that a double
 // cannot hold exactly (beyond 2^53), so integers are converted here.
 double toDouble(const toml::node& n) {
@@ -49,11 +42,39 @@ double toDouble(const toml::node& n) {
     return n.value_exact<double>().value();
 }
 
+// The shortest decimal that reads back as v (0.1, not 0.10000000000000001).
 std::string formatNumber(double v) {
-    std::ostringstream out;
-    out.precision(17);
-    out << v;
-    return out.str();
+    std::string s;
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::ostringstream out;
+        out.precision(digits);
+        out << v;
+        s = out.str();
+        if (!std::isfinite(v) || std::strtod(s.c_str(), nullptr) == v) break;
+    }
+    return s;
+}
+
+// A value as shown in a message: on one line, short, numbers in their shortest form.
+std::string printed(const toml::node& node) {
+    if (node.is_table()) return "a table";
+    if (node.is_array_of_tables()) return "an array of tables";
+    std::string s;
+    if (node.is_floating_point()) {
+        s = formatNumber(node.value_exact<double>().value());
+    } else if (const toml::array* a = node.as_array()) {
+        s = "[";
+        for (size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + printed(*a->get(i));
+        s += "]";
+    } else {
+        std::ostringstream out;
+        node.visit([&](auto&& v) { out << v; });
+        s = out.str();
+    }
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    return s;
 }
 
 // A range a number must lie in, with its unit, for messages such as "must be > 0 Pa".
