@@ -421,13 +421,15 @@ Scene readScene(const Reader& r, const toml::table& root) {
             s.model.loads.push_back(load);
         }
     }
+    // The default step never exceeds the output interval, with or without a [solver] table.
+    s.solver.dt = std::min(s.solver.dt, s.time.outputInterval);
     if (const toml::table* sol = r.table(root, "", "solver", false)) {
         r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_steps", "divergence_limit"});
         s.solver.method = r.choice(*sol, "solver", "method", methodNames(), s.solver.method);
         const Range unit{0.0, 1.0, true, true, ""};
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
         s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
-        s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, std::min(s.solver.dt, s.time.outputInterval));
+        s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, s.solver.dt);
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
         const long defSteps = s.solver.maxSteps;
         s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", 1, 1'000'000'000'000L, &defSteps);
