@@ -1,4 +1,7 @@
 // Scene → TOML text, written so that parseScene reads back the identical Scene.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -7,10 +10,15 @@
 namespace rfem {
 namespace {
 
+// The shortest decimal that reads back as v (0.1, not 0.10000000000000001).
 std::string num(double v) {
-    std::ostringstream out;
-    out << std::setprecision(17) << v;
-    std::string s = out.str();
+    std::string s;
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::ostringstream out;
+        out << std::setprecision(digits) << v;
+        s = out.str();
+        if (!std::isfinite(v) || std::strtod(s.c_str(), nullptr) == v) break;
+    }
     // TOML needs a float to look like one when it came from a float
     if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
     return s;
@@ -19,8 +27,19 @@ std::string num(double v) {
 std::string quoted(const std::string& s) {
     std::string out = "\"";
     for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+        const auto u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (u < 0x20 || u == 0x7f) {  // TOML forbids raw control characters in strings
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\u%04X", u);
+            out += escape;
+        } else {
+            out += c;
+        }
     }
     return out + "\"";
 }
