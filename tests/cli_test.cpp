@@ -1,1 +1,289 @@
+// The rfem command line, run as a separate process: traces CSV, overrides, exit statuses and
+// the behaviour on bad input and on divergence.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+}
+
+std::string shellQuoted(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+struct Process {
+    int status = -1;  // exit status, or -1 if the process did not exit normally
+    std::string out, err;
+    double seconds = 0.0;
+};
+
+// A CSV of traces: header, numeric rows, and comment lines (starting with '#').
+struct Csv {
+    std::string header;
+    std::vector<std::vector<double>> rows;
+    std::vector<std::string> comments;
+    bool wellFormed = true;  // every data row parsed into as many numbers as the header has names
+    std::string lastLine;
+};
+
+Csv parseCsv(const std::string& text) {
+    Csv csv;
+    std::istringstream in(text);
+    std::string line;
+    size_t columns = 0;
+    while (std::getline(in, line)) {
+        csv.lastLine = line;
+        if (csv.header.empty()) {
+            csv.header = line;
+            columns = 1 + static_cast<size_t>(std::count(line.begin(), line.end(), ','));
+            continue;
+        }
+        if (!line.empty() && line[0] == '#') {
+            csv.comments.push_back(line);
+            continue;
+        }
+        if (!csv.comments.empty()) csv.wellFormed = false;  // data after a comment
+        std::vector<double> row;
+        std::istringstream fields(line);
+        std::string field;
+        while (std::getline(fields, field, ',')) {
+            char* end = nullptr;
+            const double v = std::strtod(field.c_str(), &end);
+            if (field.empty() || *end != '\0') csv.wellFormed = false;
+            row.push_back(v);
+        }
+        if (row.size() != columns) csv.wellFormed = false;
+        csv.rows.push_back(row);
+    }
+    return csv;
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string templ = (fs::temp_directory_path() / "rfem-cli-test-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(templ.data()), nullptr);
+        dir_ = templ;
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+
+    // Runs `rfem ARGS` with stdout and stderr captured (in files beside, not inside, the work dir).
+    Process rfem(const std::string& args) const {
+        const fs::path out = dir_.string() + ".stdout", err = dir_.string() + ".stderr";
+        const std::string command = shellQuoted(RFEM_BINARY) + " " + args + " > " + shellQuoted(out.string()) +
+                                    " 2> " + shellQuoted(err.string());
+        Process r;
+        const auto start = std::chrono::steady_clock::now();
+        const int raw = std::system(command.c_str());
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        r.out = readFile(out);
+        r.err = readFile(err);
+        std::error_code ignored;
+        fs::remove(out, ignored);
+        fs::remove(err, ignored);
+        return r;
+    }
+
+    static std::string scene(const std::string& name) { return shellQuoted(rfem::test::scenePath(name)); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string quotedPath(const std::string& name) const { return shellQuoted(path(name)); }
+
+    // Names of the files in the work directory.
+    std::vector<std::string> files() const {
+        std::vector<std::string> names;
+        for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+        return names;
+    }
+
+    fs::path dir_;
+};
+
+// Checks a complete traces CSV of a run to `end` sampled every `dt`.
+void expectCompleteTraces(const Csv& csv, double end, double dt) {
+    EXPECT_EQ(csv.header.rfind("t,U2,U3,theta,U", 0), 0u) << csv.header;
+    EXPECT_TRUE(csv.wellFormed);
+    EXPECT_TRUE(csv.comments.empty()) << csv.lastLine;
+    const size_t expectedRows = static_cast<size_t>(std::lround(end / dt)) + 1;
+    ASSERT_EQ(csv.rows.size(), expectedRows);
+    for (size_t i = 0; i < csv.rows.size(); ++i) {
+        for (double v : csv.rows[i]) ASSERT_TRUE(std::isfinite(v)) << "row " << i;
+        EXPECT_NEAR(csv.rows[i][0], static_cast<double>(i) * dt, 1e-9) << "row " << i;
+        if (i > 0) {
+            EXPECT_GT(csv.rows[i][0], csv.rows[i - 1][0]) << "row " << i;
+        }
+    }
+    EXPECT_NEAR(csv.rows.back()[0], end, 1e-9);
+}
+
+class CliScene : public Cli, public ::testing::WithParamInterface<const char*> {};
+
+// `rfem run SCENE -o out.csv --set time.end=0.5` exits 0 and writes 51 finite rows, t = 0, 0.01, …, 0.5.
+TEST_P(CliScene, RunWritesWellFormedTraces) {
+    const Process r = rfem("run " + scene(GetParam()) + " -o " + quotedPath("out.csv") + " --set time.end=0.5");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("status    ok, t = 0.5 of 0.5 s"), std::string::npos) << r.out;
+    ASSERT_TRUE(fs::exists(path("out.csv")));
+    expectCompleteTraces(parseCsv(readFile(path("out.csv"))), 0.5, 0.01);
+    EXPECT_EQ(files(), std::vector<std::string>{"out.csv"});  // no temporary left behind
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CliScene, ::testing::Values("deployment.toml", "spinup.toml", "uniform_spinup.toml"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                             std::string name = param.param;
+                             return name.substr(0, name.find('.'));
+                         });
+
+// --set beam.n=12 changes the run: the summary shows n = 12 and the traces differ from n = 6.
+TEST_F(Cli, BeamNOverrideChangesTheRun) {
+    const Process r6 = rfem("run " + scene("deployment.toml") + " -o " + quotedPath("n6.csv") + " --set time.end=0.5");
+    const Process r12 = rfem("run " + scene("deployment.toml") + " -o " + quotedPath("n12.csv") +
+                         " --set time.end=0.5 --set beam.n=12");
+    ASSERT_EQ(r6.status, 0) << r6.err;
+    ASSERT_EQ(r12.status, 0) << r12.err;
+    EXPECT_NE(r6.out.find("n = 6 (36 DOFs)"), std::string::npos) << r6.out;
+    EXPECT_NE(r12.out.find("n = 12 (72 DOFs)"), std::string::npos) << r12.out;
+    const Csv c6 = parseCsv(readFile(path("n6.csv"))), c12 = parseCsv(readFile(path("n12.csv")));
+    expectCompleteTraces(c12, 0.5, 0.01);
+    ASSERT_EQ(c6.rows.size(), c12.rows.size());
+    // Same maneuver, finer division: close but not identical tip traces.
+    const double u2a = c6.rows.back()[1], u2b = c12.rows.back()[1];
+    EXPECT_NE(u2a, u2b);
+    EXPECT_NEAR(u2a, u2b, 0.1 * std::abs(u2b));
+}
+
+// A bad key exits 2, names the key on stderr (with a suggestion) and writes no output file.
+TEST_F(Cli, BadKeyExits2AndWritesNothing) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + " --set beam.nn=12");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("beam.nn"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("did you mean 'n'?"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--set"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.csv")));
+    EXPECT_TRUE(files().empty());
+}
+
+// A bad key leaves an existing output file untouched.
+TEST_F(Cli, BadKeyLeavesExistingOutputUntouched) {
+    const std::string previous = "t,U2,U3,theta,U\n0,1,2,3,4\n";
+    writeFile(path("out.csv"), previous);
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + " --set solver.rtol=2");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("solver.rtol"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(0, 1)"), std::string::npos) << r.err;
+    EXPECT_EQ(readFile(path("out.csv")), previous);
+    EXPECT_EQ(files(), std::vector<std::string>{"out.csv"});
+}
+
+// An error inside a scene file exits 2 and names file, line and key on stderr.
+TEST_F(Cli, BadSceneFileNamesFileLineAndKey) {
+    std::string text = readFile(rfem::test::scenePath("spinup.toml"));
+    const size_t at = text.find("rtol = 1e-8");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 11, "rtol = 1e-8\njacobian = \"numerical\"");
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) + 1;
+    writeFile(path("bad.toml"), text);
+    const Process r = rfem("run " + quotedPath("bad.toml") + " -o " + quotedPath("out.csv"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("bad.toml:" + std::to_string(line) + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("solver.jacobian"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\"analytic\", \"difference\""), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.csv")));
+}
+
+// A scene file that does not exist exits 2 and names the file.
+TEST_F(Cli, MissingSceneExits2) {
+    const Process r = rfem("run " + quotedPath("nothing-here.toml") + " -o " + quotedPath("out.csv"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("nothing-here.toml"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.csv")));
+}
+
+// Usage errors (no subcommand, no scene) exit 1.
+TEST_F(Cli, UsageErrorsExit1) {
+    EXPECT_EQ(rfem("").status, 1);
+    EXPECT_EQ(rfem("run").status, 1);
+    EXPECT_EQ(rfem("run " + scene("spinup.toml") + " --no-such-option").status, 1);
+}
+
+// An output path that cannot be written exits 2 and names the path.
+TEST_F(Cli, UnwritableOutputExits2) {
+    const Process r = rfem("run " + scene("deployment.toml") + " -o " + quotedPath("no/such/dir/out.csv") +
+                       " --set time.end=0.05");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("no/such/dir/out.csv"), std::string::npos) << r.err;
+}
+
+// --quiet prints no summary; without -o no file is written.
+TEST_F(Cli, QuietPrintsNothing) {
+    const Process r = rfem("run " + scene("deployment.toml") + " -q --set time.end=0.05");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_TRUE(files().empty());
+}
+
+// The linear variant of WII diverges (no centrifugal stiffening): exit 3, "diverged" with an
+// explanation on stderr, and the traces up to the divergence with a final `# status:` line.
+TEST_F(Cli, LinearSpinupDivergesWithPartialTraces) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") +
+                       " --set model.variant=linear --set time.end=30");
+    std::cout << "[ time     ] linear spin-up to divergence: " << r.seconds << " s wall\n";
+    RecordProperty("divergence_run_seconds", std::to_string(r.seconds));
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("exceeds the divergence limit"), std::string::npos) << r.err;  // what happened
+    EXPECT_NE(r.err.find("linear variant"), std::string::npos) << r.err;                // and why
+    EXPECT_NE(r.out.find("status    diverged"), std::string::npos) << r.out;
+
+    ASSERT_TRUE(fs::exists(path("out.csv")));
+    const Csv csv = parseCsv(readFile(path("out.csv")));
+    EXPECT_EQ(csv.header.rfind("t,U2,U3,theta,U", 0), 0u);
+    EXPECT_TRUE(csv.wellFormed);
+    ASSERT_EQ(csv.comments.size(), 1u);
+    EXPECT_EQ(csv.lastLine, csv.comments.back());  // the status line is the last line
+    EXPECT_EQ(csv.lastLine.rfind("# status: diverged: ", 0), 0u) << csv.lastLine;
+    EXPECT_NE(csv.lastLine.find("linear variant"), std::string::npos) << csv.lastLine;
+    // Traces up to the divergence: regular, finite, stopping well before the end time.
+    ASSERT_GT(csv.rows.size(), 100u);
+    for (size_t i = 0; i < csv.rows.size(); ++i) {
+        for (double v : csv.rows[i]) ASSERT_TRUE(std::isfinite(v)) << "row " << i;
+        EXPECT_NEAR(csv.rows[i][0], static_cast<double>(i) * 0.01, 1e-9) << "row " << i;
+    }
+    const double tLast = csv.rows.back()[0];
+    EXPECT_LT(tLast, 29.0);
+    // The last rows show the blow-up the message reports: the tip far beyond elastic range.
+    EXPECT_GT(std::abs(csv.rows.back()[1]), 1.0);
+}
+
+}  // namespace
