@@ -257,6 +257,12 @@ private:
     const std::set<std::string>& overridden_;
 };
 
+// An array of tables, possibly empty (--set loads=[] removes the loads; toml++ does not count
+// an empty array as an array of tables).
+bool isListOfTables(const toml::node& n) {
+    return n.is_array() && (n.as_array()->empty() || n.is_array_of_tables());
+}
+
 constexpr double kMaxRfes = 1'000'000;  // 12n states: beyond this the run does not fit in memory
 
 Segment readSegment(const Reader& r, const toml::table& t, const std::string& path) {
@@ -348,7 +354,7 @@ BaseChain readBase(const Reader& r, const toml::table* t) {
     r.checkKeys(*t, path, {"joints", "to_r"});
     chain.lastToBase = readRigidTransform(r, *t, path, "to_r");
     if (const toml::node* joints = t->get("joints")) {
-        if (!joints->is_array_of_tables()) r.fail(joints, "base.joints", "must be an array of tables [[base.joints]]");
+        if (!isListOfTables(*joints)) r.fail(joints, "base.joints", "must be an array of tables [[base.joints]]");
         const toml::array& a = *joints->as_array();
         for (size_t i = 0; i < a.size(); ++i) {
             const toml::table& jt = *a[i].as_table();
@@ -406,7 +412,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
     double length = 0.0;
     for (const Segment& g : s.model.segments) length += g.length;
     if (const toml::node* loads = root.get("loads")) {
-        if (!loads->is_array_of_tables()) r.fail(loads, "loads", "must be an array of tables [[loads]]");
+        if (!isListOfTables(*loads)) r.fail(loads, "loads", "must be an array of tables [[loads]]");
         const toml::array& la = *loads->as_array();
         for (size_t i = 0; i < la.size(); ++i) {
             const toml::table& lt = *la[i].as_table();
