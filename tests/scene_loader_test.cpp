@@ -744,6 +744,14 @@ TEST(SceneErrors, BaseSceneIsValid) {
     EXPECT_EQ(s.model.loads.size(), 1u);
 }
 
+// Empty lists remove the loads and the joints (a fixed base).
+TEST(SceneOverrides, EmptyListsRemoveLoadsAndJoints) {
+    const Scene s = parseScene(kBase, "base.toml", {"loads=[]", "base.joints=[]"});
+    EXPECT_TRUE(s.model.loads.empty());
+    EXPECT_TRUE(s.model.base.joints.empty());
+    expectRoundTrip(s);
+}
+
 // The table holds at least 25 cases.
 TEST(SceneErrors, TableIsLarge) { EXPECT_GE(badCases().size(), 25u); }
 
