@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -563,6 +564,8 @@ Scene parseScene(const std::string& text, const std::string& sourceName, const s
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, 0, "", "is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneError(path, 0, 0, "", "cannot open the scene file");
     std::ostringstream text;
