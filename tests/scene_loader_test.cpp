@@ -465,6 +465,16 @@ TEST(SceneErrors, MissingFile) {
     }
 }
 
+// A directory given as the scene is refused as such (not as a scene missing its tables).
+TEST(SceneErrors, DirectoryIsNotAScene) {
+    try {
+        loadScene(RFEM_SCENES_DIR);
+        FAIL() << "no exception";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Malformed scenes, table-driven.
 
@@ -587,6 +597,7 @@ const std::vector<BadCase>& badCases() {
         {"missing rho", "rho = 2700.0\n", "", {}, "beam.segments[0].rho", "[[beam.segments]]",
          "missing required key; expected a finite number > 0 kg/m^3"},
         {"missing [time]", "[time]\nend = 2.0\noutput_dt = 0.01\n", "", {}, "time", "title", "missing required table"},
+        {"title not a string", "title = \"base scene\"", "title = 3", {}, "title", "title = 3", "must be a string"},
         {"missing time.end", "end = 2.0\n", "", {}, "time.end", "[time]", "> 0 s"},
         {"missing beam.n", "n = 6\n", "", {}, "beam.n", "[beam]", "an integer in [0, 1000000]"},
         {"missing cycloidal to", "to = 0.3\n", "", {}, "base.joints[1].profile.to", "[base.joints.profile]\nkind = \"cyc",
