@@ -678,11 +678,15 @@ const std::vector<BadCase>& badCases() {
         {"load force nan", "force = [1.0, 0.0, 0.0]", "force = [1.0, nan, 0.0]", {}, "loads[0].force[1]",
          "force = ", "a finite number"},
         // TOML syntax errors (no key to name: the line and what the parser expected)
-        {"syntax: garbage after a value", "E = 7.0e10", "E = 7.0e10 x", {}, "", "E = 7.0e10 x",
+        {"syntax: garbage after a value", "E = 7.0e10", "E = 7.0e10 x", {}, "beam.segments[0].E", "E = 7.0e10 x",
          "TOML syntax error"},
-        {"syntax: unterminated string", "title = \"base scene\"", "title = \"base scene", {}, "", "title",
+        {"syntax: unterminated string", "title = \"base scene\"", "title = \"base scene", {}, "title", "title",
          "TOML syntax error"},
-        {"syntax: duplicate key", "a2 = 1.3", "a2 = 1.3\na2 = 1.4", {}, "", "a2 = 1.4", "TOML syntax error"},
+        {"syntax: duplicate key", "a2 = 1.3", "a2 = 1.3\na2 = 1.4", {}, "beam.segments[0].a2", "a2 = 1.4",
+         "TOML syntax error"},
+        {"syntax: bad number in a nested table", "to = 0.3", "to = 0.3.1", {}, "base.joints[1].profile.to",
+         "to = 0.3.1", "TOML syntax error"},
+        {"syntax: bad table header", "[damping]", "[damping", {}, "damping", "[damping", "TOML syntax error"},
         // --set
         {"--set without =", "", "", {"beam.n"}, "beam.n", "", "key=value"},
         {"--set without key", "", "", {"=12"}, "=12", "", "key=value"},

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -547,6 +548,54 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
     overridden.insert(key);
 }
 
+// For a TOML syntax error on line `line` (1-based) of `text`: the dotted key path being defined
+// there, as the Reader names keys ("beam.segments[1].E"), found by following the table headers
+// above it. Empty when the line defines no simple key (or is inside a multi-line value).
+std::string keyPathAtLine(const std::string& text, int line) {
+    const auto isBare = [](const std::string& k) {
+        return !k.empty() && k.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") ==
+                                 std::string::npos;
+    };
+    std::map<std::string, int> arrayCount;  // [[name]] headers seen so far
+    std::string table;                      // current table, with indices
+    std::istringstream in(text);
+    std::string l;
+    for (int k = 1; std::getline(in, l) && k <= line; ++k) {
+        const std::string t = trimmed(l.substr(0, l.find('#')));
+        if (t.size() > 2 && t[0] == '[') {
+            const bool isArray = t.rfind("[[", 0) == 0;
+            const size_t close = t.find(isArray ? "]]" : "]");
+            const std::string name = trimmed(t.substr(isArray ? 2 : 1, close == std::string::npos ? std::string::npos
+                                                                      : close - (isArray ? 2 : 1)));
+            if (!isBare(name)) return "";
+            if (isArray) ++arrayCount[name];
+            // Resolve every prefix that names an array of tables to its latest element.
+            std::string resolved, plain;
+            size_t start = 0;
+            while (start <= name.size()) {
+                const size_t dot = std::min(name.find('.', start), name.size());
+                const std::string part = name.substr(start, dot - start);
+                plain += (plain.empty() ? "" : ".") + part;
+                resolved += (resolved.empty() ? "" : ".") + part;
+                const auto it = arrayCount.find(plain);
+                if (it != arrayCount.end() && it->second > 0) resolved += "[" + std::to_string(it->second - 1) + "]";
+                start = dot + 1;
+            }
+            table = resolved;
+            if (k == line) return table;
+            continue;
+        }
+        if (k == line) {
+            const size_t eq = t.find('=');
+            if (eq == std::string::npos) return "";
+            const std::string key = trimmed(t.substr(0, eq));
+            if (!isBare(key)) return "";
+            return table.empty() ? key : table + "." + key;
+        }
+    }
+    return "";
+}
+
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& sourceName, const std::vector<std::string>& overrides) {
@@ -554,7 +603,8 @@ Scene parseScene(const std::string& text, const std::string& sourceName, const s
     try {
         root = toml::parse(text, sourceName);
     } catch (const toml::parse_error& e) {
-        throw SceneError(sourceName, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column), "",
+        const int line = static_cast<int>(e.source().begin.line);
+        throw SceneError(sourceName, line, static_cast<int>(e.source().begin.column), keyPathAtLine(text, line),
                          "TOML syntax error: " + std::string(e.description()));
     }
     std::set<std::string> overridden;
