@@ -19,7 +19,8 @@ struct Scene {
     TimeGrid time;
 };
 
-/// A scene that cannot be used. what() reads "file:line:column: key = value: what is valid".
+/// A scene that cannot be used. what() reads "file:line:column: key: value = …: what is valid";
+/// for a key set by an override, "file (--set key): key: value = …: what is valid" (no line).
 class SceneError : public std::runtime_error {
 public:
     SceneError(std::string file, int line, int column, std::string key, const std::string& message);
