@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -34,19 +37,46 @@ size_t editDistance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
-std::string printed(const toml::node& node) {
-    std::ostringstream out;
-    node.visit([&](auto&& v) { out << v; });
-    std::string s = out.str();
-    if (s.size() > 60) s = s.substr(0, 57) + "...";
+// A TOML number as a double. toml++'s value<double>() is empty for integers that a double
+// cannot hold exactly (beyond 2^53), so integers are converted here.
+double toDouble(const toml::node& n) {
+    if (n.is_integer()) return static_cast<double>(n.value_exact<int64_t>().value());
+    return n.value_exact<double>().value();
+}
+
+// The shortest decimal that reads back as v (0.1, not 0.10000000000000001).
+std::string formatNumber(double v) {
+    std::string s;
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::ostringstream out;
+        out.precision(digits);
+        out << v;
+        s = out.str();
+        if (!std::isfinite(v) || std::strtod(s.c_str(), nullptr) == v) break;
+    }
     return s;
 }
 
-std::string formatNumber(double v) {
-    std::ostringstream out;
-    out.precision(17);
-    out << v;
-    return out.str();
+// A value as shown in a message: on one line, short, numbers in their shortest form.
+std::string printed(const toml::node& node) {
+    if (node.is_table()) return "a table";
+    if (node.is_array_of_tables()) return "an array of tables";
+    std::string s;
+    if (node.is_floating_point()) {
+        s = formatNumber(node.value_exact<double>().value());
+    } else if (const toml::array* a = node.as_array()) {
+        s = "[";
+        for (size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + printed(*a->get(i));
+        s += "]";
+    } else {
+        std::ostringstream out;
+        node.visit([&](auto&& v) { out << v; });
+        s = out.str();
+    }
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    return s;
 }
 
 // A range a number must lie in, with its unit, for messages such as "must be > 0 Pa".
@@ -76,15 +106,33 @@ public:
     Reader(std::string file, const std::set<std::string>& overridden) : file_(std::move(file)), overridden_(overridden) {}
 
     [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& message) const {
+        failAt(node, node, key, message);
+    }
+
+    // A required key is missing from table `parent`: the error points at the table.
+    [[noreturn]] void failMissing(const toml::table& parent, const std::string& key, const std::string& message) const {
+        failAt(nullptr, &parent, key, message);
+    }
+
+    // `value` is shown in the message (may be null); `location` gives line and column.
+    [[noreturn]] void failAt(const toml::node* value, const toml::node* location, const std::string& key,
+                             const std::string& message) const {
         int line = 0, column = 0;
-        if (node && node->source().begin.line > 0) {
-            line = static_cast<int>(node->source().begin.line);
-            column = static_cast<int>(node->source().begin.column);
+        if (location && location->source().begin.line > 0) {
+            line = static_cast<int>(location->source().begin.line);
+            column = static_cast<int>(location->source().begin.column);
         }
         std::string where = file_;
-        if (line == 0 && overridden_.count(key)) where += " (--set " + key + ")";
-        const std::string value = node ? " = " + printed(*node) : "";
-        throw SceneError(where, line, column, key, (value.empty() ? "" : "value" + value + ": ") + message);
+        if (line == 0) {
+            // Nodes made by --set have no source: name the override that made the key or a parent of it.
+            for (const std::string& o : overridden_)
+                if (key == o || key.rfind(o + ".", 0) == 0 || key.rfind(o + "[", 0) == 0) {
+                    where += " (--set " + o + ")";
+                    break;
+                }
+        }
+        const std::string shown = value ? " = " + printed(*value) : "";
+        throw SceneError(where, line, column, key, (shown.empty() ? "" : "value" + shown + ": ") + message);
     }
 
     // Unknown keys are errors, with the nearest known key as a suggestion.
@@ -112,7 +160,7 @@ public:
     const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required) const {
         const toml::node* n = t.get(key);
         if (!n) {
-            if (required) fail(nullptr, join(path, key), "missing required table");
+            if (required) failMissing(t, join(path, key), "missing required table");
             return nullptr;
         }
         if (!n->is_table()) fail(n, join(path, key), "must be a table");
@@ -124,11 +172,11 @@ public:
         const toml::node* n = t.get(key);
         const std::string full = join(path, key);
         if (!n) {
-            if (!fallback) fail(nullptr, full, "missing required key; expected " + range.describe());
+            if (!fallback) failMissing(t, full, "missing required key; expected " + range.describe());
             return *fallback;
         }
         if (!n->is_number()) fail(n, full, "must be " + range.describe());
-        const double v = n->value<double>().value();
+        const double v = toDouble(*n);
         if (!range.contains(v)) fail(n, full, "must be " + range.describe());
         return v;
     }
@@ -145,7 +193,7 @@ public:
         const std::string full = join(path, key);
         const std::string valid = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
         if (!n) {
-            if (!fallback) fail(nullptr, full, "missing required key; expected " + valid);
+            if (!fallback) failMissing(t, full, "missing required key; expected " + valid);
             return *fallback;
         }
         if (!n->is_integer()) fail(n, full, "must be " + valid);
@@ -186,7 +234,7 @@ public:
         const std::string full = join(path, key);
         const std::string shape = count ? "an array of " + std::to_string(count) + " numbers" : "an array of numbers";
         if (!n) {
-            if (requiredKey) fail(nullptr, full, "missing required key; expected " + shape);
+            if (requiredKey) failMissing(t, full, "missing required key; expected " + shape);
             return {};
         }
         if (!n->is_array()) fail(n, full, "must be " + shape);
@@ -197,7 +245,7 @@ public:
             const toml::node& e = a[i];
             const std::string ek = full + "[" + std::to_string(i) + "]";
             if (!e.is_number()) fail(&e, ek, "must be " + range.describe());
-            const double v = e.value<double>().value();
+            const double v = toDouble(e);
             if (!range.contains(v)) fail(&e, ek, "must be " + range.describe());
             out.push_back(v);
         }
@@ -210,6 +258,12 @@ private:
     std::string file_;
     const std::set<std::string>& overridden_;
 };
+
+// An array of tables, possibly empty (--set loads=[] removes the loads; toml++ does not count
+// an empty array as an array of tables).
+bool isListOfTables(const toml::node& n) {
+    return n.is_array() && (n.as_array()->empty() || n.is_array_of_tables());
+}
 
 constexpr double kMaxRfes = 1'000'000;  // 12n states: beyond this the run does not fit in memory
 
@@ -260,7 +314,14 @@ JointProfile readProfile(const Reader& r, const toml::table& t, const std::strin
         p.velocities = r.numbers(t, path, "velocities", 0, any("rad/s or m/s"), false);
         p.accelerations = r.numbers(t, path, "accelerations", 0, any("rad/s^2 or m/s^2"), false);
         const std::string problem = validateProfile(p);
-        if (!problem.empty()) r.fail(t.get("times"), Reader::join(path, "times"), problem);
+        if (!problem.empty()) {
+            // Point at the key at fault: a list whose length does not match the times, else the times.
+            const char* key = "times";
+            if (p.times.size() >= 2 && p.values.size() != p.times.size()) key = "values";
+            else if (!p.velocities.empty() && p.velocities.size() != p.times.size()) key = "velocities";
+            else if (!p.accelerations.empty() && p.accelerations.size() != p.times.size()) key = "accelerations";
+            r.fail(t.get(key), Reader::join(path, key), problem);
+        }
     }
     return p;
 }
@@ -277,8 +338,8 @@ Eigen::Matrix4d readRigidTransform(const Reader& r, const toml::table& t, const 
         if (!row.is_array() || row.as_array()->size() != 4) r.fail(&row, full, "must be " + shape);
         for (int j = 0; j < 4; ++j) {
             const toml::node& e = (*row.as_array())[static_cast<size_t>(j)];
-            if (!e.is_number() || !std::isfinite(e.value<double>().value())) r.fail(&e, full, "must be " + shape);
-            T(i, j) = e.value<double>().value();
+            if (!e.is_number() || !std::isfinite(toDouble(e))) r.fail(&e, full, "must be " + shape);
+            T(i, j) = toDouble(e);
         }
     }
     const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
@@ -295,7 +356,7 @@ BaseChain readBase(const Reader& r, const toml::table* t) {
     r.checkKeys(*t, path, {"joints", "to_r"});
     chain.lastToBase = readRigidTransform(r, *t, path, "to_r");
     if (const toml::node* joints = t->get("joints")) {
-        if (!joints->is_array_of_tables()) r.fail(joints, "base.joints", "must be an array of tables [[base.joints]]");
+        if (!isListOfTables(*joints)) r.fail(joints, "base.joints", "must be an array of tables [[base.joints]]");
         const toml::array& a = *joints->as_array();
         for (size_t i = 0; i < a.size(); ++i) {
             const toml::table& jt = *a[i].as_table();
@@ -330,7 +391,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
     const long maxN = static_cast<long>(kMaxRfes);
     s.model.n = static_cast<int>(r.integer(beam, "beam", "n", 0, maxN, nullptr));
     const toml::node* segs = beam.get("segments");
-    if (!segs) r.fail(nullptr, "beam.segments", "missing: at least one [[beam.segments]] table");
+    if (!segs) r.failMissing(beam, "beam.segments", "missing: at least one [[beam.segments]] table");
     if (!segs->is_array_of_tables() || segs->as_array()->empty())
         r.fail(segs, "beam.segments", "must be a non-empty array of tables [[beam.segments]]");
     const toml::array& sa = *segs->as_array();
@@ -353,7 +414,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
     double length = 0.0;
     for (const Segment& g : s.model.segments) length += g.length;
     if (const toml::node* loads = root.get("loads")) {
-        if (!loads->is_array_of_tables()) r.fail(loads, "loads", "must be an array of tables [[loads]]");
+        if (!isListOfTables(*loads)) r.fail(loads, "loads", "must be an array of tables [[loads]]");
         const toml::array& la = *loads->as_array();
         for (size_t i = 0; i < la.size(); ++i) {
             const toml::table& lt = *la[i].as_table();
@@ -368,13 +429,15 @@ Scene readScene(const Reader& r, const toml::table& root) {
             s.model.loads.push_back(load);
         }
     }
+    // The default step never exceeds the output interval, with or without a [solver] table.
+    s.solver.dt = std::min(s.solver.dt, s.time.outputInterval);
     if (const toml::table* sol = r.table(root, "", "solver", false)) {
         r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_order", "max_steps", "divergence_limit"});
         s.solver.method = r.choice(*sol, "solver", "method", methodNames(), s.solver.method);
         const Range unit{0.0, 1.0, true, true, ""};
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
         s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
-        s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, std::min(s.solver.dt, s.time.outputInterval));
+        s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, s.solver.dt);
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
         const long defOrder = s.solver.maxOrder;
         s.solver.maxOrder = static_cast<int>(r.integer(*sol, "solver", "max_order", 1, 5, &defOrder));
@@ -386,35 +449,63 @@ Scene readScene(const Reader& r, const toml::table& root) {
     return s;
 }
 
-// Splits "beam.segments[0].E" into ["beam", "segments", 0, "E"] (indices as strings "[0]").
-std::vector<std::string> splitPath(const std::string& path) {
-    std::vector<std::string> parts;
-    std::string cur;
-    for (size_t i = 0; i < path.size(); ++i) {
-        const char c = path[i];
-        if (c == '.') {
-            if (!cur.empty()) parts.push_back(cur);
-            cur.clear();
-        } else if (c == '[') {
-            if (!cur.empty()) parts.push_back(cur);
-            cur = "[";
-        } else if (c == ']') {
-            parts.push_back(cur + "]");
-            cur.clear();
+// Splits "beam.segments[0].E" into ["beam", "segments", "[0]", "E"]. Returns an empty string,
+// or what is wrong with the path.
+std::string splitPath(const std::string& path, std::vector<std::string>& parts) {
+    size_t i = 0;
+    while (i < path.size()) {
+        if (path[i] == '[') {
+            if (parts.empty()) return "an index [k] must follow a key, as in beam.segments[0].E";
+            const size_t close = path.find(']', i);
+            if (close == std::string::npos) return "unclosed '[': an index is written [k], as in beam.segments[0].E";
+            const std::string digits = path.substr(i + 1, close - i - 1);
+            if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+                return "index [" + digits + "] must be a whole number k ≥ 0, as in beam.segments[0].E";
+            parts.push_back("[" + digits + "]");
+            i = close + 1;
         } else {
-            cur += c;
+            size_t end = path.find_first_of(".[]", i);
+            if (end == std::string::npos) end = path.size();
+            if (end == i) return path[i] == ']' ? "']' without '['" : "empty key name in the path";
+            parts.push_back(path.substr(i, end - i));
+            i = end;
+        }
+        if (i < path.size()) {
+            if (path[i] == ']') return "']' without '['";
+            if (path[i] == '.') {
+                ++i;
+                if (i == path.size() || path[i] == '.' || path[i] == '[') return "empty key name in the path";
+            }
         }
     }
-    if (!cur.empty()) parts.push_back(cur);
-    return parts;
+    return parts.empty() ? "empty key path" : "";
+}
+
+std::string kindOf(const toml::node& n) {
+    if (n.is_table()) return "a table";
+    if (n.is_array()) return "an array";
+    if (n.is_string()) return "a string";
+    if (n.is_integer()) return "an integer";
+    if (n.is_floating_point()) return "a float";
+    if (n.is_boolean()) return "a boolean";
+    return "a date or time";
+}
+
+std::string trimmed(const std::string& s) {
+    const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
 void applyOverride(toml::table& root, const std::string& assignment, const std::string& file,
                    std::set<std::string>& overridden) {
     const size_t eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0)
+    if (eq == std::string::npos || trimmed(assignment.substr(0, eq)).empty())
         throw SceneError(file, 0, 0, assignment, "--set takes key=value, e.g. --set beam.n=12");
-    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    const std::string key = trimmed(assignment.substr(0, eq)), text = assignment.substr(eq + 1);
+    const auto bad = [&](const std::string& message) {
+        throw SceneError(file + " (--set " + key + ")", 0, 0, key,
+                         message + " (--set takes key=value, e.g. --set beam.n=12 or --set beam.segments[0].E=7e10)");
+    };
     toml::table holder;
     try {
         holder = toml::parse("v = " + text);
@@ -422,29 +513,89 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
         holder = toml::table{};
         holder.insert("v", text);  // not TOML: take it as a string
     }
-    const std::vector<std::string> parts = splitPath(key);
-    if (parts.empty()) throw SceneError(file, 0, 0, key, "--set needs a key path");
+    std::vector<std::string> parts;
+    const std::string problem = splitPath(key, parts);
+    if (!problem.empty()) bad("--set needs a key path: " + problem);
     toml::node* node = &root;
+    std::string walked;  // the path up to `node`
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
         const std::string& p = parts[i];
         if (p.front() == '[') {
             toml::array* a = node->as_array();
-            const size_t idx = static_cast<size_t>(std::strtoul(p.c_str() + 1, nullptr, 10));
-            if (!a || idx >= a->size()) throw SceneError(file + " (--set " + key + ")", 0, 0, key, "no element " + p + " to set");
+            if (!a) bad("'" + walked + "' is " + kindOf(*node) + ", not an array: no element " + p + " to set");
+            const size_t idx = static_cast<size_t>(std::stoul(p.substr(1)));
+            if (idx >= a->size())
+                bad("no element " + p + " to set: '" + walked + "' has " + std::to_string(a->size()) + " element" +
+                    (a->size() == 1 ? "" : "s") +
+                    (a->empty() ? "" : " (indices 0 to " + std::to_string(a->size() - 1) + ")"));
             node = a->get(idx);
+            walked += p;
         } else {
             toml::table* t = node->as_table();
-            if (!t) throw SceneError(file + " (--set " + key + ")", 0, 0, key, "'" + p + "' is not a table");
-            if (!t->contains(p)) t->insert(p, toml::table{});
+            if (!t) bad("'" + walked + "' is " + kindOf(*node) + ", not a table: it has no key '" + p + "'");
+            walked += (walked.empty() ? "" : ".") + p;
+            if (!t->contains(p)) {
+                if (parts[i + 1].front() == '[')
+                    bad("no element " + parts[i + 1] + " to set: '" + walked + "' is not in the scene");
+                t->insert(p, toml::table{});
+            }
             node = t->get(p);
         }
     }
     toml::table* target = node->as_table();
-    if (!target || parts.back().front() == '[')
-        throw SceneError(file + " (--set " + key + ")", 0, 0, key, "can only set a key of a table");
+    if (parts.back().front() == '[') bad("can only set a key of a table, not a whole element " + parts.back());
+    if (!target) bad("'" + walked + "' is " + kindOf(*node) + ", not a table: it has no key '" + parts.back() + "'");
     toml::node* value = holder.get("v");
     value->visit([&](auto&& v) { target->insert_or_assign(parts.back(), v); });
     overridden.insert(key);
+}
+
+// For a TOML syntax error on line `line` (1-based) of `text`: the dotted key path being defined
+// there, as the Reader names keys ("beam.segments[1].E"), found by following the table headers
+// above it. Empty when the line defines no simple key (or is inside a multi-line value).
+std::string keyPathAtLine(const std::string& text, int line) {
+    const auto isBare = [](const std::string& k) {
+        return !k.empty() && k.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") ==
+                                 std::string::npos;
+    };
+    std::map<std::string, int> arrayCount;  // [[name]] headers seen so far
+    std::string table;                      // current table, with indices
+    std::istringstream in(text);
+    std::string l;
+    for (int k = 1; std::getline(in, l) && k <= line; ++k) {
+        const std::string t = trimmed(l.substr(0, l.find('#')));
+        if (t.size() > 2 && t[0] == '[') {
+            const bool isArray = t.rfind("[[", 0) == 0;
+            const size_t close = t.find(isArray ? "]]" : "]");
+            const std::string name = trimmed(t.substr(isArray ? 2 : 1, close == std::string::npos ? std::string::npos
+                                                                      : close - (isArray ? 2 : 1)));
+            if (!isBare(name)) return "";
+            if (isArray) ++arrayCount[name];
+            // Resolve every prefix that names an array of tables to its latest element.
+            std::string resolved, plain;
+            size_t start = 0;
+            while (start <= name.size()) {
+                const size_t dot = std::min(name.find('.', start), name.size());
+                const std::string part = name.substr(start, dot - start);
+                plain += (plain.empty() ? "" : ".") + part;
+                resolved += (resolved.empty() ? "" : ".") + part;
+                const auto it = arrayCount.find(plain);
+                if (it != arrayCount.end() && it->second > 0) resolved += "[" + std::to_string(it->second - 1) + "]";
+                start = dot + 1;
+            }
+            table = resolved;
+            if (k == line) return table;
+            continue;
+        }
+        if (k == line) {
+            const size_t eq = t.find('=');
+            if (eq == std::string::npos) return "";
+            const std::string key = trimmed(t.substr(0, eq));
+            if (!isBare(key)) return "";
+            return table.empty() ? key : table + "." + key;
+        }
+    }
+    return "";
 }
 
 }  // namespace
@@ -454,7 +605,8 @@ Scene parseScene(const std::string& text, const std::string& sourceName, const s
     try {
         root = toml::parse(text, sourceName);
     } catch (const toml::parse_error& e) {
-        throw SceneError(sourceName, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column), "",
+        const int line = static_cast<int>(e.source().begin.line);
+        throw SceneError(sourceName, line, static_cast<int>(e.source().begin.column), keyPathAtLine(text, line),
                          "TOML syntax error: " + std::string(e.description()));
     }
     std::set<std::string> overridden;
@@ -464,6 +616,8 @@ Scene parseScene(const std::string& text, const std::string& sourceName, const s
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, 0, "", "is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SceneError(path, 0, 0, "", "cannot open the scene file");
     std::ostringstream text;
