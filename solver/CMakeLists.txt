@@ -7,6 +7,8 @@ add_library(rfem_solver STATIC
   src/elastic_terms.cpp
   src/equations_of_motion.cpp
   src/integrator_rk4.cpp
+  src/integrator_dopri5.cpp
+  src/integrator_newmark.cpp
   src/integrator_cvode.cpp
   src/newton_system.cpp
   src/integrate.cpp

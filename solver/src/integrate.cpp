@@ -70,7 +70,7 @@ std::string statusName(RunStatus s) {
     return "?";
 }
 
-std::vector<std::string> methodNames() { return {"rk4", "cvode-bdf"}; }
+std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "cvode-bdf"}; }
 
 double rk4StabilityLimit(double omegaMax) { return 2.0 * std::sqrt(2.0) / omegaMax; }
 
@@ -131,6 +131,10 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         if (model.stateSize() > 0) {
             if (options.method == "rk4")
                 stepper = makeRk4Stepper(model, options, grid.outputInterval);
+            else if (options.method == "dopri5")
+                stepper = makeDopri5Stepper(model, options, grid.outputInterval, y.data());
+            else if (options.method == "newmark")
+                stepper = makeNewmarkStepper(model, options, grid.outputInterval, y.data());
             else if (options.method == "cvode-bdf")
                 stepper = makeCvodeBdfStepper(model, options, y.data());
             else

@@ -92,6 +92,7 @@ std::string sceneToToml(const Scene& s) {
         out << "\n[[loads]]\nx3 = " << num(l.x3) << "\nforce = " << vec3(l.force) << "\nmoment = " << vec3(l.moment) << "\n";
     out << "\n[solver]\nmethod = " << quoted(s.solver.method) << "\nrtol = " << num(s.solver.rtol)
         << "\natol = " << num(s.solver.atol) << "\ndt = " << num(s.solver.dt) << "\njacobian = " << quoted(s.solver.jacobian)
+        << "\nhht_alpha = " << num(s.solver.hhtAlpha) << "\nfixed_step = " << (s.solver.fixedStep ? "true" : "false")
         << "\nmax_order = " << s.solver.maxOrder << "\nmax_steps = " << s.solver.maxSteps << "\ndivergence_limit = " << num(s.solver.divergenceLimit) << "\n";
     out << "\n[base]\nto_r = [";
     for (int i = 0; i < 4; ++i)

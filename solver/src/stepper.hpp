@@ -27,6 +27,10 @@ public:
 
 std::unique_ptr<Stepper> makeRk4Stepper(const Model& model, const SolverOptions& options,
                                         double outputInterval);
+std::unique_ptr<Stepper> makeDopri5Stepper(const Model& model, const SolverOptions& options,
+                                           double outputInterval, const double* y0);
+std::unique_ptr<Stepper> makeNewmarkStepper(const Model& model, const SolverOptions& options,
+                                            double outputInterval, const double* y0);
 std::unique_ptr<Stepper> makeCvodeBdfStepper(const Model& model, const SolverOptions& options,
                                              const double* y0);
 

@@ -12,7 +12,8 @@ namespace rfem {
 
 /// How to integrate. Every field is a scene key `solver.<name>` or `time.<name>`.
 struct SolverOptions {
-    std::string method = "cvode-bdf";  ///< "rk4" (fixed dt, the paper's) or "cvode-bdf".
+    std::string method = "cvode-bdf";  ///< One of methodNames(): "rk4" (fixed dt, the paper's),
+                                       ///< "dopri5", "newmark", "cvode-bdf", ...
     double rtol = 1e-8;                ///< Relative tolerance of adaptive methods, in (0, 1).
     double atol = 1e-10;               ///< Absolute tolerance [m, rad, m/s, rad/s], in (0, 1).
     double dt = 1e-4;                  ///< Step of fixed-step methods [s]; rounded down so
@@ -20,6 +21,9 @@ struct SolverOptions {
     std::string jacobian = "analytic"; ///< Implicit methods: "analytic" or "difference" (banded).
     int maxOrder = 5;                  ///< cvode-bdf: highest BDF order, 1..5. Orders 3–5 are not
                                        ///< A-stable: on undamped stiff links 2 can be far cheaper.
+    double hhtAlpha = 0.0;             ///< newmark: HHT-α in [−1/3, 0]; 0 is average acceleration,
+                                       ///< < 0 damps the highest frequencies. Typical: −0.05.
+    bool fixedStep = false;            ///< dopri5: fixed steps of dt instead of error control.
     long maxSteps = 10'000'000;        ///< Step budget over the whole run.
     double divergenceLimit = 0.0;      ///< Tip displacement [m] taken as divergence; 0: the
                                        ///< link length L (the small-deflection model has left
