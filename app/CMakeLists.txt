@@ -1,12 +1,17 @@
-# The rfem executable: batch runs now; the viewer and snapshots join here.
+# The rfem executable: batch runs and headless snapshots; the viewer joins here.
 find_package(CLI11 CONFIG QUIET)
 rfem_require_package(CLI11 libcli11-dev)
+
+add_subdirectory(render)
+
+# Output plumbing shared by the subcommands (and tests): atomic files, trace CSV.
+add_library(rfem_app_io STATIC atomic_file.cpp trace_csv.cpp)
+target_include_directories(rfem_app_io PUBLIC .)
+target_link_libraries(rfem_app_io PUBLIC rfem_solver PRIVATE rfem_warnings)
 
 add_executable(rfem
   main.cpp
   run_command.cpp
-  atomic_file.cpp
-  trace_csv.cpp
 )
 target_include_directories(rfem PRIVATE .)
-target_link_libraries(rfem PRIVATE rfem_solver rfem_warnings CLI11::CLI11)
+target_link_libraries(rfem PRIVATE rfem_solver rfem_app_io rfem_warnings CLI11::CLI11)

@@ -24,3 +24,7 @@ rfem_test(rotating_beam_test)
 rfem_test(dynamics_test)
 rfem_test(scene_loader_test)
 rfem_test(cli_test)
+
+# Rendering: run under OSMesa, so they pass with DISPLAY unset.
+rfem_test(renderer_test)
+target_link_libraries(renderer_test PRIVATE rfem_renderer rfem_headless)
