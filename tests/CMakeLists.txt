@@ -26,5 +26,7 @@ rfem_test(scene_loader_test)
 rfem_test(cli_test)
 
 # Rendering: run under OSMesa, so they pass with DISPLAY unset.
+rfem_test(manipulator_draw_list_test)
+target_link_libraries(manipulator_draw_list_test PRIVATE rfem_draw)
 rfem_test(renderer_test)
 target_link_libraries(renderer_test PRIVATE rfem_renderer rfem_headless)

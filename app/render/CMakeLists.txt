@@ -27,7 +27,7 @@ target_link_libraries(rfem_gl PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(rfem_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- rfem_draw: no GL
-add_library(rfem_draw STATIC camera.cpp camera_framing.cpp)
+add_library(rfem_draw STATIC camera.cpp camera_framing.cpp manipulator_draw_list.cpp)
 target_include_directories(rfem_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rfem_draw PUBLIC rfem_solver Eigen3::Eigen PRIVATE rfem_warnings)
 

@@ -1,0 +1,58 @@
+// The manipulator at one instant as a DrawList: pure geometry from the Model, no GL.
+//   rigid links 1..J   boxes between successive joint-frame origins (and the last to {r})
+//   joints             small boxes on each joint frame, long side along its axis z
+//   flexible link      RFEs 0..n as boxes posed by Model::elementPose with q magnified
+//   SDEs               small cubes at the spring points, riding on RFE i
+//   frames {0}, {r}    RGB axes (x red, y green, z blue); a ground grid in the plane z = 0
+#pragma once
+
+#include <cstddef>
+
+#include "render/draw_list.hpp"
+#include "rfem/model.hpp"
+
+namespace rfem::render {
+
+struct ManipulatorStyle {
+    /// Scale of the deformation q in the picture: 1 is true scale. The default makes the
+    /// paper's millimetre-to-decimetre deflections of an 8 m link visible.
+    double magnify = 10.0;
+    /// The link is drawn with the rectangle of the same area and second moments as each
+    /// segment's section (side √(12 J/F)), enlarged by this factor: true size is a few
+    /// pixels against the 8 m length.
+    double sectionScale = 3.0;
+    double rigidLinkHalfWidth = 0.08;  ///< Half side of the rigid links' square section [m].
+    double jointHalfSize = 0.14;       ///< Joint boxes: this across, 1.6× along the axis [m].
+    double frameAxisLength = 1.0;      ///< Length of the {0} and {r} axes [m].
+    double gridStep = 1.0;             ///< Ground grid spacing [m]; 0: no grid.
+    bool showSprings = true;
+    Eigen::Vector4f rigidLinkColor = {0.55f, 0.60f, 0.68f, 1.0f};
+    Eigen::Vector4f jointColor = {0.30f, 0.32f, 0.36f, 1.0f};
+    Eigen::Vector4f elementColor = {0.95f, 0.70f, 0.20f, 1.0f};     ///< Even RFEs.
+    Eigen::Vector4f elementAltColor = {0.85f, 0.55f, 0.12f, 1.0f};  ///< Odd RFEs, to see the division.
+    Eigen::Vector4f springColor = {0.85f, 0.22f, 0.22f, 1.0f};
+    Eigen::Vector4f gridColor = {0.28f, 0.30f, 0.33f, 1.0f};
+};
+
+/// The draw list and where its parts are, so callers and tests can find them.
+struct ManipulatorDrawing {
+    DrawList list;
+    std::size_t firstElementBox = 0;  ///< list.boxes[firstElementBox + i] is RFE i, i = 0..n.
+    std::size_t elementCount = 0;     ///< n + 1.
+    std::size_t firstSpringBox = 0;   ///< list.boxes[firstSpringBox + i − 1] marks SDE i.
+    std::size_t springCount = 0;      ///< n if shown, else 0.
+};
+
+/// The manipulator of `model` at time t [s] with link coordinates q (6n values, or nullptr
+/// for the undeformed link), deformation scaled by style.magnify.
+ManipulatorDrawing buildManipulatorDrawing(const Model& model, double t, const double* q,
+                                           const ManipulatorStyle& style = {});
+
+/// Half extents (across axis 1, across axis 2) of the drawn section of `segment`, before
+/// ManipulatorStyle::sectionScale: √3 times the radii of gyration √(J2/F) and √(J1/F).
+Eigen::Vector2d sectionHalfExtents(const Segment& segment);
+
+/// A box of square half side `halfWidth` from point a to point b [m] (zero length: none).
+bool boxBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double halfWidth, Box& out);
+
+}  // namespace rfem::render
