@@ -3,6 +3,7 @@ find_package(CLI11 CONFIG QUIET)
 rfem_require_package(CLI11 libcli11-dev)
 
 add_subdirectory(render)
+add_subdirectory(plot)
 
 # Output plumbing shared by the subcommands (and tests): atomic files, trace CSV.
 add_library(rfem_app_io STATIC atomic_file.cpp trace_csv.cpp)

@@ -26,6 +26,8 @@ rfem_test(scene_loader_test)
 rfem_test(cli_test)
 
 # Rendering: run under OSMesa, so they pass with DISPLAY unset.
+rfem_test(nice_ticks_test)
+target_link_libraries(nice_ticks_test PRIVATE rfem_plot)
 rfem_test(manipulator_draw_list_test)
 target_link_libraries(manipulator_draw_list_test PRIVATE rfem_draw)
 rfem_test(renderer_test)
