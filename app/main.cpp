@@ -1,9 +1,12 @@
 // rfem: the command-line front of the solver.
 //   rfem run SCENE [-o traces.csv] [--set key=value ...]
-// Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure.
+//   rfem snapshot SCENE --time T -o out.png [--plot] [--camera iso] [--magnify 10] ...
+// Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
 #include <CLI/CLI.hpp>
 
+#include "render/camera_framing.hpp"
 #include "run_command.hpp"
+#include "snapshot_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App cli{"rfem: flexible manipulator links by the Rigid Finite Element Method"};
@@ -16,11 +19,36 @@ int main(int argc, char** argv) {
     runCmd->add_option("--set", run.overrides, "Override a scene key: dotted.key=value (repeatable)");
     runCmd->add_flag("-q,--quiet", run.quiet, "No summary");
 
+    rfem::app::SnapshotCommandOptions snap;
+    CLI::App* snapCmd = cli.add_subcommand(
+        "snapshot", "Render the manipulator (or the tip traces) at a time into a PNG, offscreen (no display)");
+    snapCmd->add_option("scene", snap.scenePath, "Scene file (TOML)")->required();
+    snapCmd->add_option("-o,--output", snap.outputPath, "PNG file; a sequence writes NAME_0000.png, ...")->required();
+    snapCmd->add_option("--time", snap.time, "Time to show [s]; with --every, the last time");
+    snapCmd->add_option("--times", snap.times, "Times to show [s], a numbered sequence")->delimiter(',');
+    snapCmd->add_option("--every", snap.every, "Show every DT [s] from 0 to --time (or the scene's end)");
+    snapCmd->add_option("--width", snap.width, "Image width [px]")->capture_default_str();
+    snapCmd->add_option("--height", snap.height, "Image height [px]")->capture_default_str();
+    snapCmd->add_option("--camera", snap.camera,
+                        "Preset (" + rfem::render::cameraPresetNames() +
+                            ") or az,el,dist in degrees, degrees, metres (dist 0: frame the arm)")
+        ->capture_default_str();
+    snapCmd->add_option("--magnify", snap.magnify, "Deformation scale in the picture: a number (1: true scale) or auto (up to 10, tip moved at most L/10)")
+        ->capture_default_str();
+    snapCmd->add_flag("--plot", snap.plot, "Render the tip traces U2, U3, theta, U up to T instead of the 3D view");
+    snapCmd->add_option("--traces", snap.tracesPath, "With --plot: take the traces from this CSV of 'rfem run'");
+    snapCmd->add_option("--set", snap.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    snapCmd->add_option("--samples", snap.samples, "Multisampling samples, 0 for none")->capture_default_str();
+    snapCmd->add_flag("--flat", snap.flat, "No lighting: boxes in their exact colours");
+    snapCmd->add_flag("-q,--quiet", snap.quiet, "No report of the files written");
+    snapCmd->get_option("--times")->excludes(snapCmd->get_option("--every"));
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return cli.exit(e) == 0 ? 0 : 1;
     }
     if (*runCmd) return rfem::app::runCommand(run);
+    if (*snapCmd) return rfem::app::snapshotCommand(snap);
     return 1;
 }

@@ -62,7 +62,7 @@ void expandToNiceRange(double& lo, double& hi, int maxCount) {
 }
 
 std::string tickLabel(double value, double step) {
-    if (std::abs(value) < 1e-9 * step) value = 0.0;
+    if (std::abs(value) < 1e-9 * step) return "0";
     char text[32];
     const double biggest = std::max(std::abs(value), step);
     // 2.5 × 10^k steps need one more digit than their magnitude

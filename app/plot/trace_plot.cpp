@@ -10,7 +10,7 @@ namespace rfem::plot {
 namespace {
 
 // Room for labels around the data area [px], in units of the font height.
-constexpr float kLeftMargin = 5.5f, kBottomMargin = 2.8f, kTopMargin = 2.6f, kRightMargin = 1.0f;
+constexpr float kLeftMargin = 5.5f, kBottomMargin = 2.8f, kTopMargin = 2.6f, kRightMargin = 2.2f;
 
 struct Mapping {
     double xLo, xHi, yLo, yHi;
@@ -97,7 +97,7 @@ void drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, con
     const ImVec2 titleSize = ImGui::CalcTextSize(axes.title.c_str());
     drawList->AddText(ImVec2(0.5f * (map.min.x + map.max.x - titleSize.x), topLeft.y + 0.3f * font), colors.text,
                       axes.title.c_str());
-    drawList->AddText(ImVec2(topLeft.x + 0.4f * font, map.min.y - 1.1f * font), colors.text, axes.yLabel.c_str());
+    drawList->AddText(ImVec2(topLeft.x + 0.4f * font, topLeft.y + 0.3f * font), colors.text, axes.yLabel.c_str());
     const ImVec2 xLabelSize = ImGui::CalcTextSize(axes.xLabel.c_str());
     drawList->AddText(ImVec2(0.5f * (map.min.x + map.max.x - xLabelSize.x), map.max.y + 1.5f * font), colors.text,
                       axes.xLabel.c_str());

@@ -80,10 +80,32 @@ Camera frameCamera(const CameraSpec& spec, const Bounds& subject, double aspect)
         camera.target = 0.5 * (subject.lo + subject.hi);
         radius = std::max(0.5 * (subject.hi - subject.lo).norm(), 0.1);
     }
-    // the sphere fits when its tangent cone fits the narrower of the two fields of view
+    if (spec.distance > 0.0) {
+        camera.distance = spec.distance;
+        return camera;
+    }
+    // The bounding sphere fits when its tangent cone fits the narrower field of view; that is
+    // loose around a long thin arm, so come closer while the bounds' corners stay in the picture.
     const double halfFovX = std::atan(std::tan(0.5 * camera.fovY) * aspect);
-    const double halfFov = std::min(0.5 * camera.fovY, halfFovX);
-    camera.distance = spec.distance > 0.0 ? spec.distance : 1.02 * radius / std::sin(halfFov);
+    const double sphereDistance = radius / std::sin(std::min(0.5 * camera.fovY, halfFovX));
+    const int height = 1000, width = std::max(1, static_cast<int>(std::lround(aspect * height)));
+    const auto fits = [&](double distance) {
+        Camera c = camera;
+        c.distance = distance;
+        for (int corner = 0; corner < 8; ++corner) {
+            const Eigen::Vector3d p(corner & 1 ? subject.hi.x() : subject.lo.x(), corner & 2 ? subject.hi.y() : subject.lo.y(),
+                                    corner & 4 ? subject.hi.z() : subject.lo.z());
+            if ((c.view() * p.homogeneous()).z() > -0.1 * distance) return false;  // behind or too near
+            const Eigen::Vector3d px = projectToPixel(c, p, width, height);
+            if (px.x() < 0.04 * width || px.x() > 0.96 * width || px.y() < 0.06 * height || px.y() > 0.96 * height)
+                return false;
+        }
+        return true;
+    };
+    double lo = 0.2 * sphereDistance, hi = sphereDistance;
+    if (subject.empty() || fits(lo)) hi = lo;
+    for (int k = 0; k < 30 && hi - lo > 1e-3 * hi; ++k) (fits(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+    camera.distance = hi;
     return camera;
 }
 

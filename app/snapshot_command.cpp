@@ -1,0 +1,258 @@
+#include "snapshot_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "offscreen_images.hpp"
+#include "render/camera_framing.hpp"
+#include "render/manipulator_draw_list.hpp"
+#include "rfem/scene.hpp"
+#include "trace_csv.hpp"
+
+namespace rfem::app {
+namespace {
+
+// Thrown for bad input; caught once, printed, exit status 2.
+struct BadInput : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string formatSeconds(double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g s", t);
+    return text;
+}
+
+// The times to render, from --time / --times / --every.
+std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene& scene) {
+    std::vector<double> times;
+    if (!o.times.empty()) {
+        times = o.times;
+    } else if (o.every > 0.0) {
+        const double end = o.time >= 0.0 ? o.time : scene.time.end;
+        const long count = std::lround(std::floor(end / o.every + 1e-9));
+        if (count > 100000) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
+        for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * o.every);
+    } else if (o.time >= 0.0) {
+        times.push_back(o.time);
+    } else {
+        throw BadInput("give the time to show: --time T, --times T1,T2,... or --every DT");
+    }
+    for (double t : times)
+        if (!std::isfinite(t) || t < 0.0) throw BadInput("times must be finite and >= 0, not " + std::to_string(t));
+    return times;
+}
+
+void validate(const SnapshotCommandOptions& o) {
+    if (!endsWith(o.outputPath, ".png")) throw BadInput("the output must be a .png file, not '" + o.outputPath + "'");
+    if (o.width < 16 || o.width > 8192 || o.height < 16 || o.height > 8192)
+        throw BadInput("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192");
+    if (o.samples < 0 || o.samples > 16) throw BadInput("--samples must lie in 0..16");
+    if (!std::isfinite(o.every) || o.every < 0.0) throw BadInput("--every must be > 0");
+    if (!o.tracesPath.empty() && !o.plot) throw BadInput("--traces feeds --plot; add --plot");
+}
+
+std::string readTextFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw BadInput("cannot read " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Samples up to the last requested time: from the solver or from a trace CSV.
+std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& scene, const Model& model,
+                                double lastTime) {
+    if (!o.tracesPath.empty()) {
+        try {
+            return parseTraceCsv(readTextFile(o.tracesPath), o.tracesPath);
+        } catch (const BadInput&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            throw BadInput(e.what());
+        }
+    }
+    if (lastTime <= 0.0) {  // t = 0: at rest, nothing to integrate
+        Sample rest;
+        rest.y.assign(static_cast<size_t>(model.stateSize()), 0.0);
+        return {rest};
+    }
+    TimeGrid grid = scene.time;
+    grid.end = lastTime;
+    grid.outputInterval = std::min(grid.outputInterval, lastTime);
+    RunControl control;
+    control.keepStates = !o.plot;
+    RunResult result = integrate(model, scene.solver, grid, control);
+    if (result.status != RunStatus::Ok)
+        throw std::runtime_error("the integration stopped before t = " + formatSeconds(lastTime) + ": " +
+                                 statusName(result.status) + ": " + result.message);
+    return std::move(result.samples);
+}
+
+const Sample& nearestSample(const std::vector<Sample>& samples, double t) {
+    const auto later = std::lower_bound(samples.begin(), samples.end(), t,
+                                        [](const Sample& s, double time) { return s.t < time; });
+    if (later == samples.begin()) return *later;
+    if (later == samples.end()) return samples.back();
+    return (later->t - t) < (t - std::prev(later)->t) ? *later : *std::prev(later);
+}
+
+plot::TipTraces tracesOf(const std::vector<Sample>& samples) {
+    plot::TipTraces traces;
+    for (const Sample& s : samples) {
+        traces.t.push_back(s.t);
+        traces.U2.push_back(s.tip.U2);
+        traces.U3.push_back(s.tip.U3);
+        traces.theta.push_back(s.tip.theta);
+        traces.U.push_back(s.tip.U);
+    }
+    return traces;
+}
+
+// --magnify: a number >= 0, or "auto" (returned as a negative value).
+double parseMagnify(const std::string& text) {
+    if (text == "auto") return -1.0;
+    size_t used = 0;
+    double value = -1.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value) || value < 0.0)
+        throw BadInput("--magnify must be 'auto' or a number >= 0 (1 is true scale), not '" + text + "'");
+    return value;
+}
+
+// "auto": the largest scale up to 10 at which no shown tip moves more than L/10.
+double autoMagnify(const std::vector<const Sample*>& shown, double linkLength) {
+    double largest = 0.0;
+    for (const Sample* s : shown) largest = std::max(largest, std::hypot(s->tip.U2, s->tip.U3, s->tip.U));
+    const double limit = 0.1 * linkLength;
+    return largest * 10.0 <= limit ? 10.0 : std::max(1.0, limit / largest);
+}
+
+}  // namespace
+
+std::string sequenceFileName(const std::string& outputPath, int index) {
+    char number[16];
+    std::snprintf(number, sizeof number, "_%04d", index);
+    const std::string stem = endsWith(outputPath, ".png") ? outputPath.substr(0, outputPath.size() - 4) : outputPath;
+    return stem + number + ".png";
+}
+
+int snapshotCommand(const SnapshotCommandOptions& options) {
+    Scene scene;
+    std::vector<double> times;
+    render::CameraSpec cameraSpec;
+    double magnify = -1.0;  // < 0: automatic
+    try {
+        validate(options);
+        scene = loadScene(options.scenePath, options.overrides);
+        times = requestedTimes(options, scene);
+        magnify = parseMagnify(options.magnify);
+        const std::string cameraError = render::parseCameraSpec(options.camera, cameraSpec);
+        if (!cameraError.empty()) throw BadInput(cameraError);
+    } catch (const std::exception& e) {  // SceneError or BadInput
+        std::cerr << "rfem snapshot: " << e.what() << "\n";
+        return 2;
+    }
+    const bool sequence = !options.times.empty() || options.every > 0.0;
+    const double lastTime = *std::max_element(times.begin(), times.end());
+    const Model model(scene.model);
+
+    std::vector<Sample> samples;
+    try {
+        samples = solveOrRead(options, scene, model, lastTime);
+    } catch (const BadInput& e) {
+        std::cerr << "rfem snapshot: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "rfem snapshot: " << e.what() << "\n";
+        return 3;
+    }
+    if (samples.empty()) {
+        std::cerr << "rfem snapshot: " << options.tracesPath << " holds no samples\n";
+        return 2;
+    }
+
+    if (magnify < 0.0) {
+        std::vector<const Sample*> shown;
+        for (double t : times) shown.push_back(&nearestSample(samples, t));
+        magnify = autoMagnify(shown, model.division().length);
+    }
+
+    const auto renderStart = std::chrono::steady_clock::now();
+    std::vector<render::RgbaImage> images;
+    try {
+        OffscreenImages offscreen(options.width, options.height, options.samples);
+        if (options.plot) {
+            const plot::TipTraces traces = tracesOf(samples);
+            for (double t : times) {
+                plot::TipPanelOptions panel;
+                panel.title = scene.title + "  -  tip traces up to t = " + formatSeconds(t);
+                panel.tEnd = std::max({scene.time.end, samples.back().t, t});
+                panel.showUpTo = t + 1e-9;
+                panel.cursor = t;
+                images.push_back(offscreen.tracePanel(traces, panel));
+            }
+        } else {
+            render::ManipulatorStyle style;
+            style.magnify = magnify;
+            std::vector<render::ManipulatorDrawing> drawings;
+            render::Bounds subject;  // one framing for the whole sequence: the camera holds still
+            for (double t : times) {
+                const Sample* s = &nearestSample(samples, t);
+                drawings.push_back(render::buildManipulatorDrawing(model, s->t, s->y.empty() ? nullptr : s->y.data(), style));
+                subject.add(render::boxBounds(drawings.back().list));
+            }
+            const render::Camera camera =
+                render::frameCamera(cameraSpec, subject, static_cast<double>(options.width) / options.height);
+            render::RenderOptions renderOptions;
+            renderOptions.lit = !options.flat;
+            for (size_t k = 0; k < drawings.size(); ++k) {
+                char caption[512];
+                std::snprintf(caption, sizeof caption, "%s   t = %s   deformation x%.3g, sections x%.3g",
+                              scene.title.c_str(), formatSeconds(nearestSample(samples, times[k]).t).c_str(), magnify,
+                              style.sectionScale);
+                images.push_back(offscreen.scene(drawings[k].list, camera, renderOptions, caption));
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "rfem snapshot: cannot render: " << e.what() << "\n";
+        return 4;
+    }
+
+    for (size_t k = 0; k < images.size(); ++k) {
+        const std::string path = sequence ? sequenceFileName(options.outputPath, static_cast<int>(k)) : options.outputPath;
+        try {
+            writeFileAtomically(path, render::encodePng(images[k]));
+        } catch (const std::exception& e) {
+            std::cerr << "rfem snapshot: " << e.what() << "\n";
+            return 2;
+        }
+        if (!options.quiet) {
+            std::printf("wrote %s (%dx%d, t = %s", path.c_str(), options.width, options.height,
+                        formatSeconds(nearestSample(samples, times[k]).t).c_str());
+            if (!options.plot) std::printf(", deformation x%.3g", magnify);
+            std::printf(")\n");
+        }
+    }
+    const double renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
+    if (!options.quiet)
+        std::printf("rendered %zu image%s in %.3f s (context, drawing, PNG encoding; without the solve)\n",
+                    images.size(), images.size() == 1 ? "" : "s", renderSeconds);
+    return 0;
+}
+
+}  // namespace rfem::app

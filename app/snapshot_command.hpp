@@ -1,0 +1,39 @@
+// `rfem snapshot SCENE --time T -o out.png ...`: solves the scene up to T and renders the
+// manipulator (or, with --plot, the tip-trace panel) offscreen by OSMesa into a PNG.
+// No display needed: DISPLAY may be unset.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rfem::app {
+
+struct SnapshotCommandOptions {
+    std::string scenePath;
+    std::string outputPath;              ///< out.png; a sequence writes out_0000.png, out_0001.png, ...
+    double time = -1.0;                  ///< --time T [s]; < 0: not given.
+    std::vector<double> times;           ///< --times T1,T2,... [s]: a numbered sequence.
+    double every = 0.0;                  ///< --every DT [s]: 0, DT, 2DT, ... up to T (or the scene's end).
+    int width = 1280, height = 720;      ///< [px]
+    std::string camera = "iso";          ///< A preset or "az,el,dist" (degrees, degrees, metres).
+    /// Deformation scale in the picture: a number (1 is true scale) or "auto": the largest
+    /// scale up to 10 at which the tip moves at most L/10 over the shown times, so that large
+    /// deflections (WII's 0.35 m) are not exaggerated beyond recognition.
+    std::string magnify = "auto";
+    bool plot = false;                   ///< The tip-trace panel instead of the 3D view.
+    std::string tracesPath;              ///< --traces FILE: traces for --plot from a CSV of `rfem run`.
+    std::vector<std::string> overrides;  ///< "dotted.key=value".
+    int samples = 4;                     ///< MSAA samples (0: none).
+    bool flat = false;                   ///< Boxes unlit, in their exact colours.
+    bool quiet = false;                  ///< No "wrote ..." lines.
+};
+
+/// Exit status: 0 written, 2 bad input (scene, options, output path), 3 the integration
+/// failed before the last requested time, 4 rendering is not possible (no GL 3.3 by OSMesa).
+/// No image file is left half written.
+int snapshotCommand(const SnapshotCommandOptions& options);
+
+/// "out.png", 3 → "out_0003.png".
+std::string sequenceFileName(const std::string& outputPath, int index);
+
+}  // namespace rfem::app
