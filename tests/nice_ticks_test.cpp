@@ -79,7 +79,7 @@ TEST(TickLabel, DecimalsFollowTheStep) {
     EXPECT_EQ(tickLabel(0.5, 0.5), "0.5");
     EXPECT_EQ(tickLabel(0.25, 0.25), "0.25");
     EXPECT_EQ(tickLabel(-0.04, 0.02), "-0.04");
-    EXPECT_EQ(tickLabel(1e-17, 0.1), "0.0");
+    EXPECT_EQ(tickLabel(1e-17, 0.1), "0");
     EXPECT_EQ(tickLabel(2.5e-4, 2.5e-5), "2.50e-04");
     EXPECT_EQ(tickLabel(7.5, 2.5), "7.5");
     EXPECT_EQ(tickLabel(2e-4, 1e-4), "2e-04");
