@@ -213,7 +213,8 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             render::Bounds subject;  // one framing for the whole sequence: the camera holds still
             for (double t : times) {
                 const Sample* s = &nearestSample(samples, t);
-                drawings.push_back(render::buildManipulatorDrawing(model, s->t, s->y.empty() ? nullptr : s->y.data(), style));
+                const std::vector<double> q = render::coordinatesOfState(model, s->y);
+                drawings.push_back(render::buildManipulatorDrawing(model, s->t, q.data(), style));
                 subject.add(render::boxBounds(drawings.back().list));
             }
             const render::Camera camera =
@@ -222,9 +223,12 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             renderOptions.lit = !options.flat;
             for (size_t k = 0; k < drawings.size(); ++k) {
                 char caption[512];
-                std::snprintf(caption, sizeof caption, "%s   t = %s   deformation x%.3g, sections x%.3g",
-                              scene.title.c_str(), formatSeconds(nearestSample(samples, times[k]).t).c_str(), magnify,
-                              style.sectionScale);
+                const std::string time = formatSeconds(nearestSample(samples, times[k]).t);
+                if (options.width >= 640)
+                    std::snprintf(caption, sizeof caption, "%s   t = %s   deformation x%.3g, sections x%.3g",
+                                  scene.title.c_str(), time.c_str(), magnify, style.sectionScale);
+                else  // ImGui's 13 px font: a small picture has room for the essentials only
+                    std::snprintf(caption, sizeof caption, "t = %s  x%.3g", time.c_str(), magnify);
                 images.push_back(offscreen.scene(drawings[k].list, camera, renderOptions, caption));
             }
         }

@@ -32,7 +32,11 @@ void drawTipTracePanel(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight,
     // only the samples up to showUpTo are drawn: a prefix, since t increases
     const std::size_t shown = static_cast<std::size_t>(
         std::upper_bound(traces.t.begin(), traces.t.end(), options.showUpTo) - traces.t.begin());
-    const float chartHeight = (bottomRight.y - topLeft.y - titleHeight) / 4.0f;
+    // a 2×2 grid on wide panels, else four charts stacked
+    const bool grid = bottomRight.x - topLeft.x > 1.2f * (bottomRight.y - topLeft.y);
+    const int columns = grid ? 2 : 1, rows = 4 / columns;
+    const float chartWidth = (bottomRight.x - topLeft.x) / static_cast<float>(columns);
+    const float chartHeight = (bottomRight.y - topLeft.y - titleHeight) / static_cast<float>(rows);
     for (int k = 0; k < 4; ++k) {
         const Chart& c = charts[k];
         PlotSeries series;
@@ -49,8 +53,10 @@ void drawTipTracePanel(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight,
         axes.xMax = options.tEnd;
         axes.showCursor = options.showCursor;
         axes.cursorX = options.cursor;
-        const float y0 = topLeft.y + titleHeight + chartHeight * static_cast<float>(k);
-        drawTracePlot(drawList, ImVec2(topLeft.x, y0), ImVec2(bottomRight.x, y0 + chartHeight), {series}, axes, colors);
+        const ImVec2 chartMin(topLeft.x + chartWidth * static_cast<float>(k % columns),
+                              topLeft.y + titleHeight + chartHeight * static_cast<float>(k / columns));
+        drawTracePlot(drawList, chartMin, ImVec2(chartMin.x + chartWidth, chartMin.y + chartHeight), {series}, axes,
+                      colors);
     }
 }
 

@@ -1,6 +1,8 @@
 #include "render/manipulator_draw_list.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "rfem/base_motion.hpp"
@@ -39,6 +41,17 @@ void addGrid(DrawList& list, double halfSize, double step, const Eigen::Vector4f
 }
 
 }  // namespace
+
+std::vector<double> coordinatesOfState(const Model& model, const std::vector<double>& y) {
+    const int n = model.rfeCount();
+    if (y.size() != static_cast<size_t>(12 * n))
+        throw std::invalid_argument("a state of " + std::to_string(y.size()) + " values for " + std::to_string(n) +
+                                    " RFEs; 12 per RFE expected");
+    std::vector<double> q(static_cast<size_t>(6 * n));
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < 6; ++k) q[6 * i + k] = y[12 * i + k];
+    return q;
+}
 
 Eigen::Vector2d sectionHalfExtents(const Segment& segment) {
     // a b×h rectangle has F = bh and J = b h³/12 about its axis, so h = √(12 J/F)

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "render/draw_list.hpp"
 #include "rfem/model.hpp"
@@ -43,10 +44,15 @@ struct ManipulatorDrawing {
     std::size_t springCount = 0;      ///< n if shown, else 0.
 };
 
-/// The manipulator of `model` at time t [s] with link coordinates q (6n values, or nullptr
-/// for the undeformed link), deformation scaled by style.magnify.
+/// The manipulator of `model` at time t [s] with link coordinates q (6n values [q_1, …, q_n],
+/// not the interleaved state — see coordinatesOfState; nullptr: the undeformed link),
+/// deformation scaled by style.magnify.
 ManipulatorDrawing buildManipulatorDrawing(const Model& model, double t, const double* q,
                                            const ManipulatorStyle& style = {});
+
+/// The coordinates q (6n) out of a state y (12n, interleaved [q_1, q̇_1, q_2, q̇_2, …] as
+/// Sample::y and Model hold it): what buildManipulatorDrawing takes.
+std::vector<double> coordinatesOfState(const Model& model, const std::vector<double>& y);
 
 /// Half extents (across axis 1, across axis 2) of the drawn section of `segment`, before
 /// ManipulatorStyle::sectionScale: √3 times the radii of gyration √(J2/F) and √(J1/F).
