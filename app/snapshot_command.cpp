@@ -39,11 +39,11 @@ std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene&
     if (!o.times.empty()) {
         times = o.times;
     } else if (o.every > 0.0) {
-        const double end = o.time >= 0.0 ? o.time : scene.time.end;
+        const double end = std::isnan(o.time) ? scene.time.end : o.time;
         const long count = std::lround(std::floor(end / o.every + 1e-9));
         if (count > 100000) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
         for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * o.every);
-    } else if (o.time >= 0.0) {
+    } else if (!std::isnan(o.time)) {
         times.push_back(o.time);
     } else {
         throw BadInput("give the time to show: --time T, --times T1,T2,... or --every DT");

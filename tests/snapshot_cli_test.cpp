@@ -1,0 +1,127 @@
+// `rfem snapshot` from the outside: exit statuses, clear errors, whole files or none, sequences.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "image_compare.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+const std::string kDir = "snapshot_cli_output";
+
+std::string path(const std::string& name) {
+    ::mkdir(kDir.c_str(), 0755);
+    return kDir + "/" + name;
+}
+
+bool exists(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+std::string readText(const std::string& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Runs `rfem snapshot <arguments>`; stderr goes to `errors`.
+int snapshot(const std::string& arguments, std::string* errors = nullptr) {
+    const std::string errorFile = path("stderr.txt");
+    const int status = test::runCommand(std::string(RFEM_BINARY) + " snapshot " + arguments + " -q 2> " + errorFile);
+    if (errors) *errors = readText(errorFile);
+    return status;
+}
+
+const std::string kSpinUp = test::scenePath("spinup.toml");
+
+TEST(SnapshotCli, SmallSnapshotAtTimeZeroNeedsNoSolve) {
+    const std::string out = path("rest.png");
+    std::remove(out.c_str());
+    ASSERT_EQ(snapshot(kSpinUp + " --time 0 --width 64 --height 48 -o " + out), 0);
+    const render::RgbaImage image = render::readPngFile(out);
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+}
+
+TEST(SnapshotCli, BadInputExitsWithTwoAndSaysWhy) {
+    const std::string out = path("bad.png");
+    struct Case {
+        std::string arguments, mentions;
+    };
+    const Case cases[] = {
+        {kSpinUp + " -o " + out, "--time"},
+        {kSpinUp + " --time -1 -o " + out, "times must be"},
+        {kSpinUp + " --time 1 --camera sideways -o " + out, "camera 'sideways'"},
+        {kSpinUp + " --time 1 --camera 10,95,5 -o " + out, "elevation"},
+        {kSpinUp + " --time 1 --magnify lots -o " + out, "--magnify"},
+        {kSpinUp + " --time 1 --width 4 -o " + out, "image size"},
+        {kSpinUp + " --time 1 -o " + path("bad.jpg"), ".png"},
+        {kSpinUp + " --time 1 --traces x.csv -o " + out, "--plot"},
+        {kSpinUp + " --time 1 --plot --traces " + path("missing.csv") + " -o " + out, "cannot read"},
+        {kSpinUp + " --time 1 --set beam.n=-3 -o " + out, "beam.n"},
+        {test::scenePath("no_such_scene.toml") + " --time 1 -o " + out, "no_such_scene"},
+        {kSpinUp + " --time 0 -o " + path("no/such/dir/x.png"), "cannot write"},
+    };
+    for (const Case& c : cases) {
+        std::remove(out.c_str());
+        std::string errors;
+        EXPECT_EQ(snapshot(c.arguments, &errors), 2) << c.arguments;
+        EXPECT_NE(errors.find(c.mentions), std::string::npos) << c.arguments << " said: " << errors;
+        EXPECT_FALSE(exists(out)) << c.arguments;
+    }
+}
+
+TEST(SnapshotCli, FailedRunLeavesTheExistingFileAlone) {
+    const std::string out = path("kept.png");
+    std::ofstream(out) << "previous";
+    std::string errors;
+    EXPECT_EQ(snapshot(kSpinUp + " --time 1 --set solver.max_steps=3 -o " + out, &errors), 3) << errors;
+    EXPECT_EQ(readText(out), "previous");
+    EXPECT_EQ(snapshot(kSpinUp + " --time 1 --camera nowhere -o " + out), 2);
+    EXPECT_EQ(readText(out), "previous");
+}
+
+TEST(SnapshotCli, TimesWriteANumberedSequence) {
+    const std::string out = path("seq.png");
+    for (int k = 0; k < 3; ++k) std::remove((kDir + "/seq_000" + std::to_string(k) + ".png").c_str());
+    ASSERT_EQ(snapshot(kSpinUp + " --times 0,0.5 --width 64 --height 48 -o " + out), 0);
+    EXPECT_TRUE(exists(kDir + "/seq_0000.png"));
+    EXPECT_TRUE(exists(kDir + "/seq_0001.png"));
+    EXPECT_FALSE(exists(kDir + "/seq_0002.png"));
+    EXPECT_FALSE(exists(out));
+    ASSERT_EQ(snapshot(kSpinUp + " --time 0.5 --every 0.25 --width 64 --height 48 -o " + out), 0);
+    EXPECT_TRUE(exists(kDir + "/seq_0002.png"));
+}
+
+TEST(SnapshotCli, PlotFromTracesOfRfemRun) {
+    const std::string csv = path("traces.csv"), out = path("plot.png");
+    ASSERT_EQ(test::runCommand(std::string(RFEM_BINARY) + " run " + kSpinUp + " -q --set time.end=1 -o " + csv), 0);
+    std::remove(out.c_str());
+    ASSERT_EQ(snapshot(kSpinUp + " --time 0.8 --plot --traces " + csv + " --width 400 --height 300 -o " + out), 0);
+    const render::RgbaImage image = render::readPngFile(out);
+    EXPECT_EQ(image.width, 400);
+    // not blank: the panel draws text and curves in several colours
+    int bright = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) bright += image.at(x, y)[0] > 128 ? 1 : 0;
+    EXPECT_GT(bright, 200);
+}
+
+TEST(SnapshotCli, BadTraceCsvIsBadInput) {
+    const std::string csv = path("broken.csv");
+    std::ofstream(csv) << "t,U2,U3,theta,U\n0,0,0,0,0\n0.1,zero,0,0,0\n";
+    std::string errors;
+    EXPECT_EQ(snapshot(kSpinUp + " --time 0.1 --plot --traces " + csv + " -o " + path("p.png"), &errors), 2);
+    EXPECT_NE(errors.find("broken.csv:3"), std::string::npos) << errors;
+}
+
+}  // namespace
+}  // namespace rfem
