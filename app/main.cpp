@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     snapCmd->add_option("scene", snap.scenePath, "Scene file (TOML)")->required();
     snapCmd->add_option("-o,--output", snap.outputPath, "PNG file; a sequence writes NAME_0000.png, ...")->required();
     snapCmd->add_option("--time", snap.time, "Time to show [s]; with --every, the last time");
-    snapCmd->add_option("--times", snap.times, "Times to show [s], a numbered sequence")->delimiter(',');
+    snapCmd->add_option("--times", snap.timesList, "Times to show [s], comma separated: a numbered sequence");
     snapCmd->add_option("--every", snap.every, "Show every DT [s] from 0 to --time (or the scene's end)");
     snapCmd->add_option("--width", snap.width, "Image width [px]")->capture_default_str();
     snapCmd->add_option("--height", snap.height, "Image height [px]")->capture_default_str();
@@ -41,7 +41,6 @@ int main(int argc, char** argv) {
     snapCmd->add_option("--samples", snap.samples, "Multisampling samples, 0 for none")->capture_default_str();
     snapCmd->add_flag("--flat", snap.flat, "No lighting: boxes in their exact colours");
     snapCmd->add_flag("-q,--quiet", snap.quiet, "No report of the files written");
-    snapCmd->get_option("--times")->excludes(snapCmd->get_option("--every"));
 
     try {
         cli.parse(argc, argv);

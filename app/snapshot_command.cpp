@@ -33,11 +33,28 @@ std::string formatSeconds(double t) {
     return text;
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // The times to render, from --time / --times / --every.
 std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene& scene) {
     std::vector<double> times;
-    if (!o.times.empty()) {
-        times = o.times;
+    if (!o.timesList.empty()) {
+        std::stringstream in(o.timesList);
+        std::string item;
+        while (std::getline(in, item, ',')) {
+            size_t used = 0;
+            double t = 0.0;
+            try {
+                t = std::stod(item, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != item.size()) throw BadInput("--times: '" + item + "' is not a time in seconds");
+            times.push_back(t);
+        }
+        if (times.empty()) throw BadInput("--times needs at least one time");
     } else if (o.every > 0.0) {
         const double end = std::isnan(o.time) ? scene.time.end : o.time;
         const long count = std::lround(std::floor(end / o.every + 1e-9));
@@ -59,6 +76,7 @@ void validate(const SnapshotCommandOptions& o) {
         throw BadInput("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192");
     if (o.samples < 0 || o.samples > 16) throw BadInput("--samples must lie in 0..16");
     if (!std::isfinite(o.every) || o.every < 0.0) throw BadInput("--every must be > 0");
+    if (!o.timesList.empty() && o.every > 0.0) throw BadInput("--times and --every exclude each other");
     if (!o.tracesPath.empty() && !o.plot) throw BadInput("--traces feeds --plot; add --plot");
 }
 
@@ -167,7 +185,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
         std::cerr << "rfem snapshot: " << e.what() << "\n";
         return 2;
     }
-    const bool sequence = !options.times.empty() || options.every > 0.0;
+    const bool sequence = !options.timesList.empty() || options.every > 0.0;
     const double lastTime = *std::max_element(times.begin(), times.end());
     const Model model(scene.model);
 
@@ -193,9 +211,11 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     }
 
     const auto renderStart = std::chrono::steady_clock::now();
+    double contextSeconds = 0.0;
     std::vector<render::RgbaImage> images;
     try {
         OffscreenImages offscreen(options.width, options.height, options.samples);
+        contextSeconds = secondsSince(renderStart);
         if (options.plot) {
             const plot::TipTraces traces = tracesOf(samples);
             for (double t : times) {
@@ -237,6 +257,8 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
         return 4;
     }
 
+    const double drawSeconds = secondsSince(renderStart) - contextSeconds;
+    const auto writeStart = std::chrono::steady_clock::now();
     for (size_t k = 0; k < images.size(); ++k) {
         const std::string path = sequence ? sequenceFileName(options.outputPath, static_cast<int>(k)) : options.outputPath;
         try {
@@ -252,10 +274,11 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             std::printf(")\n");
         }
     }
-    const double renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
     if (!options.quiet)
-        std::printf("rendered %zu image%s in %.3f s (context, drawing, PNG encoding; without the solve)\n",
-                    images.size(), images.size() == 1 ? "" : "s", renderSeconds);
+        std::printf("rendered %zu image%s in %.3f s without the solve: GL context %.3f s, drawing %.3f s, "
+                    "PNG encoding and writing %.3f s\n",
+                    images.size(), images.size() == 1 ? "" : "s", secondsSince(renderStart), contextSeconds,
+                    drawSeconds, secondsSince(writeStart));
     return 0;
 }
 

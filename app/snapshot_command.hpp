@@ -13,7 +13,7 @@ struct SnapshotCommandOptions {
     std::string scenePath;
     std::string outputPath;              ///< out.png; a sequence writes out_0000.png, out_0001.png, ...
     double time = std::numeric_limits<double>::quiet_NaN();  ///< --time T [s]; NaN: not given.
-    std::vector<double> times;           ///< --times T1,T2,... [s]: a numbered sequence.
+    std::string timesList;               ///< --times "T1,T2,..." [s]: a numbered sequence.
     double every = 0.0;                  ///< --every DT [s]: 0, DT, 2DT, ... up to T (or the scene's end).
     int width = 1280, height = 720;      ///< [px]
     std::string camera = "iso";          ///< A preset or "az,el,dist" (degrees, degrees, metres).

@@ -59,6 +59,8 @@ TEST(SnapshotCli, BadInputExitsWithTwoAndSaysWhy) {
     const Case cases[] = {
         {kSpinUp + " -o " + out, "--time"},
         {kSpinUp + " --time -1 -o " + out, "times must be"},
+        {kSpinUp + " --times 0,x -o " + out, "--times: 'x'"},
+        {kSpinUp + " --times 0,1 --every 0.5 -o " + out, "exclude"},
         {kSpinUp + " --time 1 --camera sideways -o " + out, "camera 'sideways'"},
         {kSpinUp + " --time 1 --camera 10,95,5 -o " + out, "elevation"},
         {kSpinUp + " --time 1 --magnify lots -o " + out, "--magnify"},
@@ -92,7 +94,8 @@ TEST(SnapshotCli, FailedRunLeavesTheExistingFileAlone) {
 TEST(SnapshotCli, TimesWriteANumberedSequence) {
     const std::string out = path("seq.png");
     for (int k = 0; k < 3; ++k) std::remove((kDir + "/seq_000" + std::to_string(k) + ".png").c_str());
-    ASSERT_EQ(snapshot(kSpinUp + " --times 0,0.5 --width 64 --height 48 -o " + out), 0);
+    // options before the scene: the comma list must not swallow it
+    ASSERT_EQ(snapshot("--times 0,0.5 " + kSpinUp + " --width 64 --height 48 -o " + out), 0);
     EXPECT_TRUE(exists(kDir + "/seq_0000.png"));
     EXPECT_TRUE(exists(kDir + "/seq_0001.png"));
     EXPECT_FALSE(exists(kDir + "/seq_0002.png"));
