@@ -1,6 +1,6 @@
 // The OpenGL loader of rfem (glad2, GL 3.3 core, generated at build time into the build tree).
 // GL code includes <glad/gl.h> and links rfem_gl; once per context, after making it current:
-//   rfem::render::loadGl(reinterpret_cast<rfem::render::GlProcLoader>(glfwGetProcAddress));
+//   rfem::render::loadGl(glfwGetProcAddress);   // GLFWglproc (*)(const char*) is GlProcLoader
 // (or OSMesaGetProcAddress headless). No other GL header may be included before glad's.
 #pragma once
 
