@@ -7,6 +7,8 @@
 
 #include <sys/stat.h>
 
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 
 #include "image_compare.hpp"
@@ -163,6 +165,28 @@ TEST(SnapshotPhysics, SpinUpTipLagsBehindTheRotation) {
     EXPECT_GT(shift.dot(behind), 0.03 * (tipPx - rootPx).norm())
         << "tip end moved by (" << shift.transpose() << ") px; behind is (" << behind.transpose() << ")";
     EXPECT_GT(shift.dot(behind), 0.8 * shift.norm());
+}
+
+// The budget: a 1280×720 snapshot of an n = 6 scene renders in under 1 s on 2 cores without
+// the solve (context, drawing, read-back, PNG). Asserted with slack for shared machines; the
+// measured time is printed.
+TEST(SnapshotPerformance, HdSnapshotOfSixRfesWithoutTheSolve) {
+    const Scene scene = loadScene(test::scenePath("deployment.toml"));
+    const Model model(scene.model);
+    ASSERT_EQ(model.rfeCount(), 6);
+    std::vector<double> q(static_cast<size_t>(model.dofs()), 0.0);
+    for (size_t k = 0; k < q.size(); ++k) q[k] = 1e-3 * static_cast<double>(k % 6);  // some deformation
+    const auto start = std::chrono::steady_clock::now();
+    const render::ManipulatorDrawing drawing = render::buildManipulatorDrawing(model, 8.0, q.data());
+    render::CameraSpec spec;
+    const render::Camera camera = render::frameCamera(spec, render::boxBounds(drawing.list), 1280.0 / 720.0);
+    app::OffscreenImages offscreen(1280, 720, 4);
+    const render::RgbaImage image = offscreen.scene(drawing.list, camera, {}, "caption");
+    const std::string png = render::encodePng(image);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("1280x720 snapshot of n = 6 without the solve: %.3f s\n", seconds);
+    EXPECT_GT(png.size(), 1000u);
+    EXPECT_LT(seconds, 2.0);
 }
 
 }  // namespace
