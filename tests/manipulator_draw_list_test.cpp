@@ -45,6 +45,32 @@ TEST_F(ManipulatorDrawListTest, UndeformedRfesLineUpAlongAxis3OfR) {
     EXPECT_LT((tip - (A0 * Eigen::Vector4d(0, 0, division.length, 1)).head<3>()).norm(), 1e-12);
 }
 
+TEST_F(ManipulatorDrawListTest, SpringMarkersSitAtTheSdePoints) {
+    const ManipulatorDrawing d = buildManipulatorDrawing(model, t, nullptr);
+    const Eigen::Matrix4d A0 = evaluateBase(model.definition().base, t).A0;
+    for (size_t i = 1; i <= d.springCount; ++i) {
+        // on the bending axis: offset by the segment's e along axis 2 (0 in segment 1)
+        const double x3e = model.division().springs[i - 1].x3e;
+        const std::vector<Segment>& segments = model.definition().segments;
+        const double e = segments[segmentAt(segments, x3e)].e;
+        const Eigen::Vector3d expected = (A0 * Eigen::Vector4d(0, e, x3e, 1)).head<3>();
+        EXPECT_LT((centreOf(d.list.boxes[d.firstSpringBox + i - 1]) - expected).norm(), 1e-9) << "SDE " << i;
+    }
+}
+
+TEST_F(ManipulatorDrawListTest, CoordinatesComeOutOfTheInterleavedState) {
+    const int n = model.rfeCount();
+    std::vector<double> y(static_cast<size_t>(12 * n));
+    for (size_t k = 0; k < y.size(); ++k) y[k] = static_cast<double>(k);
+    const std::vector<double> q = coordinatesOfState(model, y);
+    ASSERT_EQ(q.size(), static_cast<size_t>(6 * n));
+    EXPECT_EQ(q[0], 0.0);
+    EXPECT_EQ(q[5], 5.0);
+    EXPECT_EQ(q[6], 12.0);  // q_2 follows q̇_1 in y
+    EXPECT_EQ(q[6 * n - 1], 12.0 * (n - 1) + 5.0);
+    EXPECT_THROW(coordinatesOfState(model, std::vector<double>(5)), std::invalid_argument);
+}
+
 TEST_F(ManipulatorDrawListTest, SectionIsTheEquivalentRectangleScaled) {
     ManipulatorStyle style;
     style.sectionScale = 2.0;
