@@ -1,5 +1,7 @@
 #include "snapshot_command.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,6 +37,30 @@ std::string formatSeconds(double t) {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The caption of a 3D picture, as long as fits: ImGui's default font is 7 px a character.
+std::string captionFor(int width, const std::string& title, const std::string& time, double magnify,
+                       double sectionScale) {
+    char details[128], brief[64];
+    std::snprintf(details, sizeof details, "t = %s   deformation x%.3g, sections x%.3g", time.c_str(), magnify,
+                  sectionScale);
+    std::snprintf(brief, sizeof brief, "t = %s  x%.3g", time.c_str(), magnify);
+    const auto fits = [&](const std::string& text) { return 7 * static_cast<int>(text.size()) + 20 <= width; };
+    const std::string full = title + "   " + details;
+    if (fits(full)) return full;
+    if (fits(details)) return details;
+    return brief;
+}
+
+// The output's directory must exist: checked before a long solve, not after.
+void checkOutputDirectory(const std::string& outputPath) {
+    const size_t slash = outputPath.find_last_of('/');
+    if (slash == std::string::npos) return;
+    const std::string directory = slash == 0 ? "/" : outputPath.substr(0, slash);
+    struct stat st {};
+    if (::stat(directory.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+        throw BadInput("cannot write " + outputPath + ": no directory " + directory);
 }
 
 // The times to render, from --time / --times / --every.
@@ -176,6 +202,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     double magnify = -1.0;  // < 0: automatic
     try {
         validate(options);
+        checkOutputDirectory(options.outputPath);
         scene = loadScene(options.scenePath, options.overrides);
         times = requestedTimes(options, scene);
         magnify = parseMagnify(options.magnify);
@@ -242,13 +269,9 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             render::RenderOptions renderOptions;
             renderOptions.lit = !options.flat;
             for (size_t k = 0; k < drawings.size(); ++k) {
-                char caption[512];
-                const std::string time = formatSeconds(nearestSample(samples, times[k]).t);
-                if (options.width >= 640)
-                    std::snprintf(caption, sizeof caption, "%s   t = %s   deformation x%.3g, sections x%.3g",
-                                  scene.title.c_str(), time.c_str(), magnify, style.sectionScale);
-                else  // ImGui's 13 px font: a small picture has room for the essentials only
-                    std::snprintf(caption, sizeof caption, "t = %s  x%.3g", time.c_str(), magnify);
+                const std::string caption = captionFor(options.width, scene.title,
+                                                       formatSeconds(nearestSample(samples, times[k]).t), magnify,
+                                                       style.sectionScale);
                 images.push_back(offscreen.scene(drawings[k].list, camera, renderOptions, caption));
             }
         }
