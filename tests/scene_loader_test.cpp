@@ -636,7 +636,7 @@ const std::vector<BadCase>& badCases() {
         {"huge integer rtol", "rtol = 1.0e-8", "rtol = 9223372036854775807", {}, "solver.rtol", "rtol = 9223",
          "(0, 1)"},
         {"unknown method", "method = \"cvode-bdf\"", "method = \"rk45\"", {}, "solver.method", "method = \"rk45\"",
-         "\"rk4\", \"cvode-bdf\""},
+         "\"rk4\", \"dopri5\""},
         {"dt > output_dt", "atol = 1.0e-10", "atol = 1.0e-10\ndt = 0.02", {}, "solver.dt", "dt = 0.02",
          "≤ time.output_dt"},
         {"unknown jacobian", "atol = 1.0e-10", "atol = 1.0e-10\njacobian = \"numeric\"", {}, "solver.jacobian",
