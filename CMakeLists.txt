@@ -44,6 +44,9 @@ find_package(tomlplusplus CONFIG QUIET)
 rfem_require_package(tomlplusplus libtomlplusplus-dev)
 
 add_subdirectory(solver)
+if(RFEM_BUILD_APP OR RFEM_BUILD_TESTS)
+  add_subdirectory(app/view)  # the viewer's GL-free logic; its tests also run without the app
+endif()
 if(RFEM_BUILD_APP)
   add_subdirectory(app)
 endif()

@@ -7,8 +7,10 @@ function(rfem_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE rfem_solver rfem_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/solver/src .)
-  target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-                                             RFEM_BINARY="$<TARGET_FILE:rfem>")
+  target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  if(TARGET rfem)  # absent with RFEM_BUILD_APP=OFF (e.g. sanitizer builds of the solver)
+    target_compile_definitions(${name} PRIVATE RFEM_BINARY="$<TARGET_FILE:rfem>")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
 endfunction()
 
@@ -24,3 +26,9 @@ rfem_test(rotating_beam_test)
 rfem_test(dynamics_test)
 rfem_test(scene_loader_test)
 rfem_test(cli_test)
+
+# The viewer's logic (app/view, no GL): hand-off between threads, camera, playback, editing.
+foreach(view_test solver_handoff_test orbit_camera_input_test profile_editor_test viewer_logic_test)
+  rfem_test(${view_test})
+  target_link_libraries(${view_test} PRIVATE rfem_view_logic)
+endforeach()

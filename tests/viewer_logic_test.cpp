@@ -1,0 +1,127 @@
+// Playback over streaming results and the model panel's checks.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+#include "view/model_checks.hpp"
+#include "view/playback.hpp"
+
+namespace rfem::view {
+namespace {
+
+std::vector<SharedSample> samplesAt(const std::vector<double>& times) {
+    std::vector<SharedSample> out;
+    for (double t : times) {
+        auto s = std::make_shared<ViewSample>();
+        s->t = t;
+        out.push_back(s);
+    }
+    return out;
+}
+
+TEST(Playback, FollowsTheComputedFrontWhileTheSolverRuns) {
+    Playback p;
+    p.advance(0.5, 0.2, 30.0, false);
+    EXPECT_DOUBLE_EQ(p.time, 0.2) << "waits at the front";
+    EXPECT_TRUE(p.playing) << "and keeps playing as results stream in";
+    p.advance(0.1, 1.0, 30.0, false);
+    EXPECT_DOUBLE_EQ(p.time, 0.3);
+}
+
+TEST(Playback, StopsOrLoopsAtTheEndOfAFinishedRun) {
+    Playback p;
+    p.time = 29.9;
+    p.advance(1.0, 30.0, 30.0, true);
+    EXPECT_DOUBLE_EQ(p.time, 30.0);
+    EXPECT_FALSE(p.playing);
+    Playback looping;
+    looping.loop = true;
+    looping.time = 30.0;
+    looping.advance(0.1, 30.0, 30.0, true);
+    EXPECT_DOUBLE_EQ(looping.time, 0.0);
+    EXPECT_TRUE(looping.playing);
+}
+
+TEST(Playback, SpeedStepAndScrub) {
+    Playback p;
+    p.speed = 4.0;
+    p.advance(0.25, 30.0, 30.0, false);
+    EXPECT_DOUBLE_EQ(p.time, 1.0);
+    p.step(3, 0.01, 30.0);
+    EXPECT_FALSE(p.playing);
+    EXPECT_NEAR(p.time, 1.03, 1e-12);
+    p.scrub(50.0, 12.0);
+    EXPECT_DOUBLE_EQ(p.time, 12.0) << "cannot scrub past the computed front";
+    p.advance(1.0, 30.0, 30.0, false);
+    EXPECT_DOUBLE_EQ(p.time, 12.0) << "paused";
+}
+
+TEST(Playback, SampleIndexAtTime) {
+    const auto s = samplesAt({0.0, 0.01, 0.02, 0.03});
+    EXPECT_EQ(sampleIndexAt(s, -1.0), 0u);
+    EXPECT_EQ(sampleIndexAt(s, 0.0), 0u);
+    EXPECT_EQ(sampleIndexAt(s, 0.015), 1u);
+    EXPECT_EQ(sampleIndexAt(s, 0.02), 2u);
+    EXPECT_EQ(sampleIndexAt(s, 9.0), 3u);
+    EXPECT_EQ(sampleIndexAt({}, 1.0), 0u);
+}
+
+TEST(ModelChecks, FiguresOfThePaperLink) {
+    const Scene scene = loadScene(test::scenePath("spinup.toml"));
+    const Model model(scene.model);
+    const ModelFigures f = computeModelFigures(model, scene);
+    EXPECT_EQ(f.dofs, 36);
+    EXPECT_GT(f.omegaMax, f.omegaFirst);
+    EXPECT_GT(f.omegaFirst, 0.1);
+    EXPECT_LT(f.omegaFirst, 20.0) << "a slender 8 m aluminium link bends slowly";
+    EXPECT_DOUBLE_EQ(f.rk4Limit, rk4StabilityLimit(f.omegaMax));
+    EXPECT_NEAR(f.peakJointRate, 6.0, 1e-6);
+}
+
+TEST(ModelChecks, LowestFrequencyMatchesADenseEigenSolve) {
+    const Scene scene = loadScene(test::scenePath("spinup.toml"), {"beam.n=3"});
+    const Model model(scene.model);
+    const int nd = model.dofs();
+    Eigen::MatrixXd K(nd, nd);
+    Eigen::VectorXd e(nd), f(nd);
+    for (int j = 0; j < nd; ++j) {
+        e.setZero();
+        e[j] = 1e-12;
+        model.elasticForces(e.data(), f.data());
+        K.col(j) = f / 1e-12;
+    }
+    Eigen::VectorXd m(nd);
+    for (int i = 0; i < 3; ++i) {
+        const RigidElement& el = model.division().elements[i + 1];
+        const double Mi[6] = {el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2};
+        for (int j = 0; j < 6; ++j) m[6 * i + j] = Mi[j];
+    }
+    const Eigen::VectorXd s = m.cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd A = s.asDiagonal() * (0.5 * (K + K.transpose())) * s.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+    EXPECT_NEAR(estimateOmegaFirst(model), std::sqrt(eig.eigenvalues()[0]), 1e-4 * std::sqrt(eig.eigenvalues()[0]));
+}
+
+TEST(ModelChecks, WarningsForTheLinearVariantAndLargeRotations) {
+    Scene scene = loadScene(test::scenePath("spinup.toml"));
+    const Model model(scene.model);
+    const ModelFigures f = computeModelFigures(model, scene);
+    EXPECT_TRUE(modelWarnings(scene, f, 0.01).empty()) << "nonlinear, small rotations";
+    scene.model.variant = Variant::Linear;
+    ASSERT_EQ(modelWarnings(scene, f, 0.01).size(), 1u);
+    EXPECT_NE(modelWarnings(scene, f, 0.01)[0].find("linear variant"), std::string::npos);
+    EXPECT_EQ(modelWarnings(scene, f, 0.3).size(), 2u);
+    scene.model.variant = Variant::Nonlinear;
+    scene.solver.method = "rk4";
+    scene.solver.dt = 10.0 * f.rk4Limit;
+    ASSERT_EQ(modelWarnings(scene, f, 0.0).size(), 1u);
+    EXPECT_NE(modelWarnings(scene, f, 0.0)[0].find("stability limit"), std::string::npos);
+}
+
+TEST(ModelChecks, PeakRotationReadsThePhiCoordinates) {
+    auto s = std::make_shared<ViewSample>();
+    s->q = {0.5, 0.0, 0.0, 0.01, -0.02, 0.0, /* RFE 2 */ 0.0, 0.0, 0.0, 0.0, 0.0, -0.25};
+    EXPECT_DOUBLE_EQ(peakRotation({s}), 0.25) << "translations (0.5 m) are not rotations";
+}
+
+}  // namespace
+}  // namespace rfem::view
