@@ -27,6 +27,7 @@ rfem_test(dynamics_test)
 rfem_test(scene_loader_test)
 rfem_test(cli_test)
 
+if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
 # Rendering: run under OSMesa, so they pass with DISPLAY unset.
 rfem_test(nice_ticks_test)
 target_link_libraries(nice_ticks_test PRIVATE rfem_plot)
@@ -34,6 +35,7 @@ rfem_test(manipulator_draw_list_test)
 target_link_libraries(manipulator_draw_list_test PRIVATE rfem_draw)
 rfem_test(renderer_test)
 target_link_libraries(renderer_test PRIVATE rfem_renderer rfem_headless)
+endif()
 
 # The viewer's logic (app/view, no GL): hand-off between threads, camera, playback, editing.
 foreach(view_test solver_handoff_test orbit_camera_input_test profile_editor_test viewer_logic_test)

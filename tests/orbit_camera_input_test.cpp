@@ -80,13 +80,5 @@ TEST(OrbitCameraInput, PointerInputDispatchesByButton) {
     EXPECT_NE(c.target, start.target);
 }
 
-TEST(OrbitCameraInput, FramingCameraSeesTheWholeBox) {
-    const Eigen::AlignedBox3d box(Eigen::Vector3d(-1.0, 0.0, -2.0), Eigen::Vector3d(5.0, 4.0, 2.0));
-    const render::Camera c = framingCamera(box);
-    EXPECT_LT((c.target - box.center()).norm(), 1e-12);
-    const double radius = 0.5 * box.diagonal().norm();
-    EXPECT_GT(c.distance * std::sin(0.5 * c.fovY), radius) << "the bounding sphere fits the view";
-}
-
 }  // namespace
 }  // namespace rfem::view

@@ -44,14 +44,14 @@ void drawCurve(ImDrawList* drawList, const Mapping& map, const PlotSeries& s) {
 
 }  // namespace
 
-void drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, const std::vector<PlotSeries>& series,
+PlotFrame drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, const std::vector<PlotSeries>& series,
                    const PlotAxes& axes, const PlotColors& colors) {
     const float font = ImGui::GetFontSize();
     drawList->AddRectFilled(topLeft, bottomRight, colors.background);
     Mapping map{axes.xMin, axes.xMax > axes.xMin ? axes.xMax : axes.xMin + 1.0, 0.0, 1.0,
                 ImVec2(topLeft.x + kLeftMargin * font, topLeft.y + kTopMargin * font),
                 ImVec2(bottomRight.x - kRightMargin * font, bottomRight.y - kBottomMargin * font)};
-    if (map.max.x - map.min.x < 10.0f || map.max.y - map.min.y < 10.0f) return;  // too small to say anything
+    if (map.max.x - map.min.x < 10.0f || map.max.y - map.min.y < 10.0f) return {};  // too small to say anything
 
     const int maxXTicks = std::max(2, static_cast<int>((map.max.x - map.min.x) / (6.0f * font)));
     const int maxYTicks = std::max(2, static_cast<int>((map.max.y - map.min.y) / (2.2f * font)));
@@ -118,6 +118,7 @@ void drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, con
             drawList->AddText(ImVec2(boxMin.x + 0.8f * font + swatch, y), colors.text, series[k].label.c_str());
         }
     }
+    return PlotFrame{map.min, map.max, map.xLo, map.xHi, map.yLo, map.yHi};
 }
 
 }  // namespace rfem::plot

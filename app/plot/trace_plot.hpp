@@ -38,8 +38,14 @@ struct PlotColors {
     ImU32 cursor = IM_COL32(255, 210, 80, 255);
 };
 
+/// Where the data went on screen, so interactive callers can map the mouse back to data.
+struct PlotFrame {
+    ImVec2 min, max;  ///< The data area [px]; empty (min == max) if the chart was too small.
+    double xLo = 0.0, xHi = 1.0, yLo = 0.0, yHi = 1.0;  ///< Data at its edges.
+};
+
 /// Draws the chart filling the screen rectangle [topLeft, bottomRight] (pixels).
-void drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, const std::vector<PlotSeries>& series,
+PlotFrame drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, const std::vector<PlotSeries>& series,
                    const PlotAxes& axes, const PlotColors& colors = {});
 
 }  // namespace rfem::plot

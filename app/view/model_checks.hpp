@@ -7,7 +7,7 @@
 
 #include "rfem/model.hpp"
 #include "rfem/scene.hpp"
-#include "view/solver_handoff.hpp"
+#include "view/view_sample.hpp"
 
 namespace rfem::view {
 

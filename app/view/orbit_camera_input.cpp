@@ -42,13 +42,4 @@ void applyPointerInput(render::Camera& camera, const PointerInput& input, const 
     if (input.wheelSteps != 0.0) zoom(camera, input.wheelSteps, s);
 }
 
-render::Camera framingCamera(const Eigen::AlignedBox3d& bounds) {
-    render::Camera camera;
-    if (bounds.isEmpty()) return camera;
-    camera.target = bounds.center();
-    const double radius = std::max(0.5 * bounds.diagonal().norm(), 0.1);
-    camera.distance = 1.15 * radius / std::sin(0.5 * camera.fovY);
-    return camera;
-}
-
 }  // namespace rfem::view

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "render/draw_list.hpp"
 
@@ -40,9 +39,5 @@ void pan(render::Camera& camera, const Eigen::Vector2d& dragPixels, double viewp
 void zoom(render::Camera& camera, double wheelSteps, const OrbitSensitivity& s = {});
 /// Applies one frame of pointer input.
 void applyPointerInput(render::Camera& camera, const PointerInput& input, const OrbitSensitivity& s = {});
-
-/// The "reset view" camera: looks at the centre of `bounds` from the default direction, far
-/// enough that a sphere around the box fits the vertical field of view.
-render::Camera framingCamera(const Eigen::AlignedBox3d& bounds);
 
 }  // namespace rfem::view

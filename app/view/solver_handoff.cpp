@@ -49,8 +49,9 @@ std::size_t SolverHandoff::copyNewResults(ResultsView& view) {
         view.generation = run_.generation;
         view.latestSubmitted = lastGeneration_;
         view.scene = run_.scene;
-        view.model = run_.model;
     }
+    view.model = run_.model;  // set once the run starts
+    view.figures = run_.figures;
     const std::size_t before = view.samples.size();
     view.samples.insert(view.samples.end(), run_.samples.begin() + static_cast<long>(before),
                         run_.samples.end());
@@ -87,11 +88,12 @@ bool SolverHandoff::takeRequest(SolveRequest& out) {
 }
 
 void SolverHandoff::startRun(std::uint64_t generation, std::shared_ptr<const Model> model,
-                             const Scene& scene) {
+                             const Scene& scene, const ModelFigures& figures) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (run_.generation != generation) return;
     run_.model = std::move(model);
     run_.scene = scene;
+    run_.figures = figures;
     run_.phase = RunPhase::Running;
     run_.startWallSeconds = wallSeconds();
 }

@@ -31,18 +31,11 @@
 #include "rfem/integrators.hpp"
 #include "rfem/model.hpp"
 #include "rfem/scene.hpp"
+#include "view/model_checks.hpp"
+#include "view/view_sample.hpp"
 
 namespace rfem::view {
 
-/// One output time as the viewer keeps it: the tip traces, and the coordinates q (6n) for
-/// drawing the deformed link (velocities are dropped to halve the memory of large models).
-struct ViewSample {
-    double t = 0.0;        ///< [s]
-    TipDisplacement tip;
-    Energies energy;
-    std::vector<double> q;  ///< Generalised coordinates [q_1, …, q_n], 6 per RFE.
-};
-using SharedSample = std::shared_ptr<const ViewSample>;
 
 /// What the worker is asked to compute.
 struct SolveRequest {
@@ -72,6 +65,7 @@ struct ResultsView {
     RunStatus status = RunStatus::Ok;            ///< Valid once phase == Finished.
     std::string message;                         ///< Error text for Finished (not Ok) / Invalid.
     RunStats stats;                              ///< Valid once phase == Finished.
+    ModelFigures figures;                        ///< Of the model, computed by the worker.
     double wallSeconds = 0.0;                    ///< Wall time since the run started [s].
 
     double frontTime() const { return samples.empty() ? 0.0 : samples.back()->t; }  ///< [s]
@@ -102,7 +96,8 @@ public:
     /// The flag integrate() polls; raised by submit() and requestQuit().
     const std::atomic<bool>* cancelFlag() const { return &cancel_; }
     /// The run of `generation` has a model and begins integrating.
-    void startRun(std::uint64_t generation, std::shared_ptr<const Model> model, const Scene& scene);
+    void startRun(std::uint64_t generation, std::shared_ptr<const Model> model, const Scene& scene,
+                  const ModelFigures& figures = {});
     /// Appends a sample of run `generation` (ignored if a newer run has started).
     void publishSample(std::uint64_t generation, SharedSample sample);
     /// The run of `generation` ended.
@@ -123,6 +118,7 @@ private:
         RunStatus status = RunStatus::Ok;
         std::string message;
         RunStats stats;
+        ModelFigures figures;
         double startWallSeconds = 0.0;
         double endWallSeconds = -1.0;  // < 0 while running
     };

@@ -38,7 +38,9 @@ void SolverWorker::solve(const SolveRequest& request) {
         handoff_.rejectRun(request.generation, request.scene, e.what());
         return;
     }
-    handoff_.startRun(request.generation, model, request.scene);
+    // the model panel's figures cost a few solves: done here, off the UI thread
+    const ModelFigures figures = computeModelFigures(*model, request.scene);
+    handoff_.startRun(request.generation, model, request.scene, figures);
 
     RunControl control;
     control.keepStates = true;  // the viewer draws the deformed link from q

@@ -1,0 +1,266 @@
+#include "view/viewer_app.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <exception>
+#include <thread>
+
+#include "atomic_file.hpp"
+#include "render/camera_framing.hpp"
+#include "render/manipulator_draw_list.hpp"
+#include "trace_csv.hpp"
+#include "view/model_panel.hpp"
+#include "view/orbit_camera_input.hpp"
+#include "view/profile_editor.hpp"
+#include "view/scene_files.hpp"
+#include "view/traces_panel.hpp"
+
+namespace rfem::view {
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+
+void placeWindow(float x, float y, float w, float h) {
+    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+}
+
+/// A path field over a fixed buffer (libimgui-dev has no std::string InputText).
+void pathField(const char* label, std::string& path) {
+    char buffer[512];
+    std::snprintf(buffer, sizeof buffer, "%s", path.c_str());
+    if (ImGui::InputText(label, buffer, sizeof buffer)) path = buffer;
+}
+
+}  // namespace
+
+ViewerApp::ViewerApp(SolverHandoff& handoff, const Scene& scene, const std::string& scenePath) {
+    state_.handoff = &handoff;
+    state_.editedScene = scene;
+    state_.scenePath = scenePath;
+    state_.submitEditedScene();
+}
+
+void ViewerApp::update(double wallSeconds) {
+    state_.pullResults();
+    const ResultsView& r = state_.results;
+    state_.playback.advance(wallSeconds, r.frontTime(), r.endTime(), r.phase == RunPhase::Finished);
+}
+
+void ViewerApp::updateFixedStep(double simulatedSeconds, double maxWaitSeconds) {
+    state_.pullResults();
+    const double target = std::min(state_.playback.time + simulatedSeconds, state_.editedScene.time.end);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(maxWaitSeconds);
+    // wait for this generation's front (not an older run's) to pass the target time
+    while ((state_.results.generation < state_.results.latestSubmitted ||
+            (state_.results.phase != RunPhase::Finished && state_.results.phase != RunPhase::Invalid &&
+             state_.results.frontTime() + 1e-9 < target)) &&
+           std::chrono::steady_clock::now() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        state_.pullResults();
+    }
+    const ResultsView& r = state_.results;
+    state_.playback.advanceSimulated(simulatedSeconds, r.frontTime(), r.endTime(), r.phase == RunPhase::Finished);
+}
+
+void ViewerApp::buildUi(float width, float height) {
+    const float statusHeight = 30.0f;
+    const float rightWidth = std::max(430.0f, 0.3f * width);
+    const float leftWidth = std::max(200.0f, width - rightWidth);
+    const float usable = height - statusHeight;
+    const float playbackHeight = 62.0f;
+    const float tracesHeight = std::max(180.0f, 0.40f * usable);
+    area_ = {0.0f, 0.0f, leftWidth, std::max(50.0f, usable - playbackHeight - tracesHeight)};
+
+    drawViewOverlay();
+
+    placeWindow(0.0f, area_.height, leftWidth, playbackHeight);
+    ImGui::Begin("Playback", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
+    drawPlaybackBar();
+    ImGui::End();
+
+    placeWindow(0.0f, area_.height + playbackHeight, leftWidth, usable - area_.height - playbackHeight);
+    ImGui::Begin("Tip traces", nullptr, kPanelFlags);
+    drawTracesPanel(state_);
+    ImGui::End();
+
+    const float modelHeight = std::min(0.40f * usable, 360.0f);
+    placeWindow(leftWidth, 0.0f, width - leftWidth, modelHeight);
+    ImGui::Begin("Model", nullptr, kPanelFlags);
+    bool edited = drawModelPanel(state_.editedScene, state_.results, state_.peakRotation);
+    ImGui::Separator();
+    drawFilesSection();
+    ImGui::End();
+
+    placeWindow(leftWidth, modelHeight, width - leftWidth, usable - modelHeight);
+    ImGui::Begin("Profile editor", nullptr, kPanelFlags);
+    edited |= drawProfileEditor(state_.editedScene, state_.profileEditor, state_.playback.time);
+    ImGui::End();
+
+    if (edited) state_.submitEditedScene();  // supersedes and cancels the running solve
+
+    drawStatusBar(width, height, statusHeight);
+    handleCameraInput();
+}
+
+void ViewerApp::drawViewOverlay() {
+    ImGui::SetNextWindowPos(ImVec2(area_.x + 8.0f, area_.y + 8.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.55f);
+    ImGui::Begin("View", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoCollapse);
+    ImGui::TextUnformatted(state_.editedScene.title.c_str());
+    float magnify = static_cast<float>(state_.magnify);
+    ImGui::SetNextItemWidth(160.0f);
+    if (ImGui::SliderFloat("magnify", &magnify, 1.0f, 100.0f, "x%.1f", ImGuiSliderFlags_Logarithmic))
+        state_.magnify = magnify;
+    ImGui::SameLine();
+    if (ImGui::Button("true scale")) state_.magnify = 1.0;
+    if (ImGui::Button("reset view")) state_.resetViewRequested = true;
+    ImGui::SameLine();
+    ImGui::TextDisabled("left drag: orbit, right drag: pan, wheel: zoom");
+    ImGui::End();
+}
+
+void ViewerApp::drawPlaybackBar() {
+    Playback& p = state_.playback;
+    const ResultsView& r = state_.results;
+    if (ImGui::Button(p.playing ? "pause" : "play ")) {
+        p.playing = !p.playing;
+        if (p.playing && r.phase == RunPhase::Finished && p.time >= r.frontTime()) p.time = 0.0;  // replay
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("<")) p.step(-1, r.scene.time.outputInterval, r.frontTime());
+    ImGui::SameLine();
+    if (ImGui::Button(">")) p.step(1, r.scene.time.outputInterval, r.frontTime());
+    ImGui::SameLine();
+    if (ImGui::Button("|<")) p.scrub(0.0, r.frontTime());
+    ImGui::SameLine();
+    ImGui::Checkbox("loop", &p.loop);
+    ImGui::SameLine();
+    float speed = static_cast<float>(p.speed);
+    ImGui::SetNextItemWidth(150.0f);
+    if (ImGui::SliderFloat("speed", &speed, 0.05f, 20.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) p.speed = speed;
+    ImGui::SameLine();
+    if (r.phase == RunPhase::Running && ImGui::Button("stop solver")) state_.handoff->cancelRun();
+
+    // the time line: the computed part is scrubbable, the rest shows as not yet there
+    double t = p.time;
+    const double end = std::max(r.endTime(), 1e-6);
+    ImGui::SetNextItemWidth(-220.0f);
+    const double zero = 0.0;
+    if (ImGui::SliderScalar("##time", ImGuiDataType_Double, &t, &zero, &end, "t = %.2f s")) p.scrub(t, r.frontTime());
+    ImGui::SameLine();
+    ImGui::Text("computed to %.2f of %.2f s", r.frontTime(), r.endTime());
+}
+
+void ViewerApp::drawFilesSection() {
+    pathField("##scene path", state_.scenePath);
+    ImGui::SameLine();
+    if (ImGui::Button("save scene")) saveScene();
+    pathField("##csv path", state_.csvPath);
+    ImGui::SameLine();
+    if (ImGui::Button("export traces CSV")) exportCsv();
+    pathField("##png path", state_.screenshotPath);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot PNG")) state_.screenshotRequested = true;  // taken after this frame is drawn
+}
+
+void ViewerApp::saveScene() {
+    try {
+        if (state_.scenePath.empty()) throw std::runtime_error("no path given");
+        writeSceneFile(state_.scenePath, state_.editedScene);
+        state_.lastMessage = "saved " + state_.scenePath;
+    } catch (const std::exception& e) {
+        state_.lastMessage = std::string("save failed: ") + e.what();
+    }
+}
+
+void ViewerApp::exportCsv() {
+    try {
+        if (state_.csvPath.empty()) throw std::runtime_error("no path given");
+        app::writeFileAtomically(state_.csvPath, app::traceCsv(toRunResult(state_.results)));
+        state_.lastMessage = "wrote " + state_.csvPath + " (" + std::to_string(state_.results.samples.size()) + " rows)";
+    } catch (const std::exception& e) {
+        state_.lastMessage = std::string("export failed: ") + e.what();
+    }
+}
+
+void ViewerApp::drawStatusBar(float width, float height, float barHeight) {
+    placeWindow(0.0f, height - barHeight, width, barHeight);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6.0f, 4.0f));
+    ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+    const ResultsView& r = state_.results;
+    std::string phase = runPhaseName(r.phase);
+    if (r.latestSubmitted > r.generation) phase = "restarting";
+    else if (r.phase == RunPhase::Finished) phase = statusName(r.status);
+    ImGui::Text("solver: %-10s", phase.c_str());
+    ImGui::SameLine();
+    ImGui::ProgressBar(static_cast<float>(r.progress()), ImVec2(160.0f, 0.0f));
+    ImGui::SameLine();
+    const double rate = r.wallSeconds > 0.0 ? r.frontTime() / r.wallSeconds : 0.0;
+    ImGui::Text("%.2f sim s / wall s   frame %.1f ms", rate, 1e3 * state_.frameSecondsSmooth);
+    ImGui::SameLine();
+    if (!state_.editError.empty())
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "edit not run: %s", state_.editError.c_str());
+    else if ((r.phase == RunPhase::Finished && r.status != RunStatus::Ok && r.status != RunStatus::Cancelled) ||
+             r.phase == RunPhase::Invalid)
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", r.message.c_str());
+    else
+        ImGui::TextUnformatted(state_.lastMessage.c_str());
+    ImGui::End();
+    ImGui::PopStyleVar();
+}
+
+void ViewerApp::handleCameraInput() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool inside = io.MousePos.x >= area_.x && io.MousePos.x < area_.x + area_.width && io.MousePos.y >= area_.y &&
+                        io.MousePos.y < area_.y + area_.height;
+    const bool anyButton = ImGui::IsMouseDown(ImGuiMouseButton_Left) || ImGui::IsMouseDown(ImGuiMouseButton_Right) ||
+                           ImGui::IsMouseDown(ImGuiMouseButton_Middle);
+    if (!anyButton) cameraDragging_ = false;
+    if (io.WantCaptureMouse && !cameraDragging_) return;  // the mouse belongs to a panel
+    if (!inside && !cameraDragging_) return;
+    const bool pressed = ImGui::IsMouseClicked(ImGuiMouseButton_Left) || ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+                         ImGui::IsMouseClicked(ImGuiMouseButton_Middle);
+    if (pressed && inside) cameraDragging_ = true;
+
+    PointerInput input;
+    input.dragPixels = Eigen::Vector2d(io.MouseDelta.x, io.MouseDelta.y);
+    input.orbiting = cameraDragging_ && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+    input.panning = cameraDragging_ && (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle));
+    input.wheelSteps = inside ? io.MouseWheel : 0.0;
+    input.viewportHeight = area_.height;
+    applyPointerInput(state_.camera, input);
+}
+
+void ViewerApp::frameCamera(const render::DrawList& list) {
+    render::Bounds bounds = render::boxBounds(list);
+    if (bounds.empty()) return;
+    state_.camera = render::frameCamera(render::CameraSpec{}, bounds, area_.width / std::max(1.0f, area_.height));
+    state_.cameraFramed = true;
+    state_.resetViewRequested = false;
+}
+
+render::DrawList ViewerApp::sceneDrawList() {
+    const ResultsView& r = state_.results;
+    if (!r.model) return {};
+    render::ManipulatorStyle style;
+    style.magnify = state_.magnify;
+    const double* q = nullptr;
+    double t = state_.playback.time;
+    if (!r.samples.empty()) {
+        const ViewSample& s = *r.samples[sampleIndexAt(r.samples, t)];
+        if (s.q.size() == static_cast<std::size_t>(r.model->dofs()) && !s.q.empty()) q = s.q.data();
+        t = s.t;  // the base pose of the same instant as q
+    }
+    render::ManipulatorDrawing drawing = render::buildManipulatorDrawing(*r.model, t, q, style);
+    if (!state_.cameraFramed || state_.resetViewRequested) frameCamera(drawing.list);
+    return std::move(drawing.list);
+}
+
+}  // namespace rfem::view

@@ -1,0 +1,46 @@
+#include "view/viewer_state.hpp"
+
+namespace rfem::view {
+
+void TraceColumns::clear() { t.clear(), U2.clear(), U3.clear(), theta.clear(), U.clear(); }
+
+void TraceColumns::append(const ViewSample& s) {
+    t.push_back(s.t);
+    U2.push_back(s.tip.U2);
+    U3.push_back(s.tip.U3);
+    theta.push_back(s.tip.theta);
+    U.push_back(s.tip.U);
+}
+
+void ViewerState::submitEditedScene() {
+    for (std::size_t j = 0; j < editedScene.model.base.joints.size(); ++j) {
+        const std::string problem = validateProfile(editedScene.model.base.joints[j].profile);
+        if (!problem.empty()) {
+            editError = "joint " + std::to_string(j + 1) + ": " + problem;
+            return;
+        }
+    }
+    editError.clear();
+    handoff->submit(editedScene);
+}
+
+void ViewerState::pullResults() {
+    const std::uint64_t before = results.generation;
+    ResultsView incoming = results;  // cheap: shared pointers
+    handoff->copyNewResults(incoming);
+    if (incoming.generation != before) {
+        if (!results.samples.empty()) {  // keep the finished (or cancelled) run to compare
+            previous = std::move(results);
+            previousTraces = std::move(traces);
+        }
+        traces.clear();
+        peakRotation = 0.0;
+    }
+    for (std::size_t k = traces.size(); k < incoming.samples.size(); ++k) {
+        traces.append(*incoming.samples[k]);
+        peakRotation = std::max(peakRotation, view::peakRotation({incoming.samples[k]}));
+    }
+    results = std::move(incoming);
+}
+
+}  // namespace rfem::view

@@ -1,0 +1,72 @@
+// The UI thread's state of the viewer: owned by the UI thread alone, read and changed by the
+// panels. The only link to the worker is `handoff` (see solver_handoff.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/draw_list.hpp"
+#include "rfem/scene.hpp"
+#include "view/playback.hpp"
+#include "view/solver_handoff.hpp"
+
+namespace rfem::view {
+
+/// The traces of one run as columns, for the plot widget (which takes arrays).
+struct TraceColumns {
+    std::vector<double> t, U2, U3, theta, U;
+    void clear();
+    void append(const ViewSample& s);
+    std::size_t size() const { return t.size(); }
+};
+
+/// Which traces the tip-trace panel shows and over which time range.
+struct TracesPanelState {
+    bool showU2 = true, showU3 = true, showTheta = false, showU = false;
+    bool showPrevious = true;  ///< Overlay of the run before the current one.
+    bool followFront = true;   ///< The time axis spans [0, max(front, end)] until zoomed.
+    double tMin = 0.0, tMax = 30.0;  ///< Shown time range when zoomed [s].
+};
+
+/// The keyframe drag in progress in the profile editor.
+struct ProfileEditorState {
+    int dragJoint = -1, dragKnot = -1;
+    int selectedJoint = 0;
+};
+
+struct ViewerState {
+    SolverHandoff* handoff = nullptr;
+    std::string scenePath;     ///< Where "save scene" writes.
+    Scene editedScene;         ///< The scene as edited; every change is submitted.
+    std::string editError;     ///< Why the last edit was not submitted (invalid profile).
+
+    ResultsView results;       ///< Current run (copied from the hand-off each frame).
+    TraceColumns traces;       ///< Its traces as columns.
+    ResultsView previous;      ///< The run before, for the overlay.
+    TraceColumns previousTraces;
+    double peakRotation = 0.0; ///< Largest |φ| of the current run so far [rad].
+
+    Playback playback;
+    render::Camera camera;
+    bool cameraFramed = false; ///< Framed on the manipulator once it was first drawn.
+    bool resetViewRequested = false;
+    double magnify = 10.0;     ///< Deformation magnification, 1 = true scale.
+
+    TracesPanelState tracesPanel;
+    ProfileEditorState profileEditor;
+
+    std::string csvPath = "traces.csv";
+    std::string screenshotPath = "rfem-view.png";
+    bool screenshotRequested = false;
+    std::string lastMessage;   ///< Result of the last file action, shown in the status bar.
+
+    double frameSeconds = 0.0;       ///< Wall time of the last frame [s].
+    double frameSecondsSmooth = 0.0; ///< Exponentially smoothed [s].
+
+    /// Submits editedScene (after checking its profiles) and records why not otherwise.
+    void submitEditedScene();
+    /// Copies the worker's new results; moves the current run to `previous` on a new one.
+    void pullResults();
+};
+
+}  // namespace rfem::view
