@@ -16,10 +16,33 @@ target_include_directories(rfem_offscreen PUBLIC .)
 target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plot rfem_imgui_opengl3
                                      PRIVATE rfem_warnings)
 
+# The interactive viewer (rfem view): GLFW window + Dear ImGui over the shared renderer and
+# plot widget. Its GL-free logic, rfem_view_logic, lives in view/CMakeLists.txt.
+find_package(glfw3 CONFIG QUIET)
+rfem_require_package(glfw3 libglfw3-dev)
+# Dear ImGui's GLFW backend (third-party code: compiled without our warning flags)
+add_library(rfem_imgui_glfw STATIC /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_glfw.cpp)
+target_include_directories(rfem_imgui_glfw PUBLIC /usr/include/imgui/backends)
+target_link_libraries(rfem_imgui_glfw PUBLIC PkgConfig::IMGUI glfw)
+
+add_library(rfem_view_ui STATIC
+  view/viewer_state.cpp
+  view/viewer_app.cpp
+  view/traces_panel.cpp
+  view/profile_editor.cpp
+  view/model_panel.cpp
+  view/scene_files.cpp
+)
+target_include_directories(rfem_view_ui PUBLIC .)
+target_link_libraries(rfem_view_ui
+  PUBLIC rfem_view_logic rfem_renderer rfem_plot rfem_app_io rfem_imgui_opengl3 rfem_imgui_glfw
+  PRIVATE rfem_draw rfem_warnings)
+
 add_executable(rfem
   main.cpp
   run_command.cpp
   snapshot_command.cpp
+  view_command.cpp
 )
 target_include_directories(rfem PRIVATE .)
-target_link_libraries(rfem PRIVATE rfem_solver rfem_app_io rfem_offscreen rfem_draw rfem_warnings CLI11::CLI11)
+target_link_libraries(rfem PRIVATE rfem_solver rfem_app_io rfem_offscreen rfem_draw rfem_view_ui rfem_warnings CLI11::CLI11)

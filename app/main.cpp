@@ -1,12 +1,14 @@
 // rfem: the command-line front of the solver.
 //   rfem run SCENE [-o traces.csv] [--set key=value ...]
 //   rfem snapshot SCENE --time T -o out.png [--plot] [--camera iso] [--magnify 10] ...
+//   rfem view [SCENE] [--set key=value ...] [--frames N --screenshot out.png]
 // Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
 #include <CLI/CLI.hpp>
 
 #include "render/camera_framing.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
+#include "view_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App cli{"rfem: flexible manipulator links by the Rigid Finite Element Method"};
@@ -43,6 +45,21 @@ int main(int argc, char** argv) {
     snapCmd->add_flag("-q,--quiet", snap.quiet, "No report of the files written");
     snapCmd->get_option("--times")->excludes(snapCmd->get_option("--every"));
 
+    rfem::app::ViewCommandOptions view;
+    CLI::App* viewCmd = cli.add_subcommand("view", "Interactive viewer: 3D manipulator, tip traces, profile editor");
+    viewCmd->add_option("scene", view.scenePath, "Scene file (TOML)")->capture_default_str();
+    viewCmd->add_option("--set", view.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    viewCmd->add_option("--frames", view.frames, "Run this many frames, then exit (playing from t = 0)")
+        ->check(CLI::NonNegativeNumber);
+    viewCmd->add_option("--screenshot", view.screenshotPath, "With --frames: PNG of the last frame, whole window");
+    viewCmd->add_option("--seconds-per-frame", view.secondsPerFrame, "With --frames: simulated time per frame [s]")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    viewCmd->add_flag("--realtime", view.realtime, "With --frames: play at wall-clock speed, never wait for the solver");
+    viewCmd->add_option("--msaa", view.msaaSamples, "Multisampling samples of the window (0: none)")
+        ->capture_default_str()->check(CLI::Range(0, 16));
+    viewCmd->add_option("--width", view.width, "Window width [px]")->capture_default_str()->check(CLI::Range(200, 8192));
+    viewCmd->add_option("--height", view.height, "Window height [px]")->capture_default_str()->check(CLI::Range(200, 8192));
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -50,5 +67,6 @@ int main(int argc, char** argv) {
     }
     if (*runCmd) return rfem::app::runCommand(run);
     if (*snapCmd) return rfem::app::snapshotCommand(snap);
+    if (*viewCmd) return rfem::app::viewCommand(view);
     return 1;
 }

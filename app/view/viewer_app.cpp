@@ -42,6 +42,13 @@ ViewerApp::ViewerApp(SolverHandoff& handoff, const Scene& scene, const std::stri
     state_.handoff = &handoff;
     state_.editedScene = scene;
     state_.scenePath = scenePath;
+    // the editor opens on the first joint that moves: that is what a scene is about
+    const auto& joints = scene.model.base.joints;
+    for (std::size_t j = 0; j < joints.size(); ++j)
+        if (joints[j].profile.kind != JointProfile::Kind::Constant) {
+            state_.profileEditor.selectedJoint = static_cast<int>(j);
+            break;
+        }
     state_.submitEditedScene();
 }
 
@@ -240,8 +247,17 @@ void ViewerApp::handleCameraInput() {
 
 void ViewerApp::frameCamera(const render::DrawList& list) {
     render::Bounds bounds = render::boxBounds(list);
+    // frame the whole maneuver, not only the pose now: the base carries the link around
+    const ResultsView& r = state_.results;
+    if (r.model) {
+        const int poses = 24;
+        for (int k = 0; k <= poses; ++k)
+            bounds.add(render::boxBounds(
+                render::buildManipulatorDrawing(*r.model, r.endTime() * k / poses, nullptr).list));
+    }
     if (bounds.empty()) return;
     state_.camera = render::frameCamera(render::CameraSpec{}, bounds, area_.width / std::max(1.0f, area_.height));
+    state_.camera.distance *= 0.7;  // the swept volume is mostly empty: fill the view with the arm
     state_.cameraFramed = true;
     state_.resetViewRequested = false;
 }
