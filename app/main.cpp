@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--seconds-per-frame", view.secondsPerFrame, "With --frames: simulated time per frame [s]")
         ->capture_default_str()->check(CLI::PositiveNumber);
     viewCmd->add_flag("--realtime", view.realtime, "With --frames: play at wall-clock speed, never wait for the solver");
+    viewCmd->add_option("--magnify", view.magnify, "Deformation magnification 1..100 (1: true scale); default: auto, tip moved at most L/10")
+        ->check(CLI::Range(1.0, 100.0));
     viewCmd->add_option("--msaa", view.msaaSamples, "Multisampling samples of the window (0: none)")
         ->capture_default_str()->check(CLI::Range(0, 16));
     viewCmd->add_option("--width", view.width, "Window width [px]")->capture_default_str()->check(CLI::Range(200, 8192));

@@ -119,6 +119,7 @@ int viewCommand(const ViewCommandOptions& options) {
         view::SolverHandoff handoff;           // outlives the worker that uses it
         view::SolverWorker worker(handoff);
         view::ViewerApp app(handoff, scene, options.scenePath);
+        if (options.magnify > 0.0) app.state().magnify = options.magnify, app.state().autoMagnify = false;
         FrameTimes frameTimes;
         double last = glfwGetTime();
 

@@ -15,6 +15,7 @@ struct ViewCommandOptions {
     double secondsPerFrame = 0.1;        ///< With frames: simulated time per frame [s].
     bool realtime = false;               ///< With frames: play at wall-clock speed instead.
     int width = 1600, height = 900;      ///< Window size [px].
+    double magnify = 0.0;                ///< Deformation magnification, 1 = true scale; 0: auto.
     int msaaSamples = 0;                 ///< Multisampling of the window; software GL pays per sample.
 };
 

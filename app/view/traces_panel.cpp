@@ -67,7 +67,11 @@ void drawTracesPanel(ViewerState& state) {
     const bool dragging = ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1.0f);
     ImDrawList* drawList = ImGui::GetWindowDrawList();
 
-    const float plotHeight = avail.y / static_cast<float>(shown.size());
+    // more than two charts go in two columns: each needs ~150 px height for readable ticks
+    const int columns = shown.size() > 2 ? 2 : 1;
+    const int rows = static_cast<int>((shown.size() + columns - 1) / columns);
+    const float plotHeight = avail.y / static_cast<float>(rows);
+    const float plotWidth = avail.x / static_cast<float>(columns);
     plot::PlotFrame frame;
     std::vector<plot::PlotFrame> frames;
     for (std::size_t k = 0; k < shown.size(); ++k) {
@@ -84,14 +88,19 @@ void drawTracesPanel(ViewerState& state) {
         axes.xMin = panel.tMin, axes.xMax = panel.tMax;
         axes.showCursor = true;
         axes.cursorX = state.playback.time;
-        const ImVec2 topLeft(origin.x, origin.y + plotHeight * static_cast<float>(k));
-        frame = plot::drawTracePlot(drawList, topLeft, ImVec2(origin.x + avail.x, topLeft.y + plotHeight), series, axes);
+        const ImVec2 topLeft(origin.x + plotWidth * static_cast<float>(static_cast<int>(k) % columns),
+                             origin.y + plotHeight * static_cast<float>(static_cast<int>(k) / columns));
+        frame = plot::drawTracePlot(drawList, topLeft, ImVec2(topLeft.x + plotWidth, topLeft.y + plotHeight), series, axes);
         frames.push_back(frame);
     }
+    const ImGuiIO& io = ImGui::GetIO();
+    for (const plot::PlotFrame& f : frames)  // the chart under the mouse maps x to time
+        if (io.MousePos.x >= f.min.x && io.MousePos.x <= f.max.x && io.MousePos.y >= f.min.y - 40.0f &&
+            io.MousePos.y <= f.max.y + 40.0f)
+            frame = f;
     if (frame.max.x <= frame.min.x) return;
 
-    // mouse x ↔ time, the same on every stacked plot
-    const ImGuiIO& io = ImGui::GetIO();
+    // mouse x ↔ time
     const double secondsPerPixel = (panel.tMax - panel.tMin) / static_cast<double>(frame.max.x - frame.min.x);
     const double tMouse = panel.tMin + (io.MousePos.x - frame.min.x) * secondsPerPixel;
     if (hovered && io.MouseWheel != 0.0f) {
@@ -109,8 +118,10 @@ void drawTracesPanel(ViewerState& state) {
     if (panel.tMax - panel.tMin < 1e-3) panel.tMax = panel.tMin + 1e-3;
 
     if (hovered && io.MousePos.x >= frame.min.x && io.MousePos.x <= frame.max.x) {
-        for (const plot::PlotFrame& f : frames)
-            drawList->AddLine(ImVec2(io.MousePos.x, f.min.y), ImVec2(io.MousePos.x, f.max.y), IM_COL32(200, 200, 200, 90));
+        for (const plot::PlotFrame& f : frames) {  // the read-out line at the same time on every chart
+            const float x = static_cast<float>(f.min.x + (tMouse - f.xLo) / (f.xHi - f.xLo) * (f.max.x - f.min.x));
+            drawList->AddLine(ImVec2(x, f.min.y), ImVec2(x, f.max.y), IM_COL32(200, 200, 200, 90));
+        }
         ImGui::BeginTooltip();
         ImGui::Text("t = %.3f s", tMouse);
         for (const Quantity* q : shown) {

@@ -80,7 +80,7 @@ void ViewerApp::buildUi(float width, float height) {
     const float leftWidth = std::max(200.0f, width - rightWidth);
     const float usable = height - statusHeight;
     const float playbackHeight = 62.0f;
-    const float tracesHeight = std::max(180.0f, 0.40f * usable);
+    const float tracesHeight = std::max(330.0f, 0.46f * usable);
     area_ = {0.0f, 0.0f, leftWidth, std::max(50.0f, usable - playbackHeight - tracesHeight)};
 
     drawViewOverlay();
@@ -124,9 +124,12 @@ void ViewerApp::drawViewOverlay() {
     float magnify = static_cast<float>(state_.magnify);
     ImGui::SetNextItemWidth(160.0f);
     if (ImGui::SliderFloat("magnify", &magnify, 1.0f, 100.0f, "x%.1f", ImGuiSliderFlags_Logarithmic))
-        state_.magnify = magnify;
+        state_.magnify = magnify, state_.autoMagnify = false;
     ImGui::SameLine();
-    if (ImGui::Button("true scale")) state_.magnify = 1.0;
+    if (ImGui::Button("true scale")) state_.magnify = 1.0, state_.autoMagnify = false;
+    ImGui::SameLine();
+    ImGui::Checkbox("auto", &state_.autoMagnify);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("largest scale up to x10 at which the tip moves at most L/10");
     if (ImGui::Button("reset view")) state_.resetViewRequested = true;
     ImGui::SameLine();
     ImGui::TextDisabled("left drag: orbit, right drag: pan, wheel: zoom");
@@ -250,7 +253,7 @@ void ViewerApp::frameCamera(const render::DrawList& list) {
     // frame the whole maneuver, not only the pose now: the base carries the link around
     const ResultsView& r = state_.results;
     if (r.model) {
-        const int poses = 24;
+        const int poses = 120;  // dense enough not to alias with a spinning joint
         for (int k = 0; k <= poses; ++k)
             bounds.add(render::boxBounds(
                 render::buildManipulatorDrawing(*r.model, r.endTime() * k / poses, nullptr).list));

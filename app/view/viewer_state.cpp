@@ -1,5 +1,7 @@
 #include "view/viewer_state.hpp"
 
+#include <cmath>
+
 namespace rfem::view {
 
 void TraceColumns::clear() { t.clear(), U2.clear(), U3.clear(), theta.clear(), U.clear(); }
@@ -35,12 +37,19 @@ void ViewerState::pullResults() {
         }
         traces.clear();
         peakRotation = 0.0;
+        peakTipDisplacement = 0.0;
     }
     for (std::size_t k = traces.size(); k < incoming.samples.size(); ++k) {
         traces.append(*incoming.samples[k]);
         peakRotation = std::max(peakRotation, view::peakRotation({incoming.samples[k]}));
+        const TipDisplacement& tip = incoming.samples[k]->tip;
+        peakTipDisplacement = std::max(peakTipDisplacement, std::hypot(tip.U2, tip.U3, tip.U));
     }
     results = std::move(incoming);
+    if (autoMagnify && results.model) {  // the rule of `rfem snapshot --magnify auto`
+        const double limit = 0.1 * results.model->division().length;
+        magnify = peakTipDisplacement * 10.0 <= limit ? 10.0 : std::max(1.0, limit / peakTipDisplacement);
+    }
 }
 
 }  // namespace rfem::view

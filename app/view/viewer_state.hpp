@@ -51,6 +51,8 @@ struct ViewerState {
     bool cameraFramed = false; ///< Framed on the manipulator once it was first drawn.
     bool resetViewRequested = false;
     double magnify = 10.0;     ///< Deformation magnification, 1 = true scale.
+    bool autoMagnify = true;   ///< Largest scale ≤ 10 at which the tip moves at most L/10.
+    double peakTipDisplacement = 0.0;  ///< Largest |tip displacement| of the current run [m].
 
     TracesPanelState tracesPanel;
     ProfileEditorState profileEditor;
