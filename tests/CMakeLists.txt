@@ -42,3 +42,10 @@ foreach(view_test solver_handoff_test orbit_camera_input_test profile_editor_tes
   rfem_test(${view_test})
   target_link_libraries(${view_test} PRIVATE rfem_view_logic)
 endforeach()
+
+# The viewer in a real window (needs xvfb-run; the test skips itself without it).
+if(TARGET rfem_view_ui)
+  rfem_test(viewer_window_test TIMEOUT 600)
+  target_link_libraries(viewer_window_test PRIVATE rfem_headless)
+  add_dependencies(viewer_window_test rfem)
+endif()
