@@ -84,8 +84,9 @@ bool drawValuePlot(JointProfile& p, int joint, ProfileEditorState& editor, doubl
         changed = true;
     }
     if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && under < 0 && tMouse >= 0.0 && tMouse <= horizon) {
-        if (insertKnot(p, tMouse) >= 0) {
-            dragKnot(p, static_cast<int>(std::lower_bound(p.times.begin(), p.times.end(), tMouse) - p.times.begin()), tMouse, vMouse);
+        const int added = insertKnot(p, tMouse);
+        if (added >= 0) {
+            dragKnot(p, added, tMouse, vMouse);  // the new knot sits where the user clicked
             changed = true;
         }
     }
