@@ -1,5 +1,9 @@
 #include "view/solver_worker.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <exception>
 
 namespace rfem::view {
@@ -12,6 +16,9 @@ SolverWorker::~SolverWorker() {
 }
 
 void SolverWorker::loop() {
+    // The UI must stay smooth while a large model is solved on few cores: the worker runs at
+    // a lower priority (Linux: the nice value is per thread). Failure only costs smoothness.
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
     SolveRequest request;
     while (handoff_.takeRequest(request)) solve(request);
 }

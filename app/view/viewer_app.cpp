@@ -270,6 +270,7 @@ render::DrawList ViewerApp::sceneDrawList() {
     if (!r.model) return {};
     render::ManipulatorStyle style;
     style.magnify = state_.magnify;
+    style.showSprings = r.model->rfeCount() <= 60;  // beyond that they are specks that only cost fill
     const double* q = nullptr;
     double t = state_.playback.time;
     if (!r.samples.empty()) {
