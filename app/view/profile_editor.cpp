@@ -150,12 +150,15 @@ bool drawProfileEditor(Scene& scene, ProfileEditorState& editor, double cursorTi
 
     const ProfileCurves curves = sampleProfile(profile, 0.0, horizon, 300);
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float width = avail.x, height = std::max(avail.y, 240.0f);
-    changed |= drawValuePlot(profile, j, editor, horizon, cursorTime, curves, ImVec2(width, 0.46f * height));
-    drawDerivativePlot("rate", "dpsi/dt", curves.t, curves.velocity, horizon, cursorTime, ImVec2(width, 0.27f * height),
+    const float width = avail.x, height = std::max(avail.y, 320.0f);
+    changed |= drawValuePlot(profile, j, editor, horizon, cursorTime, curves, ImVec2(width, 0.52f * height));
+    // ψ̇ and ψ̈ side by side: each keeps the height its axis labels need
+    const ImVec2 half(0.5f * width - 2.0f, 0.47f * height);
+    drawDerivativePlot("rate", "dpsi/dt", curves.t, curves.velocity, horizon, cursorTime, half,
                        IM_COL32(120, 230, 150, 255));
-    drawDerivativePlot("acceleration", "d2psi/dt2", curves.t, curves.acceleration, horizon, cursorTime,
-                       ImVec2(width, 0.25f * height), IM_COL32(255, 150, 110, 255));
+    ImGui::SameLine(0.0f, 4.0f);
+    drawDerivativePlot("acceleration", "d2psi/dt2", curves.t, curves.acceleration, horizon, cursorTime, half,
+                       IM_COL32(255, 150, 110, 255));
     ImGui::PopID();
     return changed;
 }
