@@ -1,5 +1,7 @@
 #include "snapshot_command.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,17 +35,58 @@ std::string formatSeconds(double t) {
     return text;
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The caption of a 3D picture, as long as fits: ImGui's default font is 7 px a character.
+std::string captionFor(int width, const std::string& title, const std::string& time, double magnify,
+                       double sectionScale) {
+    char details[128], brief[64];
+    std::snprintf(details, sizeof details, "t = %s   deformation x%.3g, sections x%.3g", time.c_str(), magnify,
+                  sectionScale);
+    std::snprintf(brief, sizeof brief, "t = %s  x%.3g", time.c_str(), magnify);
+    const auto fits = [&](const std::string& text) { return 7 * static_cast<int>(text.size()) + 20 <= width; };
+    const std::string full = title + "   " + details;
+    if (fits(full)) return full;
+    if (fits(details)) return details;
+    return brief;
+}
+
+// The output's directory must exist: checked before a long solve, not after.
+void checkOutputDirectory(const std::string& outputPath) {
+    const size_t slash = outputPath.find_last_of('/');
+    if (slash == std::string::npos) return;
+    const std::string directory = slash == 0 ? "/" : outputPath.substr(0, slash);
+    struct stat st {};
+    if (::stat(directory.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+        throw BadInput("cannot write " + outputPath + ": no directory " + directory);
+}
+
 // The times to render, from --time / --times / --every.
 std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene& scene) {
     std::vector<double> times;
-    if (!o.times.empty()) {
-        times = o.times;
+    if (!o.timesList.empty()) {
+        std::stringstream in(o.timesList);
+        std::string item;
+        while (std::getline(in, item, ',')) {
+            size_t used = 0;
+            double t = 0.0;
+            try {
+                t = std::stod(item, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != item.size()) throw BadInput("--times: '" + item + "' is not a time in seconds");
+            times.push_back(t);
+        }
+        if (times.empty()) throw BadInput("--times needs at least one time");
     } else if (o.every > 0.0) {
-        const double end = o.time >= 0.0 ? o.time : scene.time.end;
+        const double end = std::isnan(o.time) ? scene.time.end : o.time;
         const long count = std::lround(std::floor(end / o.every + 1e-9));
         if (count > 100000) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
         for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * o.every);
-    } else if (o.time >= 0.0) {
+    } else if (!std::isnan(o.time)) {
         times.push_back(o.time);
     } else {
         throw BadInput("give the time to show: --time T, --times T1,T2,... or --every DT");
@@ -59,6 +102,7 @@ void validate(const SnapshotCommandOptions& o) {
         throw BadInput("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192");
     if (o.samples < 0 || o.samples > 16) throw BadInput("--samples must lie in 0..16");
     if (!std::isfinite(o.every) || o.every < 0.0) throw BadInput("--every must be > 0");
+    if (!o.timesList.empty() && o.every > 0.0) throw BadInput("--times and --every exclude each other");
     if (!o.tracesPath.empty() && !o.plot) throw BadInput("--traces feeds --plot; add --plot");
 }
 
@@ -158,6 +202,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     double magnify = -1.0;  // < 0: automatic
     try {
         validate(options);
+        checkOutputDirectory(options.outputPath);
         scene = loadScene(options.scenePath, options.overrides);
         times = requestedTimes(options, scene);
         magnify = parseMagnify(options.magnify);
@@ -167,7 +212,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
         std::cerr << "rfem snapshot: " << e.what() << "\n";
         return 2;
     }
-    const bool sequence = !options.times.empty() || options.every > 0.0;
+    const bool sequence = !options.timesList.empty() || options.every > 0.0;
     const double lastTime = *std::max_element(times.begin(), times.end());
     const Model model(scene.model);
 
@@ -193,9 +238,11 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     }
 
     const auto renderStart = std::chrono::steady_clock::now();
+    double contextSeconds = 0.0;
     std::vector<render::RgbaImage> images;
     try {
         OffscreenImages offscreen(options.width, options.height, options.samples);
+        contextSeconds = secondsSince(renderStart);
         if (options.plot) {
             const plot::TipTraces traces = tracesOf(samples);
             for (double t : times) {
@@ -213,7 +260,8 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             render::Bounds subject;  // one framing for the whole sequence: the camera holds still
             for (double t : times) {
                 const Sample* s = &nearestSample(samples, t);
-                drawings.push_back(render::buildManipulatorDrawing(model, s->t, s->y.empty() ? nullptr : s->y.data(), style));
+                const std::vector<double> q = render::coordinatesOfState(model, s->y);
+                drawings.push_back(render::buildManipulatorDrawing(model, s->t, q.data(), style));
                 subject.add(render::boxBounds(drawings.back().list));
             }
             const render::Camera camera =
@@ -221,10 +269,9 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             render::RenderOptions renderOptions;
             renderOptions.lit = !options.flat;
             for (size_t k = 0; k < drawings.size(); ++k) {
-                char caption[512];
-                std::snprintf(caption, sizeof caption, "%s   t = %s   deformation x%.3g, sections x%.3g",
-                              scene.title.c_str(), formatSeconds(nearestSample(samples, times[k]).t).c_str(), magnify,
-                              style.sectionScale);
+                const std::string caption = captionFor(options.width, scene.title,
+                                                       formatSeconds(nearestSample(samples, times[k]).t), magnify,
+                                                       style.sectionScale);
                 images.push_back(offscreen.scene(drawings[k].list, camera, renderOptions, caption));
             }
         }
@@ -233,6 +280,8 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
         return 4;
     }
 
+    const double drawSeconds = secondsSince(renderStart) - contextSeconds;
+    const auto writeStart = std::chrono::steady_clock::now();
     for (size_t k = 0; k < images.size(); ++k) {
         const std::string path = sequence ? sequenceFileName(options.outputPath, static_cast<int>(k)) : options.outputPath;
         try {
@@ -248,10 +297,11 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
             std::printf(")\n");
         }
     }
-    const double renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - renderStart).count();
     if (!options.quiet)
-        std::printf("rendered %zu image%s in %.3f s (context, drawing, PNG encoding; without the solve)\n",
-                    images.size(), images.size() == 1 ? "" : "s", renderSeconds);
+        std::printf("rendered %zu image%s in %.3f s without the solve: GL context %.3f s, drawing %.3f s, "
+                    "PNG encoding and writing %.3f s\n",
+                    images.size(), images.size() == 1 ? "" : "s", secondsSince(renderStart), contextSeconds,
+                    drawSeconds, secondsSince(writeStart));
     return 0;
 }
 

@@ -35,6 +35,13 @@ rfem_test(manipulator_draw_list_test)
 target_link_libraries(manipulator_draw_list_test PRIVATE rfem_draw)
 rfem_test(renderer_test)
 target_link_libraries(renderer_test PRIVATE rfem_renderer rfem_headless)
+rfem_test(snapshot_scene_test)
+target_link_libraries(snapshot_scene_test PRIVATE rfem_offscreen)
+target_compile_definitions(snapshot_scene_test PRIVATE RFEM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+add_dependencies(snapshot_scene_test rfem)
+rfem_test(snapshot_cli_test)
+target_link_libraries(snapshot_cli_test PRIVATE rfem_headless)
+add_dependencies(snapshot_cli_test rfem)
 endif()
 
 # The viewer's logic (app/view, no GL): hand-off between threads, camera, playback, editing.
