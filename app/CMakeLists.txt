@@ -26,7 +26,6 @@ target_include_directories(rfem_imgui_glfw PUBLIC /usr/include/imgui/backends)
 target_link_libraries(rfem_imgui_glfw PUBLIC PkgConfig::IMGUI glfw)
 
 add_library(rfem_view_ui STATIC
-  view/viewer_state.cpp
   view/viewer_app.cpp
   view/traces_panel.cpp
   view/profile_editor.cpp

@@ -4,6 +4,11 @@
 #include "test_support.hpp"
 #include "view/model_checks.hpp"
 #include "view/playback.hpp"
+#include "view/solver_worker.hpp"
+#include "view/viewer_state.hpp"
+
+#include <chrono>
+#include <thread>
 
 namespace rfem::view {
 namespace {
@@ -121,6 +126,63 @@ TEST(ModelChecks, PeakRotationReadsThePhiCoordinates) {
     auto s = std::make_shared<ViewSample>();
     s->q = {0.5, 0.0, 0.0, 0.01, -0.02, 0.0, /* RFE 2 */ 0.0, 0.0, 0.0, 0.0, 0.0, -0.25};
     EXPECT_DOUBLE_EQ(peakRotation({s}), 0.25) << "translations (0.5 m) are not rotations";
+}
+
+}  // namespace
+}  // namespace rfem::view
+
+namespace rfem::view {
+namespace {
+
+/// Pulls once per "frame" until `done` holds.
+template <class Done>
+bool pullUntil(ViewerState& state, Done done) {
+    for (int frame = 0; frame < 60000; ++frame) {
+        state.pullResults();
+        if (done()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return false;
+}
+
+TEST(ViewerState, AnEditKeepsTheFormerRunForTheOverlay) {
+    SolverHandoff handoff;
+    SolverWorker worker(handoff);
+    ViewerState state;
+    state.handoff = &handoff;
+    state.editedScene = loadScene(test::scenePath("spinup.toml"), {"time.end=0.5", "beam.n=3"});
+    state.submitEditedScene();
+    ASSERT_TRUE(pullUntil(state, [&] { return state.results.phase == RunPhase::Finished; }));
+    EXPECT_EQ(state.traces.size(), 51u);
+    EXPECT_TRUE(state.previous.samples.empty());
+    EXPECT_LE(state.magnify, 10.0);
+    EXPECT_GE(state.magnify, 1.0);
+
+    state.editedScene.model.base.joints.at(1).profile.rate = 3.0;  // an edit in the profile editor
+    state.submitEditedScene();
+    ASSERT_TRUE(pullUntil(state, [&] {
+        return state.results.generation == 2 && state.results.phase == RunPhase::Finished;
+    }));
+    EXPECT_EQ(state.previous.generation, 1u);
+    EXPECT_EQ(state.previousTraces.size(), 51u) << "the first run is there to compare";
+    EXPECT_EQ(state.traces.size(), 51u);
+    EXPECT_NE(state.traces.U2.back(), state.previousTraces.U2.back()) << "a slower spin bends the link less";
+}
+
+TEST(ViewerState, AnInvalidProfileIsNotSubmitted) {
+    SolverHandoff handoff;
+    ViewerState state;
+    state.handoff = &handoff;
+    state.editedScene = loadScene(test::scenePath("spinup.toml"));
+    JointProfile& p = state.editedScene.model.base.joints.at(1).profile;
+    p.kind = JointProfile::Kind::Keyframes;
+    p.times = {0.0};
+    p.values = {0.0};
+    state.submitEditedScene();
+    EXPECT_NE(state.editError.find("joint 2"), std::string::npos) << state.editError;
+    ResultsView view;
+    handoff.copyNewResults(view);
+    EXPECT_EQ(view.latestSubmitted, 0u) << "nothing reached the worker";
 }
 
 }  // namespace
