@@ -155,8 +155,10 @@ void ViewerApp::drawPlaybackBar() {
     float speed = static_cast<float>(p.speed);
     ImGui::SetNextItemWidth(150.0f);
     if (ImGui::SliderFloat("speed", &speed, 0.05f, 20.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) p.speed = speed;
-    ImGui::SameLine();
-    if (r.phase == RunPhase::Running && ImGui::Button("stop solver")) state_.handoff->cancelRun();
+    if (r.phase == RunPhase::Running) {
+        ImGui::SameLine();
+        if (ImGui::Button("stop solver")) state_.handoff->cancelRun();
+    }
 
     // the time line: the computed part is scrubbable, the rest shows as not yet there
     double t = p.time;
@@ -219,8 +221,16 @@ void ViewerApp::drawStatusBar(float width, float height, float barHeight) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "edit not run: %s", state_.editError.c_str());
     else if ((r.phase == RunPhase::Finished && r.status != RunStatus::Ok && r.status != RunStatus::Cancelled) ||
              r.phase == RunPhase::Invalid)
+    {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", r.message.c_str());
-    else
+        if (ImGui::IsItemHovered()) {  // the bar cuts long reports; show them whole
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 50.0f);
+            ImGui::TextUnformatted(r.message.c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
+    } else
         ImGui::TextUnformatted(state_.lastMessage.c_str());
     ImGui::End();
     ImGui::PopStyleVar();
