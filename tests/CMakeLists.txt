@@ -7,8 +7,10 @@ function(rfem_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE rfem_solver rfem_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/solver/src .)
-  target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-                                             RFEM_BINARY="$<TARGET_FILE:rfem>")
+  target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  if(TARGET rfem)  # absent with RFEM_BUILD_APP=OFF (e.g. sanitizer builds of the solver)
+    target_compile_definitions(${name} PRIVATE RFEM_BINARY="$<TARGET_FILE:rfem>")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
 endfunction()
 
@@ -26,6 +28,7 @@ rfem_test(newton_system_test)
 rfem_test(scene_loader_test)
 rfem_test(cli_test)
 
+if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
 # Rendering: run under OSMesa, so they pass with DISPLAY unset.
 rfem_test(nice_ticks_test)
 target_link_libraries(nice_ticks_test PRIVATE rfem_plot)
@@ -40,3 +43,17 @@ add_dependencies(snapshot_scene_test rfem)
 rfem_test(snapshot_cli_test)
 target_link_libraries(snapshot_cli_test PRIVATE rfem_headless)
 add_dependencies(snapshot_cli_test rfem)
+endif()
+
+# The viewer's logic (app/view, no GL): hand-off between threads, camera, playback, editing.
+foreach(view_test solver_handoff_test orbit_camera_input_test profile_editor_test viewer_logic_test)
+  rfem_test(${view_test})
+  target_link_libraries(${view_test} PRIVATE rfem_view_logic)
+endforeach()
+
+# The viewer in a real window (needs xvfb-run; the test skips itself without it).
+if(TARGET rfem_view_ui)
+  rfem_test(viewer_window_test TIMEOUT 600)
+  target_link_libraries(viewer_window_test PRIVATE rfem_headless)
+  add_dependencies(viewer_window_test rfem)
+endif()
