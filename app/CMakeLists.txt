@@ -16,6 +16,16 @@ target_include_directories(rfem_offscreen PUBLIC .)
 target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plot rfem_imgui_opengl3
                                      PRIVATE rfem_warnings)
 
+find_package(Threads REQUIRED)
+# rfem bench: sweep plan, records and CSV, budgeted worker pool, study pieces, summary (no GL),
+# and its charts (offscreen).
+add_library(rfem_bench STATIC bench/bench_plan.cpp bench/bench_record.cpp bench/budgeted_pool.cpp
+                              bench/bench_study.cpp bench/bench_report.cpp)
+target_include_directories(rfem_bench PUBLIC .)
+target_link_libraries(rfem_bench PUBLIC rfem_solver PRIVATE rfem_warnings Threads::Threads)
+add_library(rfem_bench_charts STATIC bench/bench_charts.cpp)
+target_link_libraries(rfem_bench_charts PUBLIC rfem_bench rfem_offscreen PRIVATE rfem_warnings)
+
 # The interactive viewer (rfem view): GLFW window + Dear ImGui over the shared renderer and
 # plot widget. Its GL-free logic, rfem_view_logic, lives in view/CMakeLists.txt.
 find_package(glfw3 CONFIG QUIET)
@@ -42,6 +52,7 @@ add_executable(rfem
   run_command.cpp
   snapshot_command.cpp
   view_command.cpp
+  bench_command.cpp
 )
 target_include_directories(rfem PRIVATE .)
-target_link_libraries(rfem PRIVATE rfem_solver rfem_app_io rfem_offscreen rfem_draw rfem_view_ui rfem_warnings CLI11::CLI11)
+target_link_libraries(rfem PRIVATE rfem_solver rfem_app_io rfem_offscreen rfem_draw rfem_view_ui rfem_bench_charts rfem_warnings CLI11::CLI11)

@@ -2,9 +2,11 @@
 //   rfem run SCENE [-o traces.csv] [--set key=value ...]
 //   rfem snapshot SCENE --time T -o out.png [--plot] [--camera iso] [--magnify 10] ...
 //   rfem view [SCENE] [--set key=value ...] [--frames N --screenshot out.png]
+//   rfem bench SCENE -o DIR [--methods m1,m2] [--n 6,12,24] [--budget S] [--set key=value ...]
 // Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
 #include <CLI/CLI.hpp>
 
+#include "bench_command.hpp"
 #include "render/camera_framing.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
@@ -61,6 +63,20 @@ int main(int argc, char** argv) {
     viewCmd->add_option("--width", view.width, "Window width [px]")->capture_default_str()->check(CLI::Range(200, 8192));
     viewCmd->add_option("--height", view.height, "Window height [px]")->capture_default_str()->check(CLI::Range(200, 8192));
 
+    rfem::app::BenchCommandOptions bench;
+    CLI::App* benchCmd = cli.add_subcommand(
+        "bench", "Work-precision study: every method over its tolerances or steps and over n, against a reference");
+    benchCmd->add_option("scene", bench.scenePath, "Scene file (TOML)")->required();
+    benchCmd->add_option("-o,--output", bench.outputDir, "Directory for work_precision.csv, work_precision.png, convergence.png")
+        ->required();
+    benchCmd->add_option("--methods", bench.methods, "Methods, comma separated")->capture_default_str();
+    benchCmd->add_option("--n", bench.nList, "Numbers of RFEs, comma separated")->capture_default_str();
+    benchCmd->add_option("--budget", bench.budgetSeconds, "CPU seconds per run before it is cancelled (timeout)")
+        ->capture_default_str();
+    benchCmd->add_option("--jobs", bench.jobs, "Runs at a time (each on its own thread)")->capture_default_str();
+    benchCmd->add_option("--set", bench.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    benchCmd->add_flag("-q,--quiet", bench.quiet, "No progress lines");
+
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -69,5 +85,6 @@ int main(int argc, char** argv) {
     if (*runCmd) return rfem::app::runCommand(run);
     if (*snapCmd) return rfem::app::snapshotCommand(snap);
     if (*viewCmd) return rfem::app::viewCommand(view);
+    if (*benchCmd) return rfem::app::benchCommand(bench);
     return 1;
 }

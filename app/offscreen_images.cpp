@@ -87,13 +87,17 @@ render::RgbaImage OffscreenImages::scene(const render::DrawList& list, const ren
 }
 
 render::RgbaImage OffscreenImages::tracePanel(const plot::TipTraces& traces, const plot::TipPanelOptions& options) {
+    return chart([&](ImDrawList* drawList, ImVec2 size) {
+        plot::drawTipTracePanel(drawList, ImVec2(0, 0), size, traces, options);
+    });
+}
+
+render::RgbaImage OffscreenImages::chart(const std::function<void(ImDrawList*, ImVec2)>& draw) {
     state_->context.bindRenderTarget();
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    drawImGuiFrame([&](ImDrawList* drawList, ImVec2 size) {
-        plot::drawTipTracePanel(drawList, ImVec2(0, 0), size, traces, options);
-    });
+    drawImGuiFrame(draw);
     return state_->context.readImage();
 }
 

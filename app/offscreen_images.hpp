@@ -31,6 +31,10 @@ public:
     /// The tip-trace panel through Dear ImGui's OpenGL3 backend (its own ImGui context).
     render::RgbaImage tracePanel(const plot::TipTraces& traces, const plot::TipPanelOptions& options);
 
+    /// Any ImDrawList drawing `draw(drawList, displaySize)` over a black image, e.g. the charts
+    /// of `rfem bench`.
+    render::RgbaImage chart(const std::function<void(ImDrawList*, ImVec2)>& draw);
+
 private:
     // One ImGui frame drawn over the render target by `draw(drawList, displaySize)`.
     void drawImGuiFrame(const std::function<void(ImDrawList*, ImVec2)>& draw);

@@ -1,0 +1,86 @@
+#include "bench/bench_charts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "offscreen_images.hpp"
+#include "plot/work_precision_chart.hpp"
+
+namespace rfem::app::bench {
+namespace {
+
+constexpr int kPanelWidth = 640, kPanelHeight = 660;
+
+// Families in order of first appearance: their colours stay the same across panels.
+std::vector<std::string> familyOrder(const std::vector<BenchRecord>& records) {
+    std::vector<std::string> order;
+    for (const BenchRecord& r : records)
+        if (std::find(order.begin(), order.end(), r.family) == order.end()) order.push_back(r.family);
+    return order;
+}
+
+}  // namespace
+
+render::RgbaImage workPrecisionChart(const std::vector<BenchRecord>& records, const std::vector<int>& ns,
+                                     const std::string& title) {
+    const std::vector<std::string> families = familyOrder(records);
+    std::vector<plot::LogChartSpec> panels;
+    double xLo = INFINITY, xHi = -INFINITY, yLo = INFINITY, yHi = -INFINITY;
+    for (int n : ns) {
+        plot::LogChartSpec panel;
+        panel.title = title + ", n = " + std::to_string(n);
+        panel.xLabel = "CPU time [s]";
+        panel.yLabel = "max tip error / peak of trace (U2, U3, theta, U) [-]";
+        for (size_t f = 0; f < families.size(); ++f) {
+            plot::LogSeries s;
+            s.label = families[f];
+            s.color = plot::seriesColor(f);
+            bool any = false, anyAvailable = false;
+            for (const BenchRecord& r : records) {
+                if (r.n != n || r.family != families[f]) continue;
+                any = true;
+                anyAvailable |= r.status != BenchStatus::Unavailable;
+                const double error = r.maxRelativeError();
+                if (r.status == BenchStatus::Ok && error > 0) {
+                    s.x.push_back(r.cpuSeconds), s.y.push_back(error);
+                    yLo = std::min(yLo, error), yHi = std::max(yHi, error);
+                } else if (std::isfinite(r.cpuSeconds) && r.cpuSeconds > 0) {
+                    s.failedX.push_back(r.cpuSeconds);
+                }
+                if (std::isfinite(r.cpuSeconds) && r.cpuSeconds > 0)
+                    xLo = std::min(xLo, r.cpuSeconds), xHi = std::max(xHi, r.cpuSeconds);
+            }
+            if (!any) continue;
+            if (!anyAvailable) s.label += " (unavailable)";
+            panel.series.push_back(s);
+        }
+        panels.push_back(panel);
+    }
+    for (plot::LogChartSpec& p : panels) p.xLo = xLo, p.xHi = xHi, p.yLo = yLo, p.yHi = yHi;
+    OffscreenImages offscreen(kPanelWidth * static_cast<int>(std::max<size_t>(1, panels.size())), kPanelHeight);
+    return offscreen.chart([&](ImDrawList* d, ImVec2 size) {
+        for (size_t k = 0; k < panels.size(); ++k)
+            plot::drawLogLogChart(d, ImVec2(static_cast<float>(k) * kPanelWidth, 0),
+                                  ImVec2(static_cast<float>(k + 1) * kPanelWidth - 4, size.y), panels[k]);
+    });
+}
+
+render::RgbaImage convergenceChart(const std::vector<ConvergencePoint>& points, const std::string& title) {
+    plot::LogChartSpec chart;
+    chart.title = title;
+    chart.xLabel = "n (number of moving rigid elements) [-]";
+    chart.yLabel = "max tip error / peak of trace [-]";
+    const char* names[] = {"U2", "U3", "theta", "U"};
+    for (int k = 0; k < 4; ++k) {
+        plot::LogSeries s;
+        s.label = names[k];
+        s.color = plot::seriesColor(static_cast<size_t>(k));
+        for (const ConvergencePoint& p : points) s.x.push_back(p.n), s.y.push_back(p.maxRel[k]);
+        chart.series.push_back(s);
+    }
+    chart.failedLabel = "(no failed runs here)";
+    OffscreenImages offscreen(900, 660);
+    return offscreen.chart([&](ImDrawList* d, ImVec2 size) { plot::drawLogLogChart(d, ImVec2(0, 0), size, chart); });
+}
+
+}  // namespace rfem::app::bench

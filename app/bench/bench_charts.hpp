@@ -1,0 +1,28 @@
+// The PNG charts of `rfem bench`, rendered offscreen: work precision (one panel per n, shared
+// axes) and discretisation convergence (error against n).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bench/bench_record.hpp"
+#include "render/png_image.hpp"
+
+namespace rfem::app::bench {
+
+/// Max relative error of each trace (U2, U3, theta, U) of the solution at n against the finest.
+struct ConvergencePoint {
+    int n = 0;
+    std::array<double, 4> maxRel{};
+};
+
+/// Error (max over the traces, relative to each trace's peak) against CPU time; one panel per
+/// n, one line per family; `title` heads every panel.
+render::RgbaImage workPrecisionChart(const std::vector<BenchRecord>& records, const std::vector<int>& ns,
+                                     const std::string& title);
+
+/// Error of each trace against n; `title` says what the reference is.
+render::RgbaImage convergenceChart(const std::vector<ConvergencePoint>& points, const std::string& title);
+
+}  // namespace rfem::app::bench

@@ -1,0 +1,77 @@
+#include "bench/bench_plan.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace rfem::app::bench {
+
+const std::vector<std::string>& benchMethodNames() {
+    static const std::vector<std::string> names{"rk4", "dopri5", "newmark", "cvode-bdf", "arkode-dirk", "modal"};
+    return names;
+}
+
+std::string shortNumber(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
+}
+
+namespace {
+
+std::string setKey(const std::string& key, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "solver.%s=%.17g", key.c_str(), value);
+    return text;
+}
+
+Family toleranceFamily(const std::string& method, const std::string& label, const std::vector<double>& rtols,
+                       const std::vector<std::string>& common = {}) {
+    Family f{method, label, {}};
+    for (double rtol : rtols) {
+        SweepPoint v{"rtol=" + shortNumber(rtol), common};
+        v.overrides.push_back("solver.method=" + method);
+        v.overrides.push_back(setKey("rtol", rtol));
+        // atol far below rtol: the longitudinal tip trace U is ~1e-3 of the others and must
+        // not be judged by the absolute tolerance alone
+        v.overrides.push_back(setKey("atol", rtol * 1e-4));
+        f.points.push_back(v);
+    }
+    return f;
+}
+
+Family newmarkFamily(double hhtAlpha) {
+    Family f{"newmark", hhtAlpha == 0.0 ? "newmark avg. accel." : "newmark HHT a=" + shortNumber(hhtAlpha), {}};
+    for (double dt : {1e-2, 3e-3, 1e-3, 3e-4})
+        f.points.push_back({"dt=" + shortNumber(dt),
+                              {"solver.method=newmark", setKey("dt", dt), setKey("hht_alpha", hhtAlpha)}});
+    return f;
+}
+
+}  // namespace
+
+std::vector<Family> familiesOf(const std::string& method, double rk4Limit) {
+    if (method == "rk4") {
+        // 1.05 × the limit is meant to blow up: it shows the limit is where it is claimed
+        Family f{"rk4", "rk4", {}};
+        for (double k : {1.05, 0.95, 0.5, 0.25})
+            f.points.push_back({"dt=" + shortNumber(k) + "*limit", {"solver.method=rk4", setKey("dt", k * rk4Limit)}});
+        return {f};
+    }
+    if (method == "dopri5") return {toleranceFamily("dopri5", "dopri5", {1e-4, 1e-6, 1e-8, 1e-10})};
+    if (method == "newmark") return {newmarkFamily(0.0), newmarkFamily(-0.05)};
+    if (method == "cvode-bdf")
+        return {toleranceFamily("cvode-bdf", "cvode-bdf order 2", {1e-5, 1e-6, 1e-7, 1e-8, 1e-9}, {"solver.max_order=2"}),
+                toleranceFamily("cvode-bdf", "cvode-bdf order 5", {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}, {"solver.max_order=5"})};
+    if (method == "arkode-dirk") return {toleranceFamily("arkode-dirk", "arkode-dirk", {1e-4, 1e-5, 1e-6, 1e-7, 1e-8})};
+    if (method == "modal") {
+        Family f{"modal", "modal (rtol 1e-8)", {}};
+        for (int m : {6, 12, 24})
+            f.points.push_back({"modes=" + std::to_string(m),
+                                  {"solver.method=modal", "solver.modes=" + std::to_string(m), setKey("rtol", 1e-8),
+                                   setKey("atol", 1e-10)}});
+        return {f};
+    }
+    throw std::invalid_argument("unknown method '" + method + "'");
+}
+
+}  // namespace rfem::app::bench

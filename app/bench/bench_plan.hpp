@@ -1,0 +1,34 @@
+// What `rfem bench` runs: for each method its settings, grouped in families (one line of the
+// work-precision chart each), loosest (cheapest) first so that a family can stop at its first
+// timeout. Pure data, no solving.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rfem::app::bench {
+
+/// One run of a sweep: scene overrides on top of the scene and beam.n.
+struct SweepPoint {
+    std::string setting;                 ///< Short, e.g. "dt=0.95*limit" or "rtol=1e-06".
+    std::vector<std::string> overrides;  ///< "solver.key=value".
+};
+
+/// Settings of one method that form one line of the chart, e.g. "cvode-bdf order 2".
+struct Family {
+    std::string method;  ///< A method name (maybe not in methodNames(): then skipped).
+    std::string label;   ///< Legend text, ASCII.
+    std::vector<SweepPoint> points;
+};
+
+/// The methods the bench knows how to sweep, in the order of the report.
+const std::vector<std::string>& benchMethodNames();
+
+/// The families of `method` at a link whose RK4 stability limit is `rk4Limit` [s]. Throws
+/// std::invalid_argument for a name not in benchMethodNames().
+std::vector<Family> familiesOf(const std::string& method, double rk4Limit);
+
+/// "1e-06"-style short number for settings.
+std::string shortNumber(double v);
+
+}  // namespace rfem::app::bench

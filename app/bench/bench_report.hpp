@@ -1,0 +1,20 @@
+// The text summary of `rfem bench`: per n and family the most accurate run and the cheapest one
+// within the displacement target, then the fastest method to the target at each n.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bench/bench_record.hpp"
+
+namespace rfem::app::bench {
+
+constexpr double kTargetDisplacementError = 1e-5;  ///< [m], the accuracy the summary asks for.
+
+/// The cheapest ok record at `n` whose maxDisplacementError() ≤ target; null if none.
+const BenchRecord* fastestToTarget(const std::vector<BenchRecord>& records, int n, double target);
+
+/// The one-screen table (ASCII).
+std::string summaryTable(const std::vector<BenchRecord>& records, const std::vector<int>& ns);
+
+}  // namespace rfem::app::bench

@@ -1,0 +1,78 @@
+#include "bench/budgeted_pool.hpp"
+
+#include <pthread.h>
+#include <time.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+namespace rfem::app::bench {
+namespace {
+
+double cpuSecondsOf(clockid_t clock) {
+    timespec ts{};
+    clock_gettime(clock, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+class WorkerSlot final : public RunBudget {
+public:
+    std::atomic<bool> cancel{false};
+
+    void bindToCurrentThread() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pthread_getcpuclockid(pthread_self(), &clock_);
+    }
+    const std::atomic<bool>* start(bool budgeted) override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        cancel = false;
+        armed_ = budgeted;
+        startCpu_ = cpuSecondsOf(clock_);
+        return &cancel;
+    }
+    void finish() override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        armed_ = false;
+    }
+    // Called by the watchdog. The worker thread lives until every slot is unbound, so its
+    // clock stays valid while armed.
+    void enforce(double budgetSeconds) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (armed_ && cpuSecondsOf(clock_) - startCpu_ > budgetSeconds) cancel = true;
+    }
+
+private:
+    std::mutex mutex_;
+    clockid_t clock_{};
+    bool armed_ = false;
+    double startCpu_ = 0.0;
+};
+
+}  // namespace
+
+void runBudgeted(const std::vector<BudgetedTask>& tasks, int workers, double budgetSeconds) {
+    if (workers < 1) workers = 1;
+    std::vector<std::unique_ptr<WorkerSlot>> slots;
+    for (int k = 0; k < workers; ++k) slots.push_back(std::make_unique<WorkerSlot>());
+    std::atomic<size_t> next{0};
+    std::atomic<bool> allDone{false};
+
+    std::thread watchdog([&] {
+        while (!allDone) {
+            for (auto& slot : slots) slot->enforce(budgetSeconds);
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+    });
+    std::vector<std::thread> threads;
+    for (int k = 0; k < workers; ++k)
+        threads.emplace_back([&, k] {
+            slots[k]->bindToCurrentThread();
+            for (size_t i = next++; i < tasks.size(); i = next++) tasks[i](*slots[k]);
+        });
+    for (std::thread& t : threads) t.join();
+    allDone = true;
+    watchdog.join();
+}
+
+}  // namespace rfem::app::bench

@@ -1,0 +1,134 @@
+#include "plot/work_precision_chart.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plot/log_axis.hpp"
+
+namespace rfem::plot {
+namespace {
+
+const ImU32 kBackground = IM_COL32(22, 24, 28, 255);
+const ImU32 kFrame = IM_COL32(150, 155, 165, 255);
+const ImU32 kGrid = IM_COL32(55, 60, 68, 255);
+const ImU32 kMinorGrid = IM_COL32(36, 39, 45, 255);
+const ImU32 kText = IM_COL32(220, 222, 228, 255);
+const ImU32 kFailed = IM_COL32(235, 60, 50, 255);
+
+struct Range {
+    double lo = INFINITY, hi = -INFINITY;
+    void add(double v) {
+        if (v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+};
+
+void drawCross(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
+    d->AddLine(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), color, 2.2f);
+    d->AddLine(ImVec2(c.x - r, c.y + r), ImVec2(c.x + r, c.y - r), color, 2.2f);
+}
+
+}  // namespace
+
+ImU32 seriesColor(size_t index) {
+    static const ImU32 palette[] = {
+        IM_COL32(90, 170, 255, 255),  IM_COL32(255, 170, 60, 255),  IM_COL32(110, 210, 110, 255),
+        IM_COL32(200, 130, 255, 255), IM_COL32(255, 230, 90, 255),  IM_COL32(80, 220, 220, 255),
+        IM_COL32(255, 120, 190, 255), IM_COL32(180, 180, 180, 255), IM_COL32(160, 120, 70, 255),
+        IM_COL32(150, 255, 190, 255),
+    };
+    return palette[index % (sizeof palette / sizeof palette[0])];
+}
+
+void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const LogChartSpec& chart) {
+    const float font = ImGui::GetFontSize();
+    d->AddRectFilled(topLeft, bottomRight, kBackground);
+
+    Range xs, ys;
+    for (const LogSeries& s : chart.series) {
+        for (double v : s.x) xs.add(v);
+        for (double v : s.y) ys.add(v);
+        for (double v : s.failedX) xs.add(v);
+    }
+    if (chart.xLo < chart.xHi) xs.lo = chart.xLo, xs.hi = chart.xHi;
+    if (chart.yLo < chart.yHi) ys.lo = chart.yLo, ys.hi = chart.yHi;
+    const LogAxis xAxis = makeLogAxis(xs.lo, xs.hi, 8), yAxis = makeLogAxis(ys.lo, ys.hi, 12);
+
+    // data area: room for tick labels left, axis label below, title and failure band above
+    const ImVec2 min(topLeft.x + 5.0f * font, topLeft.y + 4.2f * font);
+    const ImVec2 max(bottomRight.x - 1.2f * font, bottomRight.y - 3.4f * font);
+    if (max.x - min.x < 4 * font || max.y - min.y < 4 * font) return;
+    const float bandY = min.y - 1.2f * font;  // the failure band, above the top decade
+    auto toX = [&](double v) { return min.x + static_cast<float>(xAxis.fraction(v)) * (max.x - min.x); };
+    auto toY = [&](double v) { return max.y - static_cast<float>(yAxis.fraction(v)) * (max.y - min.y); };
+
+    // grid: decades, and faint 2..9 lines when decades are few enough to show them
+    for (const LogAxis* axis : {&xAxis, &yAxis}) {
+        const bool isX = axis == &xAxis;
+        const int decades = axis->hiExponent - axis->loExponent;
+        for (int e = axis->loExponent; e < axis->hiExponent && decades <= 8; ++e)
+            for (int m = 2; m <= 9; ++m) {
+                const double v = m * std::pow(10.0, e);
+                if (isX) d->AddLine(ImVec2(toX(v), min.y), ImVec2(toX(v), max.y), kMinorGrid);
+                else d->AddLine(ImVec2(min.x, toY(v)), ImVec2(max.x, toY(v)), kMinorGrid);
+            }
+        for (int e : axis->tickExponents) {
+            const double v = std::pow(10.0, e);
+            const std::string label = decadeLabel(e);
+            const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+            if (isX) {
+                d->AddLine(ImVec2(toX(v), min.y), ImVec2(toX(v), max.y), kGrid);
+                d->AddText(ImVec2(toX(v) - 0.5f * size.x, max.y + 0.4f * font), kText, label.c_str());
+            } else {
+                d->AddLine(ImVec2(min.x, toY(v)), ImVec2(max.x, toY(v)), kGrid);
+                d->AddText(ImVec2(min.x - 0.5f * font - size.x, toY(v) - 0.5f * size.y), kText, label.c_str());
+            }
+        }
+    }
+    d->AddRect(min, max, kFrame);
+
+    // lines and markers, clipped to the data area (and the band for the crosses)
+    d->PushClipRect(ImVec2(min.x - 6, bandY - 0.8f * font), ImVec2(max.x + 6, max.y + 6), true);
+    for (const LogSeries& s : chart.series) {
+        std::vector<ImVec2> points;
+        for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
+            if (s.x[i] > 0 && s.y[i] > 0 && std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+                points.emplace_back(toX(s.x[i]), toY(s.y[i]));
+        if (points.size() >= 2) d->AddPolyline(points.data(), static_cast<int>(points.size()), s.color, 0, 1.8f);
+        for (const ImVec2& p : points) d->AddCircleFilled(p, 0.28f * font, s.color);
+        for (double x : s.failedX)
+            if (x > 0 && std::isfinite(x)) {
+                drawCross(d, ImVec2(toX(x), bandY), 0.3f * font, kFailed);
+                d->AddCircleFilled(ImVec2(toX(x), bandY + 0.55f * font), 0.14f * font, s.color);  // whose cross
+            }
+    }
+    d->PopClipRect();
+
+    // title, axis labels
+    const ImVec2 titleSize = ImGui::CalcTextSize(chart.title.c_str());
+    d->AddText(ImVec2(0.5f * (min.x + max.x - titleSize.x), topLeft.y + 0.4f * font), kText, chart.title.c_str());
+    d->AddText(ImVec2(topLeft.x + 0.4f * font, topLeft.y + 1.8f * font), kText, chart.yLabel.c_str());
+    const ImVec2 xLabelSize = ImGui::CalcTextSize(chart.xLabel.c_str());
+    d->AddText(ImVec2(0.5f * (min.x + max.x - xLabelSize.x), max.y + 1.8f * font), kText, chart.xLabel.c_str());
+
+    // legend in the lower left corner of the data area (errors fall to the right: it stays clear)
+    float width = ImGui::CalcTextSize(chart.failedLabel.c_str()).x;
+    for (const LogSeries& s : chart.series) width = std::max(width, ImGui::CalcTextSize(s.label.c_str()).x);
+    const float swatch = 1.6f * font, line = 1.15f * font;
+    const size_t rows = chart.series.size() + 1;
+    const ImVec2 boxMin(min.x + 0.5f * font, max.y - 0.5f * font - line * static_cast<float>(rows) - 0.4f * font);
+    const ImVec2 boxMax(boxMin.x + swatch + width + 1.4f * font, max.y - 0.5f * font);
+    d->AddRectFilled(boxMin, boxMax, IM_COL32(10, 11, 14, 220));
+    d->AddRect(boxMin, boxMax, kGrid);
+    float y = boxMin.y + 0.3f * font;
+    for (const LogSeries& s : chart.series) {
+        const float mid = y + 0.5f * font;
+        d->AddLine(ImVec2(boxMin.x + 0.4f * font, mid), ImVec2(boxMin.x + 0.4f * font + swatch, mid), s.color, 2.0f);
+        d->AddCircleFilled(ImVec2(boxMin.x + 0.4f * font + 0.5f * swatch, mid), 0.25f * font, s.color);
+        d->AddText(ImVec2(boxMin.x + 0.9f * font + swatch, y), kText, s.label.c_str());
+        y += line;
+    }
+    drawCross(d, ImVec2(boxMin.x + 0.4f * font + 0.5f * swatch, y + 0.5f * font), 0.3f * font, kFailed);
+    d->AddText(ImVec2(boxMin.x + 0.9f * font + swatch, y), kText, chart.failedLabel.c_str());
+}
+
+}  // namespace rfem::plot

@@ -1,0 +1,36 @@
+// Log-log charts of `rfem bench` drawn into an ImDrawList: error against CPU time (one line with
+// markers per method family) and error against n. Points that have no error (unstable, failed,
+// timed out) are red crosses in a band above the data, at their CPU time. Needs a current ImGui
+// context for the font; the axis maths is in log_axis.hpp.
+#pragma once
+
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+namespace rfem::plot {
+
+struct LogSeries {
+    std::string label;          ///< Legend text, ASCII.
+    ImU32 color = IM_COL32(255, 255, 255, 255);
+    std::vector<double> x, y;   ///< Points joined in this order; non-positive values are left out.
+    std::vector<double> failedX;  ///< x of points without a y: crosses in the top band.
+};
+
+struct LogChartSpec {
+    std::string title, xLabel, yLabel;  ///< Labels with units, ASCII.
+    std::vector<LogSeries> series;
+    /// Data ranges to show (widened to decades); lo ≥ hi: from the data.
+    double xLo = 0.0, xHi = 0.0, yLo = 0.0, yHi = 0.0;
+    std::string failedLabel = "unstable / failed / timeout (at its CPU time)";  ///< Legend of the crosses.
+};
+
+/// The chart filling [topLeft, bottomRight] (pixels): background, decade grid and labels,
+/// lines with markers, the failure band and a legend.
+void drawLogLogChart(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight, const LogChartSpec& chart);
+
+/// A palette of distinct colours readable on the dark background, by index (wraps around).
+ImU32 seriesColor(size_t index);
+
+}  // namespace rfem::plot
