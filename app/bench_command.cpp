@@ -138,8 +138,13 @@ int benchCommand(const BenchCommandOptions& options) {
         }
         references.push_back(p);
     }
+    // HHT damping: average acceleration's Newton iteration fails on the spin-up at n = 48; the
+    // small O(dt^2) error it adds is far below the discretisation errors this run judges
     const size_t convergenceIndex = referenceSpecs.size();
-    referenceSpecs.push_back(newmarkReference(convergenceN, h));
+    RunSpec convergenceSpec = newmarkReference(convergenceN, h);
+    convergenceSpec.setting += " hht_alpha=-0.05";
+    convergenceSpec.overrides.back() = "solver.hht_alpha=-0.05";
+    referenceSpecs.push_back(convergenceSpec);
 
     // the sweep: one task per family and n; a family stops at its first timeout
     struct FamilyTask {
@@ -187,32 +192,44 @@ int benchCommand(const BenchCommandOptions& options) {
         tasks.push_back([&, t](RunBudget& budget) {
             const FamilyTask& task = familyTasks[t];
             bool overBudget = false;
+            double previousCpu = 0.0;
             for (size_t i = 0; i < task.family.points.size(); ++i) {
                 const SweepPoint& point = task.family.points[i];
                 RunOutcome& out = sweep[task.first + i];
-                if (overBudget) {
+                const double predicted = previousCpu * point.costOverPrevious;
+                if (overBudget || predicted > options.budgetSeconds) {
                     out.record.method = task.family.method, out.record.family = task.family.label;
                     out.record.n = task.n, out.record.setting = point.setting;
                     out.record.status = BenchStatus::Timeout;
-                    out.record.message = "not run: a cheaper setting of this family already exceeded the budget";
+                    char why[160];
+                    if (overBudget)
+                        std::snprintf(why, sizeof why, "not run: a cheaper setting of this family exceeded the budget");
+                    else
+                        std::snprintf(why, sizeof why, "not run: predicted %.3g s CPU from the previous setting's %.3g s",
+                                      predicted, previousCpu);
+                    out.record.message = why;
+                    overBudget = true;
                 } else {
                     out = runSpec(scene, options.scenePath,
                                   {task.n, task.family.method, task.family.label, point.setting, point.overrides, true},
                                   budget);
                     overBudget = out.record.status == BenchStatus::Timeout;
+                    previousCpu = out.record.cpuSeconds;
                 }
                 report(out.record);
             }
         });
     runBudgeted(tasks, options.jobs, options.budgetSeconds);
 
-    for (const RunOutcome& r : referenceOutcomes)
-        if (r.record.status != BenchStatus::Ok) {
+    for (size_t k = 0; k < referenceOutcomes.size(); ++k) {
+        const RunOutcome& r = referenceOutcomes[k];
+        if (k != convergenceIndex && r.record.status != BenchStatus::Ok) {
             std::cerr << "rfem bench: the reference run " << r.record.method << " " << r.record.setting
                       << " at n = " << r.record.n << " did not succeed (" << benchStatusName(r.record.status)
                       << "): " << r.record.message << "\n";
             return 3;
         }
+    }
 
     // references, their error estimates and the check against a second method
     std::vector<TipSeries> referenceTraces;
@@ -254,13 +271,22 @@ int benchCommand(const BenchCommandOptions& options) {
     }
 
     // discretisation: the reference at each n against newmark dt = h at twice the largest n
+    // (if that run fails, against the largest n)
+    const RunOutcome& finest = referenceOutcomes[convergenceIndex];
+    const bool finestOk = finest.record.status == BenchStatus::Ok;
+    const TipSeries& convergenceReference = finestOk ? finest.traces : referenceTraces.back();
+    const int referenceN = finestOk ? convergenceN : ns.back();
+    if (!finestOk)
+        std::printf("the run at n = %d for the convergence chart %s (%s); compared against n = %d instead\n",
+                    convergenceN, benchStatusName(finest.record.status).c_str(), finest.record.message.c_str(), referenceN);
     std::vector<ConvergencePoint> convergence;
     for (size_t k = 0; k < ns.size(); ++k)
-        convergence.push_back({ns[k], compareTraces(referenceTraces[k], referenceOutcomes[convergenceIndex].traces).maxRel});
+        if (ns[k] != referenceN)
+            convergence.push_back({ns[k], compareTraces(referenceTraces[k], convergenceReference).maxRel});
     char convergenceTitle[200];
     std::snprintf(convergenceTitle, sizeof convergenceTitle,
-                  "Discretisation error vs n: each n against n = %d (newmark dt=%.3g s; time error < 1e-7 m)",
-                  convergenceN, h);
+                  "Discretisation error vs n: each n against n = %d (time integration error < 1e-6 of the peaks)",
+                  referenceN);
 
     const std::filesystem::path dir(options.outputDir);
     try {
@@ -279,7 +305,7 @@ int benchCommand(const BenchCommandOptions& options) {
     }
 
     std::printf("\n%s\n", summaryTable(records, ns).c_str());
-    std::printf("discretisation error (max over traces, relative) against n = %d:", convergenceN);
+    std::printf("discretisation error (max over traces, relative) against n = %d:", referenceN);
     for (const ConvergencePoint& p : convergence)
         std::printf("  n = %d: %.2e", p.n, *std::max_element(p.maxRel.begin(), p.maxRel.end()));
     std::printf("\nwrote %s, %s, %s\n", (dir / "work_precision.csv").c_str(), (dir / "work_precision.png").c_str(),

@@ -9,7 +9,7 @@
 namespace rfem::app::bench {
 namespace {
 
-constexpr int kPanelWidth = 640, kPanelHeight = 660;
+constexpr int kPanelWidth = 640, kPanelHeight = 660, kLegendHeight = 100;
 
 // Families in order of first appearance: their colours stay the same across panels.
 std::vector<std::string> familyOrder(const std::vector<BenchRecord>& records) {
@@ -56,12 +56,20 @@ render::RgbaImage workPrecisionChart(const std::vector<BenchRecord>& records, co
         }
         panels.push_back(panel);
     }
-    for (plot::LogChartSpec& p : panels) p.xLo = xLo, p.xHi = xHi, p.yLo = yLo, p.yHi = yHi;
-    OffscreenImages offscreen(kPanelWidth * static_cast<int>(std::max<size_t>(1, panels.size())), kPanelHeight);
+    // same axes in every panel, so the panels compare at a glance; one legend below them all
+    for (plot::LogChartSpec& p : panels)
+        p.xLo = xLo, p.xHi = xHi, p.yLo = yLo, p.yHi = yHi, p.legend = plot::LegendPlace::None;
+    OffscreenImages offscreen(kPanelWidth * static_cast<int>(std::max<size_t>(1, panels.size())),
+                              kPanelHeight + kLegendHeight);
     return offscreen.chart([&](ImDrawList* d, ImVec2 size) {
+        d->AddRectFilled(ImVec2(0, 0), size, IM_COL32(22, 24, 28, 255));
         for (size_t k = 0; k < panels.size(); ++k)
             plot::drawLogLogChart(d, ImVec2(static_cast<float>(k) * kPanelWidth, 0),
-                                  ImVec2(static_cast<float>(k + 1) * kPanelWidth - 4, size.y), panels[k]);
+                                  ImVec2(static_cast<float>(k + 1) * kPanelWidth - 4, kPanelHeight), panels[k]);
+        if (!panels.empty())
+            plot::drawLegendStrip(d, ImVec2(5.0f * ImGui::GetFontSize(), kPanelHeight + 4.0f),
+                                  size.x - 6.0f * ImGui::GetFontSize(), panels.front().series,
+                                  plot::LogChartSpec{}.failedLabel);
     });
 }
 
@@ -78,7 +86,8 @@ render::RgbaImage convergenceChart(const std::vector<ConvergencePoint>& points, 
         for (const ConvergencePoint& p : points) s.x.push_back(p.n), s.y.push_back(p.maxRel[k]);
         chart.series.push_back(s);
     }
-    chart.failedLabel = "(no failed runs here)";
+    chart.legend = plot::LegendPlace::UpperRight;
+    for (const ConvergencePoint& p : points) chart.xMarks.push_back(p.n);
     OffscreenImages offscreen(900, 660);
     return offscreen.chart([&](ImDrawList* d, ImVec2 size) { plot::drawLogLogChart(d, ImVec2(0, 0), size, chart); });
 }

@@ -53,15 +53,21 @@ std::vector<Family> familiesOf(const std::string& method, double rk4Limit) {
     if (method == "rk4") {
         // 1.05 × the limit is meant to blow up: it shows the limit is where it is claimed
         Family f{"rk4", "rk4", {}};
-        for (double k : {1.05, 0.95, 0.5, 0.25})
-            f.points.push_back({"dt=" + shortNumber(k) + "*limit", {"solver.method=rk4", setKey("dt", k * rk4Limit)}});
+        double previous = 0.0;
+        for (double k : {1.05, 0.95, 0.5, 0.25}) {
+            f.points.push_back({"dt=" + shortNumber(k) + "*limit", {"solver.method=rk4", setKey("dt", k * rk4Limit)},
+                                previous > 0.0 ? previous / k : 0.0});
+            previous = k;
+        }
         return {f};
     }
-    if (method == "dopri5") return {toleranceFamily("dopri5", "dopri5", {1e-4, 1e-6, 1e-8, 1e-10})};
+    // dopri5 and BDF order 5 are stability-limited here: their cost hardly changes with the
+    // tolerance, so three settings show their line
+    if (method == "dopri5") return {toleranceFamily("dopri5", "dopri5", {1e-4, 1e-7, 1e-10})};
     if (method == "newmark") return {newmarkFamily(0.0), newmarkFamily(-0.05)};
     if (method == "cvode-bdf")
         return {toleranceFamily("cvode-bdf", "cvode-bdf order 2", {1e-5, 1e-6, 1e-7, 1e-8, 1e-9}, {"solver.max_order=2"}),
-                toleranceFamily("cvode-bdf", "cvode-bdf order 5", {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}, {"solver.max_order=5"})};
+                toleranceFamily("cvode-bdf", "cvode-bdf order 5", {1e-4, 1e-6, 1e-8}, {"solver.max_order=5"})};
     if (method == "arkode-dirk") return {toleranceFamily("arkode-dirk", "arkode-dirk", {1e-4, 1e-5, 1e-6, 1e-7, 1e-8})};
     if (method == "modal") {
         Family f{"modal", "modal (rtol 1e-8)", {}};

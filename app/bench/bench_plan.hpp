@@ -12,6 +12,9 @@ namespace rfem::app::bench {
 struct SweepPoint {
     std::string setting;                 ///< Short, e.g. "dt=0.95*limit" or "rtol=1e-06".
     std::vector<std::string> overrides;  ///< "solver.key=value".
+    /// CPU time of this point over the previous one's when known (fixed steps: the step ratio),
+    /// else 0: a point predicted over the budget is not run.
+    double costOverPrevious = 0.0;
 };
 
 /// Settings of one method that form one line of the chart, e.g. "cvode-bdf order 2".

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "plot/log_axis.hpp"
 
@@ -21,6 +22,8 @@ struct Range {
         if (v > 0.0 && std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     }
 };
+
+float legendHeight(size_t rows, float font) { return 1.15f * font * static_cast<float>(rows) + 0.6f * font; }
 
 void drawCross(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
     d->AddLine(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), color, 2.2f);
@@ -54,10 +57,10 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
     const LogAxis xAxis = makeLogAxis(xs.lo, xs.hi, 8), yAxis = makeLogAxis(ys.lo, ys.hi, 12);
 
     // data area: room for tick labels left, axis label below, title and failure band above
-    const ImVec2 min(topLeft.x + 5.0f * font, topLeft.y + 4.2f * font);
+    const ImVec2 min(topLeft.x + 5.0f * font, topLeft.y + 5.0f * font);
     const ImVec2 max(bottomRight.x - 1.2f * font, bottomRight.y - 3.4f * font);
     if (max.x - min.x < 4 * font || max.y - min.y < 4 * font) return;
-    const float bandY = min.y - 1.2f * font;  // the failure band, above the top decade
+    const float bandY = min.y - 1.3f * font;  // the failure band, above the top decade
     auto toX = [&](double v) { return min.x + static_cast<float>(xAxis.fraction(v)) * (max.x - min.x); };
     auto toY = [&](double v) { return max.y - static_cast<float>(yAxis.fraction(v)) * (max.y - min.y); };
 
@@ -77,14 +80,28 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
             const ImVec2 size = ImGui::CalcTextSize(label.c_str());
             if (isX) {
                 d->AddLine(ImVec2(toX(v), min.y), ImVec2(toX(v), max.y), kGrid);
-                d->AddText(ImVec2(toX(v) - 0.5f * size.x, max.y + 0.4f * font), kText, label.c_str());
+                if (chart.xMarks.empty())  // marks label the axis instead
+                    d->AddText(ImVec2(toX(v) - 0.5f * size.x, max.y + 0.4f * font), kText, label.c_str());
             } else {
                 d->AddLine(ImVec2(min.x, toY(v)), ImVec2(max.x, toY(v)), kGrid);
                 d->AddText(ImVec2(min.x - 0.5f * font - size.x, toY(v) - 0.5f * size.y), kText, label.c_str());
             }
         }
     }
+    for (double v : chart.xMarks) {
+        char label[32];
+        std::snprintf(label, sizeof label, "%g", v);
+        const ImVec2 size = ImGui::CalcTextSize(label);
+        d->AddLine(ImVec2(toX(v), min.y), ImVec2(toX(v), max.y), kGrid);
+        d->AddText(ImVec2(toX(v) - 0.5f * size.x, max.y + 0.4f * font), kText, label);
+    }
     d->AddRect(min, max, kFrame);
+    bool anyFailed = false;
+    for (const LogSeries& s : chart.series) anyFailed |= !s.failedX.empty();
+    if (anyFailed) {
+        const ImVec2 size = ImGui::CalcTextSize("no result");
+        d->AddText(ImVec2(min.x - 0.4f * font - size.x, bandY - 0.5f * size.y), kFailed, "no result");
+    }
 
     // lines and markers, clipped to the data area (and the band for the crosses)
     d->PushClipRect(ImVec2(min.x - 6, bandY - 0.8f * font), ImVec2(max.x + 6, max.y + 6), true);
@@ -110,25 +127,44 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
     const ImVec2 xLabelSize = ImGui::CalcTextSize(chart.xLabel.c_str());
     d->AddText(ImVec2(0.5f * (min.x + max.x - xLabelSize.x), max.y + 1.8f * font), kText, chart.xLabel.c_str());
 
-    // legend in the lower left corner of the data area (errors fall to the right: it stays clear)
-    float width = ImGui::CalcTextSize(chart.failedLabel.c_str()).x;
+    if (chart.legend == LegendPlace::None) return;
+    const std::string failed = anyFailed ? chart.failedLabel : "";
+    float width = failed.empty() ? 0.0f : ImGui::CalcTextSize(failed.c_str()).x;
     for (const LogSeries& s : chart.series) width = std::max(width, ImGui::CalcTextSize(s.label.c_str()).x);
-    const float swatch = 1.6f * font, line = 1.15f * font;
-    const size_t rows = chart.series.size() + 1;
-    const ImVec2 boxMin(min.x + 0.5f * font, max.y - 0.5f * font - line * static_cast<float>(rows) - 0.4f * font);
-    const ImVec2 boxMax(boxMin.x + swatch + width + 1.4f * font, max.y - 0.5f * font);
-    d->AddRectFilled(boxMin, boxMax, IM_COL32(10, 11, 14, 220));
-    d->AddRect(boxMin, boxMax, kGrid);
-    float y = boxMin.y + 0.3f * font;
-    for (const LogSeries& s : chart.series) {
-        const float mid = y + 0.5f * font;
-        d->AddLine(ImVec2(boxMin.x + 0.4f * font, mid), ImVec2(boxMin.x + 0.4f * font + swatch, mid), s.color, 2.0f);
-        d->AddCircleFilled(ImVec2(boxMin.x + 0.4f * font + 0.5f * swatch, mid), 0.25f * font, s.color);
-        d->AddText(ImVec2(boxMin.x + 0.9f * font + swatch, y), kText, s.label.c_str());
-        y += line;
+    width += 3.6f * font;
+    const float height = legendHeight(chart.series.size() + (failed.empty() ? 0 : 1), font);
+    const ImVec2 at = chart.legend == LegendPlace::LowerLeft
+                          ? ImVec2(min.x + 0.5f * font, max.y - 0.5f * font - height)
+                          : ImVec2(max.x - 0.5f * font - width, min.y + 0.5f * font);
+    drawLegendStrip(d, at, width, chart.series, failed);
+}
+
+float drawLegendStrip(ImDrawList* d, ImVec2 topLeft, float width, const std::vector<LogSeries>& series,
+                      const std::string& failedLabel) {
+    const float font = ImGui::GetFontSize(), swatch = 1.6f * font;
+    float column = failedLabel.empty() ? 0.0f : ImGui::CalcTextSize(failedLabel.c_str()).x;
+    for (const LogSeries& s : series) column = std::max(column, ImGui::CalcTextSize(s.label.c_str()).x);
+    column += swatch + 2.0f * font;
+    const size_t entries = series.size() + (failedLabel.empty() ? 0 : 1);
+    const size_t columns = std::max<size_t>(1, std::min(entries, static_cast<size_t>(width / column)));
+    const size_t rows = (entries + columns - 1) / columns;
+    const float height = legendHeight(rows, font);
+    d->AddRectFilled(topLeft, ImVec2(topLeft.x + width, topLeft.y + height), IM_COL32(10, 11, 14, 220));
+    d->AddRect(topLeft, ImVec2(topLeft.x + width, topLeft.y + height), kGrid);
+    for (size_t k = 0; k < entries; ++k) {
+        const float x = topLeft.x + 0.4f * font + static_cast<float>(k / rows) * column;
+        const float y = topLeft.y + 0.3f * font + static_cast<float>(k % rows) * 1.15f * font;
+        const ImVec2 mid(x + 0.5f * swatch, y + 0.5f * font);
+        if (k < series.size()) {
+            d->AddLine(ImVec2(x, mid.y), ImVec2(x + swatch, mid.y), series[k].color, 2.0f);
+            d->AddCircleFilled(mid, 0.25f * font, series[k].color);
+            d->AddText(ImVec2(x + swatch + 0.5f * font, y), kText, series[k].label.c_str());
+        } else {
+            drawCross(d, mid, 0.3f * font, kFailed);
+            d->AddText(ImVec2(x + swatch + 0.5f * font, y), kText, failedLabel.c_str());
+        }
     }
-    drawCross(d, ImVec2(boxMin.x + 0.4f * font + 0.5f * swatch, y + 0.5f * font), 0.3f * font, kFailed);
-    d->AddText(ImVec2(boxMin.x + 0.9f * font + swatch, y), kText, chart.failedLabel.c_str());
+    return height;
 }
 
 }  // namespace rfem::plot

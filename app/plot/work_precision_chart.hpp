@@ -18,13 +18,22 @@ struct LogSeries {
     std::vector<double> failedX;  ///< x of points without a y: crosses in the top band.
 };
 
+enum class LegendPlace { None, LowerLeft, UpperRight };
+
 struct LogChartSpec {
     std::string title, xLabel, yLabel;  ///< Labels with units, ASCII.
     std::vector<LogSeries> series;
     /// Data ranges to show (widened to decades); lo ≥ hi: from the data.
     double xLo = 0.0, xHi = 0.0, yLo = 0.0, yHi = 0.0;
     std::string failedLabel = "unstable / failed / timeout (at its CPU time)";  ///< Legend of the crosses.
+    LegendPlace legend = LegendPlace::LowerLeft;
+    std::vector<double> xMarks;  ///< Extra labelled x ticks (e.g. the n of the runs), "%g".
 };
+
+/// A legend of `series` (and of the failure crosses if `failedLabel` is not empty) in rows of
+/// columns filling [topLeft, topLeft + width]; returns its height [px].
+float drawLegendStrip(ImDrawList* drawList, ImVec2 topLeft, float width, const std::vector<LogSeries>& series,
+                      const std::string& failedLabel);
 
 /// The chart filling [topLeft, bottomRight] (pixels): background, decade grid and labels,
 /// lines with markers, the failure band and a legend.

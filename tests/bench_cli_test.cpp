@@ -1,0 +1,161 @@
+// `rfem bench` as a separate process: a small study writes a well-formed CSV and both charts,
+// the over-limit RK4 step is marked unstable, the CPU budget cancels runs, and bad input exits 2.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/png_image.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+struct Process {
+    int status = -1;
+    std::string out, err;
+};
+
+// CSV fields of one line; quoted fields may hold commas and doubled quotes.
+std::vector<std::string> csvFields(const std::string& line) {
+    std::vector<std::string> fields(1);
+    bool inQuotes = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (c == '"' && inQuotes && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
+        else if (c == '"') inQuotes = !inQuotes;
+        else if (c == ',' && !inQuotes) fields.emplace_back();
+        else fields.back() += c;
+    }
+    return fields;
+}
+
+// Rows of the CSV as column name -> field.
+std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p, std::vector<std::string>& header) {
+    std::istringstream in(readFile(p));
+    std::string line;
+    std::getline(in, line);
+    header = csvFields(line);
+    std::vector<std::map<std::string, std::string>> rows;
+    while (std::getline(in, line)) {
+        const auto fields = csvFields(line);
+        EXPECT_EQ(fields.size(), header.size()) << line;
+        std::map<std::string, std::string> row;
+        for (size_t k = 0; k < fields.size() && k < header.size(); ++k) row[header[k]] = fields[k];
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+class BenchCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string templ = (fs::temp_directory_path() / "rfem-bench-test-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(templ.data()), nullptr);
+        dir_ = templ;
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+    Process rfem(const std::string& args) const {
+        const std::string out = dir_.string() + ".stdout", err = dir_.string() + ".stderr";
+        const std::string command = quoted(RFEM_BINARY) + " " + args + " > " + quoted(out) + " 2> " + quoted(err);
+        Process r;
+        const int raw = std::system(command.c_str());
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        r.out = readFile(out), r.err = readFile(err);
+        fs::remove(out), fs::remove(err);
+        return r;
+    }
+    std::string spinup() const { return quoted(rfem::test::scenePath("spinup.toml")); }
+    fs::path out() const { return dir_ / "bench"; }
+
+    fs::path dir_;
+};
+
+TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
+    const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) +
+                           " --n 3 --methods rk4,newmark,arkode-dirk --set time.end=1 -q");
+    ASSERT_EQ(p.status, 0) << p.err << p.out;
+    std::vector<std::string> header;
+    const auto rows = readCsv(out() / "work_precision.csv", header);
+    for (const char* column : {"method", "n", "setting", "status", "rel_err_max", "abs_err_U2_m", "cpu_s", "steps",
+                               "rhs_evals", "jacobian_evals"})
+        EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
+    ASSERT_EQ(rows.size(), 4u + 8u + 5u);  // rk4, newmark x 2 families, arkode-dirk
+    for (const auto& row : rows) {
+        EXPECT_EQ(row.at("n"), "3");
+        const std::string& status = row.at("status");
+        EXPECT_TRUE(status == "ok" || status == "unstable" || status == "unavailable") << status;
+        if (row.at("method") == "rk4" && row.at("setting") == "dt=1.05*limit") {
+            EXPECT_EQ(status, "unstable");  // above 2 sqrt(2) / omega_max
+            EXPECT_EQ(row.at("rel_err_max"), "");
+        }
+        if (row.at("method") == "newmark") {
+            EXPECT_EQ(status, "ok");
+            EXPECT_GT(std::stod(row.at("rel_err_max")), 0.0);
+            EXPECT_LT(std::stod(row.at("rel_err_max")), 1.0);
+            EXPECT_GT(std::stod(row.at("cpu_s")), 0.0);
+        }
+    }
+    for (const char* png : {"work_precision.png", "convergence.png"}) {
+        const rfem::render::RgbaImage image = rfem::render::readPngFile((out() / png).string());
+        EXPECT_GT(image.width, 600) << png;
+        EXPECT_GT(image.height, 600) << png;
+    }
+    EXPECT_NE(p.out.find("fastest to a max tip displacement error <= 1e-5 m"), std::string::npos) << p.out;
+}
+
+TEST_F(BenchCli, RunsOverTheCpuBudgetAreCancelledAsTimeout) {
+    // dopri5 is stability-limited: 30 s of the spin-up take far more than 0.05 s of CPU
+    const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) +
+                           " --n 3 --methods dopri5 --budget 0.05 -q");
+    ASSERT_EQ(p.status, 0) << p.err << p.out;
+    std::vector<std::string> header;
+    const auto rows = readCsv(out() / "work_precision.csv", header);
+    ASSERT_FALSE(rows.empty());
+    for (const auto& row : rows) EXPECT_EQ(row.at("status"), "timeout") << row.at("setting");
+    EXPECT_LT(std::stod(rows[0].at("cpu_s")), 1.0);  // cancelled soon after the budget
+}
+
+TEST_F(BenchCli, BadInputExits2WithAClearMessage) {
+    struct Case {
+        std::string args, expected;
+    };
+    const std::vector<Case> cases{
+        {"--methods rk4,euler", "unknown method 'euler'"},
+        {"--n 6,zero", "--n: 'zero' is not a number of RFEs"},
+        {"--n 0", "--n: '0'"},
+        {"--budget -1", "--budget: must be > 0"},
+        {"--set beam.nn=3", "beam.nn"},
+    };
+    for (const Case& c : cases) {
+        const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) + " " + c.args);
+        EXPECT_EQ(p.status, 2) << c.args;
+        EXPECT_NE(p.err.find(c.expected), std::string::npos) << c.args << ": " << p.err;
+        EXPECT_FALSE(fs::exists(out() / "work_precision.csv")) << c.args;
+    }
+    const Process missing = rfem("bench /nonexistent/scene.toml -o " + quoted(out().string()));
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.err.find("/nonexistent/scene.toml"), std::string::npos) << missing.err;
+}
+
+}  // namespace
