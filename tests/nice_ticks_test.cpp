@@ -87,3 +87,21 @@ TEST(TickLabel, DecimalsFollowTheStep) {
 
 }  // namespace
 }  // namespace rfem::plot
+
+namespace rfem::plot {
+namespace {
+
+// A tiny range across zero with a small tick budget keeps its scale (it used to blow up to
+// [−50, 0] when only two ticks were allowed).
+TEST(ExpandToNiceRange, SmallBudgetAcrossZeroKeepsTheScale) {
+    for (int maxCount : {1, 2, 3, 5}) {
+        double lo = -2.3e-4, hi = 4e-8;
+        expandToNiceRange(lo, hi, maxCount);
+        EXPECT_LE(lo, -2.3e-4) << maxCount;
+        EXPECT_GE(hi, 4e-8) << maxCount;
+        EXPECT_LT(hi - lo, 1e-2) << maxCount;
+    }
+}
+
+}  // namespace
+}  // namespace rfem::plot

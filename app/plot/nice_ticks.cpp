@@ -48,7 +48,8 @@ Ticks niceTicks(double lo, double hi, int maxCount) {
 void expandToNiceRange(double& lo, double& hi, int maxCount) {
     if (!std::isfinite(lo) || !std::isfinite(hi)) return;
     widenDegenerate(lo, hi);
-    maxCount = std::max(2, maxCount);
+    // a range straddling zero needs ticks below, at and above it: at least three
+    maxCount = std::max(3, maxCount);
     // widening can add a tick at each end, so leave room for two more
     double step = niceStepAtLeast((hi - lo) / std::max(1, maxCount - 3));
     for (;;) {
