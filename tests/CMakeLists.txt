@@ -25,6 +25,7 @@ rfem_test(frequencies_test)
 rfem_test(rotating_beam_test)
 rfem_test(dynamics_test)
 rfem_test(newton_system_test)
+rfem_test(integrators_test)
 rfem_test(scene_loader_test)
 rfem_test(cli_test)
 

@@ -67,6 +67,8 @@ TEST(Dynamics, LinearSpinUpDivergesAndIsReported) {
     const Scene scene = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"linear\""});
     const RunResult r = integrate(Model(scene.model), scene.solver, scene.time);
     EXPECT_EQ(r.status, RunStatus::Diverged);
+    EXPECT_EQ(r.cause, FailureCause::PhysicalInstability) << r.message;
+    EXPECT_NE(r.message.find("positive real eigenvalue"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("linear"), std::string::npos) << r.message;
     ASSERT_GT(r.samples.size(), 100u);
     EXPECT_LT(r.samples.back().t, scene.time.end);

@@ -92,6 +92,10 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.solver.dt, b.solver.dt);
     EXPECT_EQ(a.solver.jacobian, b.solver.jacobian);
     EXPECT_EQ(a.solver.maxSteps, b.solver.maxSteps);
+    EXPECT_EQ(a.solver.maxOrder, b.solver.maxOrder);
+    EXPECT_EQ(a.solver.hhtAlpha, b.solver.hhtAlpha);
+    EXPECT_EQ(a.solver.fixedStep, b.solver.fixedStep);
+    EXPECT_EQ(a.solver.checkStability, b.solver.checkStability);
     EXPECT_EQ(a.solver.divergenceLimit, b.solver.divergenceLimit);
 }
 

@@ -1,5 +1,7 @@
 // The run driver: output grid, sampling, divergence checks, statistics and failure reports.
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <complex>
 #include <cmath>
 #include <ctime>
 #include <sstream>
@@ -33,29 +35,74 @@ bool finiteState(const std::vector<double>& y) {
     return true;
 }
 
-std::string divergenceReport(const Model& model, const SolverOptions& options, const Sample& s,
-                             double limit, const RunStats& stats) {
+bool fixedStepExplicit(const SolverOptions& o) { return o.method == "rk4" || (o.method == "dopri5" && o.fixedStep); }
+
+// Stability limit on undamped modes (imaginary axis) of the fixed-step explicit methods.
+double explicitStabilityLimit(const SolverOptions& o, double omegaMax) {
+    return o.method == "rk4" ? rk4StabilityLimit(omegaMax) : 3.3 / omegaMax;
+}
+
+// The largest real part among the eigenvalues of ∂ẏ/∂y at (t, y), with its imaginary part;
+// dense, so only for models small enough to decompose quickly.
+bool largestGrowthRate(const Model& model, double t, const std::vector<double>& y, std::complex<double>& out) {
+    const int n = model.rfeCount();
+    if (n == 0 || n > 60) return false;
+    BlockJacobian bj;
+    model.stateJacobian(t, y.data(), bj);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(12 * n, 12 * n);
+    for (int i = 0; i < n; ++i) {
+        J.block<12, 12>(12 * i, 12 * i) = bj.diag[i];
+        if (i > 0) J.block<12, 12>(12 * i, 12 * (i - 1)) = bj.lower[i];
+        if (i + 1 < n) J.block<12, 12>(12 * i, 12 * (i + 1)) = bj.upper[i];
+    }
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(J, false);
+    if (es.info() != Eigen::Success) return false;
+    out = es.eigenvalues()[0];
+    for (int k = 1; k < es.eigenvalues().size(); ++k)
+        if (es.eigenvalues()[k].real() > out.real()) out = es.eigenvalues()[k];
+    return true;
+}
+
+// Diagnoses a divergence: an explicit step above its limit is numerical; a linearisation
+// with an eigenvalue of clearly positive real part at the last good state is physical.
+void diagnoseDivergence(const Model& model, const SolverOptions& options, const Sample& bad, const Sample& lastGood,
+                        const std::vector<double>& lastGoodState, double limit, const RunStats& stats, RunResult& result) {
     std::ostringstream msg;
-    msg << options.method << " diverged at t = " << s.t << " s (step " << stats.steps
-        << ", last step size " << stats.lastStepSize << " s): ";
-    if (!std::isfinite(s.tip.U2 + s.tip.U3 + s.tip.theta + s.tip.U))
+    msg << "the solution diverged (" << options.method << ") at t = " << bad.t << " s, step " << stats.steps
+        << ", last step size " << stats.lastStepSize << " s: ";
+    if (!std::isfinite(bad.tip.U2 + bad.tip.U3 + bad.tip.theta + bad.tip.U))
         msg << "the state is no longer finite. ";
     else
-        msg << "the tip displacement (|U2| = " << std::abs(s.tip.U2) << " m, |U3| = "
-            << std::abs(s.tip.U3) << " m) exceeds the divergence limit " << limit << " m. ";
-    if (options.method == "rk4") {
-        const double limitDt = rk4StabilityLimit(estimateOmegaMax(model));
-        if (stats.lastStepSize > limitDt)
-            msg << "Suspected cause: the step " << stats.lastStepSize << " s is above the RK4 stability limit "
-                << limitDt << " s (2√2/ω_max); use solver.dt below it or an implicit method.";
-        else
-            msg << "The step is below the RK4 stability limit " << limitDt
-                << " s, so the growth is likely physical. ";
+        msg << "the tip displacement (|U2| = " << std::abs(bad.tip.U2) << " m, |U3| = " << std::abs(bad.tip.U3)
+            << " m) exceeds the divergence limit " << limit << " m. ";
+    msg << "Last good output: t = " << lastGood.t << " s. ";
+    result.cause = FailureCause::Unknown;
+    if (fixedStepExplicit(options)) {
+        const double omega = estimateOmegaMax(model), dtLimit = explicitStabilityLimit(options, omega);
+        if (stats.lastStepSize > dtLimit) {
+            msg << "Cause: numerical instability: the step " << stats.lastStepSize << " s is above the " << options.method
+                << " stability limit " << dtLimit << " s (ω_max = " << omega
+                << " rad/s); use solver.dt below it or an implicit method.";
+            result.cause = FailureCause::ExplicitStepTooLarge;
+            result.message = msg.str();
+            return;
+        }
     }
-    if (model.variant() == Variant::Linear)
-        msg << "Suspected cause: the linear variant omits the stiffening Ω(q) of large deflections; "
-               "under fast base rotation it is physically unstable (try model.variant = \"nonlinear\").";
-    return msg.str();
+    std::complex<double> lambda;
+    if (largestGrowthRate(model, lastGood.t, lastGoodState, lambda) && lambda.real() > 1e-3) {
+        msg << "Cause: physical instability: the linearised equations at t = " << lastGood.t
+            << " s have an eigenvalue " << lambda.real() << (lambda.imag() >= 0 ? " + " : " − ") << std::abs(lambda.imag())
+            << "i 1/s (growth ×e every " << 1.0 / lambda.real() << " s)";
+        if (std::abs(lambda.imag()) < 1e-3 * std::abs(lambda.real())) msg << ", a positive real eigenvalue";
+        msg << ". ";
+        if (model.variant() == Variant::Linear)
+            msg << "The linear variant omits the stiffening Ω(q): spun faster than its first in-plane frequency it "
+                   "has no restoring force (try model.variant = \"nonlinear\").";
+        result.cause = FailureCause::PhysicalInstability;
+    } else if (model.variant() == Variant::Linear) {
+        msg << "Suspected cause: the linear variant omits the stiffening Ω(q) of large deflections.";
+    }
+    result.message = msg.str();
 }
 
 }  // namespace
@@ -66,6 +113,17 @@ std::string statusName(RunStatus s) {
         case RunStatus::Diverged: return "diverged";
         case RunStatus::Failed: return "failed";
         case RunStatus::Cancelled: return "cancelled";
+    }
+    return "?";
+}
+
+std::string causeName(FailureCause c) {
+    switch (c) {
+        case FailureCause::None: return "none";
+        case FailureCause::ExplicitStepTooLarge: return "explicit step above the stability limit";
+        case FailureCause::PhysicalInstability: return "physical instability";
+        case FailureCause::SolverFailure: return "solver failure";
+        case FailureCause::Unknown: return "unknown";
     }
     return "?";
 }
@@ -126,6 +184,21 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         y = control.initialState;
     }
 
+    if (options.checkStability && fixedStepExplicit(options) && model.stateSize() > 0) {
+        const double omega = estimateOmegaMax(model), dtLimit = explicitStabilityLimit(options, omega);
+        const double dt = grid.outputInterval / std::max(1.0, std::ceil(grid.outputInterval / options.dt - 1e-9));
+        if (dt > dtLimit) {
+            std::ostringstream msg;
+            msg << options.method << " with dt = " << dt << " s would be unstable: the stability limit is " << dtLimit
+                << " s (" << (options.method == "rk4" ? "2√2" : "3.3") << "/ω_max, ω_max = " << omega
+                << " rad/s). Remedy: solver.dt below " << dtLimit << " s, or an implicit method (newmark, cvode-bdf).";
+            result.status = RunStatus::Failed;
+            result.cause = FailureCause::ExplicitStepTooLarge;
+            result.message = msg.str();
+            return result;
+        }
+    }
+
     std::unique_ptr<Stepper> stepper;
     try {
         if (model.stateSize() > 0) {
@@ -142,10 +215,12 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         }
     } catch (const StepperFailure& f) {
         result.status = RunStatus::Failed;
+        result.cause = FailureCause::SolverFailure;
         result.message = f.what();
         return result;
     }
 
+    std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
     result.samples.push_back(makeSample(model, 0.0, y, keepStates));
     if (onSample) onSample(result.samples.back());
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
@@ -161,6 +236,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
                 stepper->advanceTo(tout, y.data());
             } catch (const StepperFailure& f) {
                 result.status = RunStatus::Failed;
+                result.cause = FailureCause::SolverFailure;
                 std::ostringstream msg;
                 msg << f.what() << " (t = " << f.t << " s after " << stepper->stats().steps
                     << " steps; last good output t = " << result.samples.back().t << " s)";
@@ -174,11 +250,12 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         Sample s = makeSample(model, tout, y, keepStates);
         const double tipDisplacement = std::hypot(s.tip.U2, s.tip.U3, s.tip.U);
         if (!finite || !(tipDisplacement <= limit)) {
-            RunStats st = stepper ? stepper->stats() : RunStats{};
+            const RunStats st = stepper ? stepper->stats() : RunStats{};
             result.status = RunStatus::Diverged;
-            result.message = divergenceReport(model, options, s, limit, st);
+            diagnoseDivergence(model, options, s, result.samples.back(), lastGood, limit, st, result);
             break;
         }
+        lastGood = y;
         result.samples.push_back(std::move(s));
         if (onSample) onSample(result.samples.back());
     }

@@ -24,6 +24,8 @@ struct SolverOptions {
     double hhtAlpha = 0.0;             ///< newmark: HHT-α in [−1/3, 0]; 0 is average acceleration,
                                        ///< < 0 damps the highest frequencies. Typical: −0.05.
     bool fixedStep = false;            ///< dopri5: fixed steps of dt instead of error control.
+    bool checkStability = true;        ///< Fixed-step explicit methods: refuse a dt above the
+                                       ///< stability limit before the run (else detect divergence).
     long maxSteps = 10'000'000;        ///< Step budget over the whole run.
     double divergenceLimit = 0.0;      ///< Tip displacement [m] taken as divergence; 0: the
                                        ///< link length L (the small-deflection model has left
@@ -63,9 +65,20 @@ enum class RunStatus {
 };
 std::string statusName(RunStatus s);
 
+/// Why a run stopped early, as far as the driver can tell.
+enum class FailureCause {
+    None,
+    ExplicitStepTooLarge,  ///< dt above the stability limit of an explicit method (numerical).
+    PhysicalInstability,   ///< The linearised equations have an eigenvalue with positive real part.
+    SolverFailure,         ///< Newton failure, step size underflow, step budget, bad input.
+    Unknown,               ///< Divergence with no cause identified.
+};
+std::string causeName(FailureCause c);
+
 /// Result of a run. Samples are those computed before any failure; they are never altered.
 struct RunResult {
     RunStatus status = RunStatus::Ok;
+    FailureCause cause = FailureCause::None;
     std::string message;   ///< For any status but Ok: what happened, where, and the likely cause.
     std::string method;
     RunStats stats;
