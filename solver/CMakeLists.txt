@@ -11,6 +11,8 @@ add_library(rfem_solver STATIC
   src/integrator_newmark.cpp
   src/integrator_cvode.cpp
   src/newton_system.cpp
+  src/structured_linear_solver.cpp
+  src/integrator_arkode.cpp
   src/integrate.cpp
   src/scene_loader.cpp
   src/scene_writer.cpp
@@ -18,5 +20,5 @@ add_library(rfem_solver STATIC
 target_include_directories(rfem_solver PUBLIC include PRIVATE src)
 target_link_libraries(rfem_solver
   PUBLIC Eigen3::Eigen
-  PRIVATE rfem_warnings SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE rfem_warnings SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared tomlplusplus::tomlplusplus)

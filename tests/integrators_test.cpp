@@ -229,6 +229,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AgreementCase{"newmark", {"solver.method=\"newmark\"", "solver.dt=2.5e-4"}, 1e-5},
                       AgreementCase{"hht", {"solver.method=\"newmark\"", "solver.dt=2.5e-4", "solver.hht_alpha=-0.05"}, 1e-4},
                       AgreementCase{"bdf2", {"solver.max_order=2", "solver.rtol=1e-9", "solver.atol=1e-9"}, 1e-4},
+                      AgreementCase{"arkode", {"solver.method=\"arkode-dirk\"", "solver.rtol=1e-9", "solver.atol=1e-9"}, 1e-5},
                       AgreementCase{"bdf_difference", {"solver.jacobian=\"difference\"", "solver.rtol=1e-8"}, 1e-6}),
     [](const auto& p) { return std::string(p.param.name); });
 

@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "newton_system.hpp"
+#include "structured_linear_solver.hpp"
 #include "stepper.hpp"
 
 namespace rfem {
@@ -52,7 +52,14 @@ public:
         check(CVodeSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "CVodeSetMaxNumSteps");
         check(CVodeSetMaxOrd(mem, options.maxOrder), "CVodeSetMaxOrd");
         if (options.jacobian == "analytic") {
-            solver_.reset(checkHandle(makeStructuredSolver(ctx), "SUNLinSolNewEmpty"));
+            IntegratorProbe probe;
+            probe.gamma = [mem](double& g) { return CVodeGetCurrentGamma(mem, &g); };
+            probe.time = [mem](double& t) { return CVodeGetCurrentTime(mem, &t); };
+            probe.state = [mem](N_Vector& y) { return CVodeGetCurrentState(mem, &y); };
+            probe.steps = [mem](long& n) { return CVodeGetNumSteps(mem, &n); };
+            probe.convergenceFailures = [mem](long& n) { return CVodeGetNumNonlinSolvConvFails(mem, &n); };
+            structured_ = std::make_unique<StructuredLinearSolver>(model, probe);
+            solver_.reset(checkHandle(structured_->create(ctx), "SUNLinSolNewEmpty"));
             check(CVodeSetLinearSolver(mem, solver_.get(), nullptr), "CVodeSetLinearSolver");
         } else {
             matrix_.reset(checkHandle(SUNBandMatrix(N, Model::kUpperBandwidth, Model::kLowerBandwidth, ctx), "SUNBandMatrix"));
@@ -85,7 +92,7 @@ public:
         s.steps = steps;
         s.rejectedSteps = errFails + convFails;
         s.rhsEvaluations = rhs + lsRhs;
-        s.jacobianEvaluations = jac + structuredJacobians_;
+        s.jacobianEvaluations = jac + (structured_ ? structured_->jacobianEvaluations() : 0);
         s.newtonIterations = newton;
         s.lastStepSize = last;
         return s;
@@ -95,57 +102,6 @@ private:
     static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
         auto* me = static_cast<CvodeBdfStepper*>(self);
         me->model_.stateDerivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-        return 0;
-    }
-
-    // A matrix-embedded SUNLinearSolver. CVODE does not call a setup for these, so solve
-    // decides itself, as CVODE's own matrix-based path does: a new Jacobian after a
-    // convergence failure or every kJacobianAge steps, a new factorisation of I − γJ when γ
-    // has moved by more than kGammaChange since the last one.
-    static constexpr long kJacobianAge = 50;
-    static constexpr double kGammaChange = 0.3;
-
-    SUNLinearSolver makeStructuredSolver(SUNContext ctx) {
-        SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
-        if (!S) return nullptr;
-        S->content = this;
-        S->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; };
-        S->ops->solve = [](SUNLinearSolver ls, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-            auto* me = static_cast<CvodeBdfStepper*>(ls->content);
-            if (me->refreshNewtonSystem() < 0) return -1;
-            N_VScale(1.0, b, x);
-            me->newton_.solveFirstOrder(N_VGetArrayPointer(x));
-            return 0;
-        };
-        S->ops->free = [](SUNLinearSolver ls) {
-            ls->content = nullptr;
-            SUNLinSolFreeEmpty(ls);
-            return 0;
-        };
-        return S;
-    }
-
-    int refreshNewtonSystem() {
-        void* mem = memory_.get();
-        double gamma = 0.0, t = 0.0;
-        long steps = 0, convFails = 0;
-        N_Vector y = nullptr;
-        if (CVodeGetCurrentGamma(mem, &gamma) < 0 || CVodeGetNumSteps(mem, &steps) < 0 ||
-            CVodeGetNumNonlinSolvConvFails(mem, &convFails) < 0)
-            return -1;
-        const bool newJacobian = !factored_ || steps - jacobianStep_ >= kJacobianAge || convFails != convFails_;
-        if (newJacobian) {
-            if (CVodeGetCurrentTime(mem, &t) < 0 || CVodeGetCurrentState(mem, &y) < 0) return -1;
-            model_.stateJacobian(t, N_VGetArrayPointer(y), blocks_);
-            ++structuredJacobians_;
-            jacobianStep_ = steps;
-            convFails_ = convFails;
-        }
-        if (newJacobian || gamma != factoredGamma_) {
-            newton_.factorFirstOrder(blocks_, gamma);
-            factoredGamma_ = gamma;
-            factored_ = true;
-        }
         return 0;
     }
 
@@ -160,11 +116,7 @@ private:
     std::unique_ptr<void, CvodeDeleter> memory_;
     std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix_;
     std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter> solver_;
-    BlockJacobian blocks_;
-    NewtonSystem newton_;
-    bool factored_ = false;
-    double factoredGamma_ = 1.0;
-    long jacobianStep_ = 0, convFails_ = 0, structuredJacobians_ = 0;
+    std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
 };
 

@@ -31,6 +31,7 @@ std::unique_ptr<Stepper> makeDopri5Stepper(const Model& model, const SolverOptio
                                            double outputInterval, const double* y0);
 std::unique_ptr<Stepper> makeNewmarkStepper(const Model& model, const SolverOptions& options,
                                             double outputInterval, const double* y0);
+std::unique_ptr<Stepper> makeArkodeDirkStepper(const Model& model, const SolverOptions& options, const double* y0);
 std::unique_ptr<Stepper> makeCvodeBdfStepper(const Model& model, const SolverOptions& options,
                                              const double* y0);
 

@@ -1,0 +1,112 @@
+// SUNDIALS ARKODE (ARKStep), fully implicit: an L-stable diagonally implicit Runge–Kutta
+// method of order solver.max_order (2–5; 5 is ARK5(4)8L[2]SA's ESDIRK), adaptive, with
+// Newton iterations solved by the structured linear solver. L-stability damps the stiff,
+// undamped high modes that BDF orders 3–5 struggle with.
+#include <arkode/arkode_arkstep.h>
+#include <nvector/nvector_serial.h>
+
+#include <memory>
+#include <string>
+
+#include "stepper.hpp"
+#include "structured_linear_solver.hpp"
+
+namespace rfem {
+namespace {
+
+void check(int flag, const char* function) {
+    if (flag < 0) throw StepperFailure(std::string("arkode-dirk: ") + function + " returned " + std::to_string(flag), 0.0);
+}
+
+struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
+struct VectorDeleter { void operator()(_generic_N_Vector* v) const { N_VDestroy(v); } };
+struct SolverDeleter { void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); } };
+struct ArkodeDeleter { void operator()(void* mem) const { ARKStepFree(&mem); } };
+
+class ArkodeDirkStepper final : public Stepper {
+public:
+    ArkodeDirkStepper(const Model& model, const SolverOptions& options, const double* y0) : model_(model) {
+        const sunindextype N = model.stateSize();
+        SUNContext ctx = nullptr;
+        check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+        context_.reset(ctx);
+        y_.reset(N_VNew_Serial(N, ctx));
+        if (!y_) throw StepperFailure("arkode-dirk: N_VNew_Serial failed", 0.0);
+        std::copy(y0, y0 + N, N_VGetArrayPointer(y_.get()));
+        memory_.reset(ARKStepCreate(nullptr, &ArkodeDirkStepper::rhs, 0.0, y_.get(), ctx));
+        if (!memory_) throw StepperFailure("arkode-dirk: ARKStepCreate failed", 0.0);
+        void* mem = memory_.get();
+        check(ARKStepSetErrHandlerFn(mem, &ArkodeDirkStepper::recordError, this), "ARKStepSetErrHandlerFn");
+        check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
+        check(ARKStepSStolerances(mem, options.rtol, options.atol), "ARKStepSStolerances");
+        check(ARKStepSetOrder(mem, std::min(5, std::max(2, options.maxOrder))), "ARKStepSetOrder");
+        check(ARKStepSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "ARKStepSetMaxNumSteps");
+        // the maximum-order predictor: fewer Newton iterations and rejected steps on this problem
+        check(ARKStepSetPredictorMethod(mem, 1), "ARKStepSetPredictorMethod");
+        IntegratorProbe probe;
+        probe.gamma = [mem](double& g) { return ARKStepGetCurrentGamma(mem, &g); };
+        probe.time = [mem](double& t) { return ARKStepGetCurrentTime(mem, &t); };
+        probe.state = [mem](N_Vector& y) { return ARKStepGetCurrentState(mem, &y); };
+        probe.steps = [mem](long& n) { return ARKStepGetNumSteps(mem, &n); };
+        probe.convergenceFailures = [mem](long& n) { return ARKStepGetNumNonlinSolvConvFails(mem, &n); };
+        structured_ = std::make_unique<StructuredLinearSolver>(model, probe);
+        solver_.reset(structured_->create(ctx));
+        if (!solver_) throw StepperFailure("arkode-dirk: SUNLinSolNewEmpty failed", 0.0);
+        check(ARKStepSetLinearSolver(mem, solver_.get(), nullptr), "ARKStepSetLinearSolver");
+    }
+
+    void advanceTo(double tout, double* y) override {
+        double t = 0.0;
+        const int flag = ARKStepEvolve(memory_.get(), tout, y_.get(), &t, ARK_NORMAL);
+        if (flag < 0) throw StepperFailure("arkode-dirk: " + lastError_, t);
+        const double* yv = N_VGetArrayPointer(y_.get());
+        std::copy(yv, yv + model_.stateSize(), y);
+    }
+
+    RunStats stats() const override {
+        void* mem = memory_.get();
+        long steps = 0, fe = 0, fi = 0, newton = 0, errFails = 0, convFails = 0;
+        double last = 0.0;
+        ARKStepGetNumSteps(mem, &steps);
+        ARKStepGetNumRhsEvals(mem, &fe, &fi);
+        ARKStepGetNumNonlinSolvIters(mem, &newton);
+        ARKStepGetNumErrTestFails(mem, &errFails);
+        ARKStepGetNumNonlinSolvConvFails(mem, &convFails);
+        ARKStepGetLastStep(mem, &last);
+        RunStats s;
+        s.steps = steps;
+        s.rejectedSteps = errFails + convFails;
+        s.rhsEvaluations = fe + fi;
+        s.jacobianEvaluations = structured_->jacobianEvaluations();
+        s.newtonIterations = newton;
+        s.lastStepSize = last;
+        return s;
+    }
+
+private:
+    static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
+        static_cast<ArkodeDirkStepper*>(self)->model_.stateDerivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+        return 0;
+    }
+
+    static void recordError(int code, const char* module, const char* function, char* msg, void* self) {
+        static_cast<ArkodeDirkStepper*>(self)->lastError_ =
+            std::string(function) + " (" + module + ", code " + std::to_string(code) + "): " + msg;
+    }
+
+    const Model& model_;
+    std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context_;
+    std::unique_ptr<_generic_N_Vector, VectorDeleter> y_;
+    std::unique_ptr<void, ArkodeDeleter> memory_;
+    std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter> solver_;
+    std::unique_ptr<StructuredLinearSolver> structured_;
+    std::string lastError_;
+};
+
+}  // namespace
+
+std::unique_ptr<Stepper> makeArkodeDirkStepper(const Model& model, const SolverOptions& options, const double* y0) {
+    return std::make_unique<ArkodeDirkStepper>(model, options, y0);
+}
+
+}  // namespace rfem
