@@ -51,11 +51,12 @@ Family newmarkFamily(double hhtAlpha) {
 
 std::vector<Family> familiesOf(const std::string& method, double rk4Limit) {
     if (method == "rk4") {
-        // 1.05 × the limit is meant to blow up: it shows the limit is where it is claimed
+        // 1.05 × the limit is meant to blow up (so the up-front check is off): it shows the
+        // limit is where it is claimed
         Family f{"rk4", "rk4", {}};
         double previous = 0.0;
         for (double k : {1.05, 0.95, 0.5, 0.25}) {
-            f.points.push_back({"dt=" + shortNumber(k) + "*limit", {"solver.method=rk4", setKey("dt", k * rk4Limit)},
+            f.points.push_back({"dt=" + shortNumber(k) + "*limit", {"solver.method=rk4", "solver.check_stability=false", setKey("dt", k * rk4Limit)},
                                 previous > 0.0 ? previous / k : 0.0});
             previous = k;
         }

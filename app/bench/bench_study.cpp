@@ -53,7 +53,7 @@ RunOutcome runSpec(const Scene& scene, const std::string& sceneName, const RunSp
     };
     const RunResult result = integrate(model, runScene.solver, runScene.time, control);
     budget.finish();
-    r.status = statusOf(result.status);
+    r.status = result.cause == FailureCause::ExplicitStepTooLarge ? BenchStatus::Unstable : statusOf(result.status);
     r.message = result.message;
     r.cpuSeconds = result.stats.cpuSeconds;
     r.steps = result.stats.steps;
