@@ -19,7 +19,7 @@ target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plo
 find_package(Threads REQUIRED)
 # rfem bench: sweep plan, records and CSV, budgeted worker pool, study pieces, summary (no GL),
 # and its charts (offscreen).
-add_library(rfem_bench STATIC bench/bench_plan.cpp bench/bench_record.cpp bench/budgeted_pool.cpp
+add_library(rfem_bench STATIC bench/bench_plan.cpp bench/bench_record.cpp bench/budgeted_pool.cpp bench/bench_reference.cpp
                               bench/bench_study.cpp bench/bench_report.cpp)
 target_include_directories(rfem_bench PUBLIC .)
 target_link_libraries(rfem_bench PUBLIC rfem_solver PRIVATE rfem_warnings Threads::Threads)

@@ -12,6 +12,7 @@
 #include "atomic_file.hpp"
 #include "bench/bench_charts.hpp"
 #include "bench/bench_plan.hpp"
+#include "bench/bench_reference.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/bench_study.hpp"
 #include "rfem/scene.hpp"
@@ -62,37 +63,6 @@ std::vector<int> parseNs(const std::string& text) {
     return ns;
 }
 
-std::string setting(const char* key, double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, "solver.%s=%.17g", key, value);
-    return text;
-}
-
-// The reference at one n: Newmark (average acceleration) at steps 2h, h, h/2 dividing the
-// output interval; Richardson on (h, h/2) is the reference, the same on (2h, h) estimates its
-// error, and at small n dopri5 at rtol 1e-11 is an independent check.
-struct ReferencePlan {
-    int n = 0;
-    size_t coarse = 0, mid = 0, fine = 0, check = 0;  // indices into the reference outcomes
-    bool hasCheck = false;
-};
-
-constexpr int kLargestCheckedN = 6;  // dopri5 is stability-limited: its cost grows like n²
-
-RunSpec newmarkReference(int n, double dt) {
-    return {n, "newmark", "reference", "dt=" + shortNumber(dt),
-            {"solver.method=newmark", setting("dt", dt), "solver.hht_alpha=0"}, false};
-}
-
-std::string describe(const char* what, const TraceComparison& c) {
-    char text[256];
-    std::snprintf(text, sizeof text, "%s: |dU2| %.2e m, |dU3| %.2e m, |dtheta| %.2e rad, |dU| %.2e m", what,
-                  c.maxAbs[0], c.maxAbs[1], c.maxAbs[2], c.maxAbs[3]);
-    return text;
-}
-
-double largestDisplacement(const TraceComparison& c) { return std::max({c.maxAbs[0], c.maxAbs[1], c.maxAbs[3]}); }
-
 }  // namespace
 
 int benchCommand(const BenchCommandOptions& options) {
@@ -115,36 +85,15 @@ int benchCommand(const BenchCommandOptions& options) {
         return 2;
     }
 
-    // steps of the references: 2h, h, h/2 all divide the output interval, h <= 1e-4 s
-    const double interval = scene.time.outputInterval;
-    const double stepsPerInterval = 2.0 * std::ceil(interval / 2e-4);
-    const double h = interval / stepsPerInterval;
+    const double h = referenceStep(scene.time.outputInterval);
     const int convergenceN = 2 * ns.back();
-
     std::vector<RunSpec> referenceSpecs;
     std::vector<ReferencePlan> references;
-    for (int n : ns) {
-        ReferencePlan p;
-        p.n = n;
-        p.coarse = referenceSpecs.size(), referenceSpecs.push_back(newmarkReference(n, 2 * h));
-        p.mid = referenceSpecs.size(), referenceSpecs.push_back(newmarkReference(n, h));
-        p.fine = referenceSpecs.size(), referenceSpecs.push_back(newmarkReference(n, h / 2));
-        if (n <= kLargestCheckedN) {
-            p.hasCheck = true, p.check = referenceSpecs.size();
-            referenceSpecs.push_back({n, "dopri5", "check", "rtol=1e-11",
-                                      {"solver.method=dopri5", "solver.rtol=1e-11", "solver.atol=1e-13",
-                                       "solver.fixed_step=false"},
-                                      false});
-        }
-        references.push_back(p);
-    }
+    for (int n : ns) references.push_back(planReference(n, h, referenceSpecs));
     // HHT damping: average acceleration's Newton iteration fails on the spin-up at n = 48; the
     // small O(dt^2) error it adds is far below the discretisation errors this run judges
     const size_t convergenceIndex = referenceSpecs.size();
-    RunSpec convergenceSpec = newmarkReference(convergenceN, h);
-    convergenceSpec.setting += " hht_alpha=-0.05";
-    convergenceSpec.overrides.back() = "solver.hht_alpha=-0.05";
-    referenceSpecs.push_back(convergenceSpec);
+    referenceSpecs.push_back(newmarkReference(convergenceN, h, -0.05));
 
     // the sweep: one task per family and n; a family stops at its first timeout
     struct FamilyTask {
@@ -233,34 +182,14 @@ int benchCommand(const BenchCommandOptions& options) {
 
     // references, their error estimates and the check against a second method
     std::vector<TipSeries> referenceTraces;
+    std::vector<double> floors;
     std::printf("\nreference: newmark (average acceleration), Richardson extrapolation of dt = %.4g s and %.4g s\n",
                 h, h / 2);
     for (const ReferencePlan& p : references) {
-        referenceTraces.push_back(richardson(referenceOutcomes[p.mid].traces, referenceOutcomes[p.fine].traces));
-        const TipSeries coarser = richardson(referenceOutcomes[p.coarse].traces, referenceOutcomes[p.mid].traces);
-        TraceComparison estimate = compareTraces(coarser, referenceTraces.back());
-        for (double& e : estimate.maxAbs) e /= 15.0;  // O(h^4): the finer pair is 16x closer
-        double bestJudged = INFINITY;
-        for (const RunOutcome& o : sweep)
-            if (o.record.n == p.n && o.record.status == BenchStatus::Ok) {
-                BenchRecord measured = o.record;
-                measureErrors(measured, o.traces, referenceTraces.back());
-                if (measured.status == BenchStatus::Ok) bestJudged = std::min(bestJudged, measured.maxDisplacementError());
-            }
-        std::printf("  n = %-4d %s\n", p.n, describe("error estimate (Richardson 2h,h vs h,h/2, /15)", estimate).c_str());
-        if (p.hasCheck)
-            std::printf("           %s\n",
-                        describe("agreement with dopri5 rtol 1e-11",
-                                 compareTraces(referenceOutcomes[p.check].traces, referenceTraces.back()))
-                            .c_str());
-        const double referenceError =
-            p.hasCheck ? std::max(largestDisplacement(estimate),
-                                  largestDisplacement(compareTraces(referenceOutcomes[p.check].traces, referenceTraces.back())))
-                       : largestDisplacement(estimate);
-        if (std::isfinite(bestJudged))
-            std::printf("           smallest judged displacement error %.2e m: %.0fx the reference's%s\n", bestJudged,
-                        referenceError > 0 ? bestJudged / referenceError : INFINITY,
-                        bestJudged < 100 * referenceError ? " (less than 100x: errors below 100x are not resolved)" : "");
+        Reference ref = evaluateReference(p, referenceOutcomes, sweep);
+        std::printf("%s", ref.report.c_str());
+        referenceTraces.push_back(std::move(ref.traces));
+        floors.push_back(100 * ref.relativeError);
     }
 
     std::vector<BenchRecord> records;
@@ -284,9 +213,13 @@ int benchCommand(const BenchCommandOptions& options) {
         if (ns[k] != referenceN)
             convergence.push_back({ns[k], compareTraces(referenceTraces[k], convergenceReference).maxRel});
     char convergenceTitle[200];
-    std::snprintf(convergenceTitle, sizeof convergenceTitle,
-                  "Discretisation error vs n: each n against n = %d (time integration error < 1e-6 of the peaks)",
-                  referenceN);
+    if (finestOk)
+        std::snprintf(convergenceTitle, sizeof convergenceTitle,
+                      "Discretisation error vs n: each n's reference against n = %d (newmark HHT a=-0.05, dt=%.3g s)",
+                      referenceN, h);
+    else
+        std::snprintf(convergenceTitle, sizeof convergenceTitle,
+                      "Discretisation error vs n: each n's reference against the reference at n = %d", referenceN);
 
     const std::filesystem::path dir(options.outputDir);
     try {
@@ -297,7 +230,7 @@ int benchCommand(const BenchCommandOptions& options) {
     }
     try {
         const std::string title = scene.title.empty() ? "Work precision" : scene.title;
-        writeFileAtomically((dir / "work_precision.png").string(), render::encodePng(workPrecisionChart(records, ns, title)));
+        writeFileAtomically((dir / "work_precision.png").string(), render::encodePng(workPrecisionChart(records, ns, floors, title)));
         writeFileAtomically((dir / "convergence.png").string(), render::encodePng(convergenceChart(convergence, convergenceTitle)));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: cannot render the charts: " << e.what() << "\n";

@@ -9,7 +9,7 @@
 namespace rfem::app::bench {
 namespace {
 
-constexpr int kPanelWidth = 640, kPanelHeight = 660, kLegendHeight = 100;
+constexpr int kPanelWidth = 640, kPanelHeight = 660, kLegendHeight = 72;
 
 // Families in order of first appearance: their colours stay the same across panels.
 std::vector<std::string> familyOrder(const std::vector<BenchRecord>& records) {
@@ -22,12 +22,18 @@ std::vector<std::string> familyOrder(const std::vector<BenchRecord>& records) {
 }  // namespace
 
 render::RgbaImage workPrecisionChart(const std::vector<BenchRecord>& records, const std::vector<int>& ns,
-                                     const std::string& title) {
+                                     const std::vector<double>& floors, const std::string& title) {
     const std::vector<std::string> families = familyOrder(records);
     std::vector<plot::LogChartSpec> panels;
     double xLo = INFINITY, xHi = -INFINITY, yLo = INFINITY, yHi = -INFINITY;
-    for (int n : ns) {
+    for (size_t k = 0; k < ns.size(); ++k) {
+        const int n = ns[k];
         plot::LogChartSpec panel;
+        if (k < floors.size() && floors[k] > 0) {
+            panel.floorY = floors[k];
+            panel.floorLabel = "reference floor (100x its error): below, errors are not resolved";
+            yLo = std::min(yLo, floors[k]);
+        }
         panel.title = title + ", n = " + std::to_string(n);
         panel.xLabel = "CPU time [s]";
         panel.yLabel = "max tip error / peak of trace (U2, U3, theta, U) [-]";
@@ -85,6 +91,17 @@ render::RgbaImage convergenceChart(const std::vector<ConvergencePoint>& points, 
         s.color = plot::seriesColor(static_cast<size_t>(k));
         for (const ConvergencePoint& p : points) s.x.push_back(p.n), s.y.push_back(p.maxRel[k]);
         chart.series.push_back(s);
+    }
+    // a guide of slope -2 through the first U2 point: the order the division is expected to have
+    if (points.size() >= 2 && points.front().maxRel[0] > 0) {
+        plot::LogSeries guide;
+        guide.label = "slope n^-2 (guide)";
+        guide.color = IM_COL32(120, 124, 132, 255);
+        for (const ConvergencePoint& p : points) {
+            const double ratio = static_cast<double>(points.front().n) / p.n;
+            guide.x.push_back(p.n), guide.y.push_back(points.front().maxRel[0] * ratio * ratio);
+        }
+        chart.series.push_back(guide);
     }
     chart.legend = plot::LegendPlace::UpperRight;
     for (const ConvergencePoint& p : points) chart.xMarks.push_back(p.n);

@@ -28,7 +28,8 @@ Family toleranceFamily(const std::string& method, const std::string& label, cons
                        const std::vector<std::string>& common = {}) {
     Family f{method, label, {}};
     for (double rtol : rtols) {
-        SweepPoint v{"rtol=" + shortNumber(rtol), common};
+        // a tighter tolerance costs at least about as much: predicted from the previous with margin
+        SweepPoint v{"rtol=" + shortNumber(rtol), common, f.points.empty() ? 0.0 : 1.3};
         v.overrides.push_back("solver.method=" + method);
         v.overrides.push_back(setKey("rtol", rtol));
         // atol far below rtol: the longitudinal tip trace U is ~1e-3 of the others and must

@@ -15,6 +15,7 @@ const ImU32 kGrid = IM_COL32(55, 60, 68, 255);
 const ImU32 kMinorGrid = IM_COL32(36, 39, 45, 255);
 const ImU32 kText = IM_COL32(220, 222, 228, 255);
 const ImU32 kFailed = IM_COL32(235, 60, 50, 255);
+const ImU32 kFloor = IM_COL32(200, 200, 205, 255);
 
 struct Range {
     double lo = INFINITY, hi = -INFINITY;
@@ -95,12 +96,19 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
         d->AddLine(ImVec2(toX(v), min.y), ImVec2(toX(v), max.y), kGrid);
         d->AddText(ImVec2(toX(v) - 0.5f * size.x, max.y + 0.4f * font), kText, label);
     }
+    if (chart.floorY > 0 && yAxis.fraction(chart.floorY) > 0 && yAxis.fraction(chart.floorY) < 1) {
+        const float y = toY(chart.floorY), dash = 0.6f * font;
+        for (float x = min.x; x < max.x; x += 2 * dash)
+            d->AddLine(ImVec2(x, y), ImVec2(std::min(x + dash, max.x), y), kFloor, 1.5f);
+        const ImVec2 size = ImGui::CalcTextSize(chart.floorLabel.c_str());
+        d->AddText(ImVec2(max.x - size.x - 0.4f * font, y - size.y - 0.1f * font), kFloor, chart.floorLabel.c_str());
+    }
     d->AddRect(min, max, kFrame);
     bool anyFailed = false;
     for (const LogSeries& s : chart.series) anyFailed |= !s.failedX.empty();
     if (anyFailed) {
-        const ImVec2 size = ImGui::CalcTextSize("no result");
-        d->AddText(ImVec2(min.x - 0.4f * font - size.x, bandY - 0.5f * size.y), kFailed, "no result");
+        const ImVec2 size = ImGui::CalcTextSize("failed");
+        d->AddText(ImVec2(min.x - 0.4f * font - size.x, bandY - 0.5f * size.y), kFailed, "failed");
     }
 
     // lines and markers, clipped to the data area (and the band for the crosses)

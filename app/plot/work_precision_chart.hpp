@@ -28,6 +28,8 @@ struct LogChartSpec {
     std::string failedLabel = "unstable / failed / timeout (at its CPU time)";  ///< Legend of the crosses.
     LegendPlace legend = LegendPlace::LowerLeft;
     std::vector<double> xMarks;  ///< Extra labelled x ticks (e.g. the n of the runs), "%g".
+    double floorY = 0.0;         ///< > 0: a dashed horizontal line there, labelled floorLabel.
+    std::string floorLabel;
 };
 
 /// A legend of `series` (and of the failure crosses if `failedLabel` is not empty) in rows of

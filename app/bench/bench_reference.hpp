@@ -1,0 +1,41 @@
+// The reference solution of `rfem bench` at one n: Newmark average acceleration at steps 2h, h,
+// h/2; the Richardson extrapolation of (h, h/2) is the reference, the same of (2h, h) estimates
+// its error, and at small n dopri5 at rtol 1e-11 checks it independently.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bench/bench_study.hpp"
+
+namespace rfem::app::bench {
+
+/// The step h ≤ 1e-4 s such that 2h, h and h/2 all divide the output interval.
+double referenceStep(double outputInterval);
+
+/// A Newmark run at step dt, never cancelled.
+RunSpec newmarkReference(int n, double dt, double hhtAlpha = 0.0);
+
+/// Where the reference runs of one n are in the list of reference runs.
+struct ReferencePlan {
+    int n = 0;
+    size_t coarse = 0, mid = 0, fine = 0, check = 0;
+    bool hasCheck = false;
+};
+
+/// Appends the reference runs of n (step h) to `specs`.
+ReferencePlan planReference(int n, double h, std::vector<RunSpec>& specs);
+
+struct Reference {
+    TipSeries traces;
+    double displacementError = 0.0;  ///< Estimated max error of U2, U3, U [m].
+    double relativeError = 0.0;      ///< Estimated max error over the traces / their peaks.
+    std::string report;              ///< Lines for the console: the estimate and the check.
+};
+
+/// The reference from its finished runs; `sweep` is only read for the report (the ratio of the
+/// smallest error judged to the reference's).
+Reference evaluateReference(const ReferencePlan& plan, const std::vector<RunOutcome>& runs,
+                            const std::vector<RunOutcome>& sweep);
+
+}  // namespace rfem::app::bench
