@@ -13,6 +13,7 @@ add_library(rfem_solver STATIC
   src/newton_system.cpp
   src/structured_linear_solver.cpp
   src/integrator_arkode.cpp
+  src/integrator_modal.cpp
   src/integrate.cpp
   src/scene_loader.cpp
   src/scene_writer.cpp

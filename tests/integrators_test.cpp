@@ -235,3 +235,36 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace rfem
+
+namespace rfem {
+namespace {
+
+// The modal method with every mode is the full model; with fewer it is exact for motions in
+// the kept modes (static-linear free vibration of the lowest mode).
+TEST(Modal, AllModesReproduceTheFullModelAndKeptModesAreExact) {
+    const Scene full = loadScene(test::scenePath("spinup.toml"),
+                                 {"time.end=3.0", "solver.method=\"dopri5\"", "solver.rtol=1e-10", "solver.atol=1e-12"});
+    Scene modal = full;
+    modal.solver.method = "modal";
+    modal.solver.modes = 36;
+    const Model model(full.model);
+    const RunResult a = integrate(model, full.solver, full.time), b = integrate(model, modal.solver, modal.time);
+    ASSERT_EQ(b.status, RunStatus::Ok) << b.message;
+    double err = 0.0, peak = 0.0;
+    for (size_t k = 0; k < a.samples.size(); ++k) {
+        err = std::max(err, std::abs(a.samples[k].tip.U2 - b.samples[k].tip.U2));
+        peak = std::max(peak, std::abs(a.samples[k].tip.U2));
+    }
+    EXPECT_LT(err, 1e-7 * peak);
+
+    const Model link = freeLink(6);
+    const Mode lowest = modeOf(link, 0);
+    SolverOptions o;
+    o.method = "modal";
+    o.modes = 3;
+    o.rtol = 1e-11, o.atol = 1e-14;
+    EXPECT_LT(modalError(link, lowest, o, 3.0), 1e-7);
+}
+
+}  // namespace
+}  // namespace rfem

@@ -96,6 +96,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.solver.hhtAlpha, b.solver.hhtAlpha);
     EXPECT_EQ(a.solver.fixedStep, b.solver.fixedStep);
     EXPECT_EQ(a.solver.checkStability, b.solver.checkStability);
+    EXPECT_EQ(a.solver.modes, b.solver.modes);
     EXPECT_EQ(a.solver.divergenceLimit, b.solver.divergenceLimit);
 }
 

@@ -128,7 +128,7 @@ std::string causeName(FailureCause c) {
     return "?";
 }
 
-std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "cvode-bdf", "arkode-dirk"}; }
+std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "cvode-bdf", "arkode-dirk", "modal"}; }
 
 double rk4StabilityLimit(double omegaMax) { return 2.0 * std::sqrt(2.0) / omegaMax; }
 
@@ -208,6 +208,8 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
                 stepper = makeDopri5Stepper(model, options, grid.outputInterval, y.data());
             else if (options.method == "newmark")
                 stepper = makeNewmarkStepper(model, options, grid.outputInterval, y.data());
+            else if (options.method == "modal")
+                stepper = makeModalStepper(model, options, grid.outputInterval, y.data());
             else if (options.method == "arkode-dirk")
                 stepper = makeArkodeDirkStepper(model, options, y.data());
             else if (options.method == "cvode-bdf")

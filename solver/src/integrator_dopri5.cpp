@@ -27,10 +27,12 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
                  d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
                  d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
 
+}  // namespace
+
 class Dopri5Stepper final : public Stepper {
 public:
-    Dopri5Stepper(const Model& model, const SolverOptions& options, double outputInterval, const double* y0)
-        : model_(model), options_(options), size_(static_cast<size_t>(model.stateSize())) {
+    Dopri5Stepper(OdeRhs f, size_t size, const SolverOptions& options, double outputInterval, const double* y0)
+        : f_(std::move(f)), options_(options), size_(size) {
         for (auto* v : {&y_, &y1_, &k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &tmp_, &r1_, &r2_, &r3_, &r4_, &r5_})
             v->assign(size_, 0.0);
         y_.assign(y0, y0 + size_);
@@ -94,7 +96,7 @@ public:
 
 private:
     void rhs(double t, const double* y, double* f) {
-        model_.stateDerivative(t, y, f);
+        f_(t, y, f);
         ++stats_.rhsEvaluations;
     }
 
@@ -152,7 +154,7 @@ private:
         for (size_t k = 0; k < size_; ++k) y[k] = r1_[k] + s * (r2_[k] + s1 * (r3_[k] + s * (r4_[k] + s1 * r5_[k])));
     }
 
-    const Model& model_;
+    OdeRhs f_;
     SolverOptions options_;
     size_t size_;
     double t_ = 0.0, tPrev_ = 0.0, h_ = 0.0;
@@ -160,11 +162,15 @@ private:
     RunStats stats_;
 };
 
-}  // namespace
-
 std::unique_ptr<Stepper> makeDopri5Stepper(const Model& model, const SolverOptions& options,
                                            double outputInterval, const double* y0) {
-    return std::make_unique<Dopri5Stepper>(model, options, outputInterval, y0);
+    return makeDopri5Stepper([&model](double t, const double* y, double* f) { model.stateDerivative(t, y, f); },
+                             static_cast<size_t>(model.stateSize()), options, outputInterval, y0);
+}
+
+std::unique_ptr<Stepper> makeDopri5Stepper(OdeRhs rhs, size_t size, const SolverOptions& options,
+                                           double outputInterval, const double* y0) {
+    return std::make_unique<Dopri5Stepper>(std::move(rhs), size, options, outputInterval, y0);
 }
 
 }  // namespace rfem

@@ -439,7 +439,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
     // The default step never exceeds the output interval, with or without a [solver] table.
     s.solver.dt = std::min(s.solver.dt, s.time.outputInterval);
     if (const toml::table* sol = r.table(root, "", "solver", false)) {
-        r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_order", "hht_alpha", "fixed_step", "check_stability", "max_steps", "divergence_limit"});
+        r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_order", "hht_alpha", "fixed_step", "modes", "check_stability", "max_steps", "divergence_limit"});
         s.solver.method = r.choice(*sol, "solver", "method", methodNames(), s.solver.method);
         const Range unit{0.0, 1.0, true, true, ""};
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
@@ -449,6 +449,8 @@ Scene readScene(const Reader& r, const toml::table& root) {
         s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", {-1.0 / 3.0, 0.0, false, false, "(HHT-α)"}, 0.0);
         s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);
         s.solver.checkStability = r.flag(*sol, "solver", "check_stability", true);
+        const long defModes = s.solver.modes;
+        s.solver.modes = static_cast<int>(r.integer(*sol, "solver", "modes", 1, 6L * 200, &defModes));
         const long defOrder = s.solver.maxOrder;
         s.solver.maxOrder = static_cast<int>(r.integer(*sol, "solver", "max_order", 1, 5, &defOrder));
         const long defSteps = s.solver.maxSteps;

@@ -93,7 +93,7 @@ std::string sceneToToml(const Scene& s) {
     out << "\n[solver]\nmethod = " << quoted(s.solver.method) << "\nrtol = " << num(s.solver.rtol)
         << "\natol = " << num(s.solver.atol) << "\ndt = " << num(s.solver.dt) << "\njacobian = " << quoted(s.solver.jacobian)
         << "\nhht_alpha = " << num(s.solver.hhtAlpha) << "\nfixed_step = " << (s.solver.fixedStep ? "true" : "false")
-        << "\ncheck_stability = " << (s.solver.checkStability ? "true" : "false")
+        << "\nmodes = " << s.solver.modes << "\ncheck_stability = " << (s.solver.checkStability ? "true" : "false")
         << "\nmax_order = " << s.solver.maxOrder << "\nmax_steps = " << s.solver.maxSteps << "\ndivergence_limit = " << num(s.solver.divergenceLimit) << "\n";
     out << "\n[base]\nto_r = [";
     for (int i = 0; i < 4; ++i)

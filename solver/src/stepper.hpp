@@ -2,6 +2,7 @@
 // to the next; the driver in integrate.cpp samples, checks divergence and reports.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,13 @@ std::unique_ptr<Stepper> makeRk4Stepper(const Model& model, const SolverOptions&
                                         double outputInterval);
 std::unique_ptr<Stepper> makeDopri5Stepper(const Model& model, const SolverOptions& options,
                                            double outputInterval, const double* y0);
+/// y' = f(t, y) of any size, for methods that integrate another system (e.g. modal coordinates).
+using OdeRhs = std::function<void(double t, const double* y, double* ydot)>;
+class Dopri5Stepper;
+std::unique_ptr<Stepper> makeDopri5Stepper(OdeRhs rhs, size_t size, const SolverOptions& options,
+                                           double outputInterval, const double* y0);
+std::unique_ptr<Stepper> makeModalStepper(const Model& model, const SolverOptions& options,
+                                          double outputInterval, const double* y0);
 std::unique_ptr<Stepper> makeNewmarkStepper(const Model& model, const SolverOptions& options,
                                             double outputInterval, const double* y0);
 std::unique_ptr<Stepper> makeArkodeDirkStepper(const Model& model, const SolverOptions& options, const double* y0);

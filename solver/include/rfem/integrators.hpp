@@ -24,6 +24,7 @@ struct SolverOptions {
     double hhtAlpha = 0.0;             ///< newmark: HHT-α in [−1/3, 0]; 0 is average acceleration,
                                        ///< < 0 damps the highest frequencies. Typical: −0.05.
     bool fixedStep = false;            ///< dopri5: fixed steps of dt instead of error control.
+    int modes = 12;                    ///< modal: number of modes m of (M, K) kept, ≥ 1.
     bool checkStability = true;        ///< Fixed-step explicit methods: refuse a dt above the
                                        ///< stability limit before the run (else detect divergence).
     long maxSteps = 10'000'000;        ///< Step budget over the whole run.
