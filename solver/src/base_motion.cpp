@@ -44,14 +44,21 @@ BasePose chainProduct(const BaseChain& chain, double t, Visit&& visitFrame) {
     for (const DhJoint& joint : chain.joints) {
         const JointValue psi = evaluateProfile(joint.profile, t);
         const DhTransform dh = dhTransform(joint, psi.value);
-        const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
-        const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
-        const Eigen::Matrix4d A = p.A0 * dh.T;
-        const Eigen::Matrix4d Ad = p.A0dot * dh.T + p.A0 * Tdot;
-        const Eigen::Matrix4d Add = p.A0ddot * dh.T + 2.0 * p.A0dot * Tdot + p.A0 * Tddot;
-        p.A0 = A;
-        p.A0dot = Ad;
-        p.A0ddot = Add;
+        if (psi.velocity == 0.0 && psi.acceleration == 0.0) {
+            // a joint at rest only transforms: skip the products with zero derivatives
+            p.A0 = p.A0 * dh.T;
+            p.A0dot = p.A0dot * dh.T;
+            p.A0ddot = p.A0ddot * dh.T;
+        } else {
+            const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
+            const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
+            const Eigen::Matrix4d A = p.A0 * dh.T;
+            const Eigen::Matrix4d Ad = p.A0dot * dh.T + p.A0 * Tdot;
+            const Eigen::Matrix4d Add = p.A0ddot * dh.T + 2.0 * p.A0dot * Tdot + p.A0 * Tddot;
+            p.A0 = A;
+            p.A0dot = Ad;
+            p.A0ddot = Add;
+        }
         visitFrame(p.A0);
     }
     p.A0 = p.A0 * chain.lastToBase;

@@ -69,6 +69,9 @@ Model::Model(const ModelDefinition& definition) : def_(definition) {
             s.dc[j] += def_.rayleigh.beta * s.c[j];
             s.dk[j] += def_.rayleigh.beta * s.k[j];
         }
+    hasDamping_ = def_.rayleigh.alpha != 0.0;
+    for (const SpringDampingElement& sd : div_.springs)
+        for (int j = 0; j < 3; ++j) hasDamping_ = hasDamping_ || sd.dc[j] != 0.0 || sd.dk[j] != 0.0;
     for (const PointLoad& load : def_.loads) {
         int owner = 0;
         for (int i = 0; i <= div_.n; ++i)
@@ -95,16 +98,41 @@ BasePose Model::basePose(double t) const {
     return pose;
 }
 
+namespace {
+
+// The entries of V = Ȧ_i0ᵀ A_i0 and W = Ä_i0ᵀ A_i0 that (21)–(22) use: their 3×3 blocks are
+// ṘᵀR and R̈ᵀR for every RFE (the shift along axis 3 changes only column 4), and row 4 of W is
+// (p̈0 + R̈ e3 x3c)ᵀ R = w0 + x3c w1. So the base pose is reduced once per time, not per RFE.
+struct BaseRates {
+    Eigen::Matrix3d V3, W3;
+    Eigen::RowVector3d w0, w1;
+};
+
+BaseRates baseRates(const BasePose& base) {
+    const Eigen::Matrix3d R = base.A0.topLeftCorner<3, 3>();
+    BaseRates r;
+    r.V3 = base.A0dot.topLeftCorner<3, 3>().transpose() * R;
+    r.W3 = base.A0ddot.topLeftCorner<3, 3>().transpose() * R;
+    r.w0 = base.A0ddot.topRightCorner<3, 1>().transpose() * R;
+    r.w1 = base.A0ddot.block<3, 1>(0, 2).transpose() * R;
+    return r;
+}
+
+KineticBlock blockOf(const RigidElement& el, const BaseRates& r) {
+    Eigen::Matrix4d V = Eigen::Matrix4d::Zero(), W = Eigen::Matrix4d::Zero();
+    V.topLeftCorner<3, 3>() = r.V3;
+    W.topLeftCorner<3, 3>() = r.W3;
+    W.block<1, 3>(3, 0) = r.w0 + el.x3c * r.w1;
+    return kineticBlock(el, V, W);
+}
+
+}  // namespace
+
 std::vector<KineticBlock> Model::kineticBlocks(const BasePose& base) const {
+    const BaseRates rates = baseRates(base);
     std::vector<KineticBlock> blocks;
     blocks.reserve(div_.n);
-    for (int i = 1; i <= div_.n; ++i) {
-        const RigidElement& el = div_.elements[i];
-        const Eigen::Matrix4d A = shiftAlongAxis3(base.A0, el.x3c);
-        const Eigen::Matrix4d Ad = shiftAlongAxis3(base.A0dot, el.x3c);
-        const Eigen::Matrix4d Add = shiftAlongAxis3(base.A0ddot, el.x3c);
-        blocks.push_back(kineticBlock(el, Ad.transpose() * A, Add.transpose() * A));
-    }
+    for (int i = 1; i <= div_.n; ++i) blocks.push_back(blockOf(div_.elements[i], rates));
     return blocks;
 }
 
@@ -175,19 +203,20 @@ void Model::stateDerivative(double t, const double* y, double* ydot) const {
     externalLoads(t, g);
     elasticForces(q, tmp);
     for (int k = 0; k < nd; ++k) g[k] -= tmp[k];
-    dampingForces(v, tmp);
-    for (int k = 0; k < nd; ++k) g[k] -= tmp[k];
+    if (hasDamping_) {
+        dampingForces(v, tmp);
+        for (int k = 0; k < nd; ++k) g[k] -= tmp[k];
+    }
 
     const bool moving = movingBase();
-    const BasePose base = moving ? basePose(t) : BasePose{};
-    const std::vector<KineticBlock> blocks = moving ? kineticBlocks(base) : std::vector<KineticBlock>{};
+    const BaseRates rates = moving ? baseRates(basePose(t)) : BaseRates{};
     for (int i = 0; i < n; ++i) {
         const RigidElement& el = div_.elements[i + 1];
         Eigen::Map<const Vec6> qi(q + 6 * i), vi(v + 6 * i);
         Eigen::Map<Vec6> gi(g + 6 * i);
         Vec6 Mi;
         if (moving) {
-            const KineticBlock& kb = blocks[i];
+            const KineticBlock kb = blockOf(el, rates);
             gi -= kb.B * vi + kb.C * qi + kb.F;
             Mi = kb.M;
         } else {

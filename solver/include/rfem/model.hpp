@@ -155,6 +155,7 @@ private:
     ModelDefinition def_;
     LinkDivision div_;
     std::vector<int> loadElement_;  // RFE index of each point load (0: on the clamp, ignored)
+    bool hasDamping_ = false;       // any SDE damper or Rayleigh term: else L q̇ is skipped
 };
 
 }  // namespace rfem
