@@ -166,8 +166,8 @@ TEST(SceneFiles, DeploymentIsThePapersWI) {
     }
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "cvode-bdf");
-    EXPECT_EQ(s.solver.rtol, 1e-8);
+    EXPECT_EQ(s.solver.method, "newmark");
+    EXPECT_EQ(s.solver.dt, 5e-4);
     EXPECT_EQ(s.solver.atol, 1e-10);
 }
 
@@ -189,8 +189,8 @@ TEST(SceneFiles, SpinupIsThePapersWII) {
     EXPECT_EQ(j[2].profile.initial, 0.0);
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "cvode-bdf");
-    EXPECT_EQ(s.solver.rtol, 1e-8);
+    EXPECT_EQ(s.solver.method, "newmark");
+    EXPECT_EQ(s.solver.dt, 5e-4);
     EXPECT_EQ(s.solver.atol, 1e-10);
 }
 
@@ -206,8 +206,8 @@ TEST(SceneFiles, UniformSpinupIsKanesUniformBeam) {
     EXPECT_EQ(s.model.variant, Variant::Nonlinear);
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "cvode-bdf");
-    EXPECT_EQ(s.solver.rtol, 1e-8);
+    EXPECT_EQ(s.solver.method, "newmark");
+    EXPECT_EQ(s.solver.dt, 5e-4);
     EXPECT_EQ(s.solver.atol, 1e-10);
 
     ASSERT_EQ(s.model.base.joints.size(), 1u);

@@ -135,6 +135,8 @@ private:
         if (alpha_ != 0.0) accelerations(t + h, q_.data(), v_.data(), fOld_.data());  // f_n at the converged state
         ++stats_.steps;
         stats_.lastStepSize = h;
+        if (stats_.steps > maxSteps_)
+            throw StepperFailure("the step budget solver.max_steps = " + std::to_string(maxSteps_) + " is used up", t_);
     }
 
     [[noreturn]] void fail(double t, const std::string& why) {
@@ -154,6 +156,7 @@ private:
     long jacobianStep_ = 0;
     double factoredStep_ = 0.0;
     RunStats stats_;
+    long maxSteps_ = options_.maxSteps;
 };
 
 }  // namespace

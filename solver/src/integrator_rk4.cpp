@@ -10,7 +10,7 @@ namespace {
 class Rk4Stepper final : public Stepper {
 public:
     Rk4Stepper(const Model& model, const SolverOptions& options, double outputInterval)
-        : model_(model), size_(static_cast<size_t>(model.stateSize())) {
+        : model_(model), size_(static_cast<size_t>(model.stateSize())), maxSteps_(options.maxSteps) {
         // whole steps per output interval, so that every output time is hit exactly
         const double substeps = std::ceil(outputInterval / options.dt - 1e-9);
         h_ = outputInterval / std::max(1.0, substeps);
@@ -43,6 +43,8 @@ private:
             y[k] += h / 6.0 * (k1_[k] + 2.0 * (k2_[k] + k3_[k]) + k4_[k]);
         ++stats_.steps;
         stats_.rhsEvaluations += 4;
+        if (stats_.steps > maxSteps_)
+            throw StepperFailure("the step budget solver.max_steps = " + std::to_string(maxSteps_) + " is used up", t_);
         stats_.lastStepSize = h;
     }
 
@@ -51,6 +53,7 @@ private:
     double h_ = 0.0, t_ = 0.0;
     std::vector<double> k1_, k2_, k3_, k4_, tmp_;
     RunStats stats_;
+    long maxSteps_;
 };
 
 }  // namespace
