@@ -150,3 +150,29 @@ TEST(RotatingBeam, LinearVariantIsUnstableAboveFirstInPlaneFrequency) {
 
 }  // namespace
 }  // namespace rfem
+
+namespace rfem {
+namespace {
+
+// Centrifugal elongation of a uniform beam spinning about an axis through its root: the tip
+// moves out by ρ Ω² L³ / (3E) as n grows (MODEL.md §7), here within 0.5% at n = 20 and closer
+// at n = 40.
+TEST(RotatingBeam, CentrifugalElongationApproachesBeamTheory) {
+    const Segment s = test::uniformSegment(kLength);
+    const double omega = 6.0, exact = s.rho * omega * omega * std::pow(kLength, 3) / (3.0 * s.E);
+    double previous = INFINITY;
+    for (int n : {10, 20, 40}) {
+        const Model model = spinningBeam(omega, Variant::Nonlinear, n);
+        const Eigen::VectorXd q = steadyState(model);
+        const double err = std::abs(model.tipDisplacement(q.data()).U - exact) / exact;
+        std::printf("n = %d: U = %.6e m, ρΩ²L³/(3E) = %.6e m, error %.2e\n", n, model.tipDisplacement(q.data()).U, exact, err);
+        EXPECT_LT(err, previous);
+        previous = err;
+        if (n >= 20) {
+            EXPECT_LT(err, 5e-3);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace rfem
