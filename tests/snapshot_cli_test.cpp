@@ -34,7 +34,9 @@ std::string readText(const std::string& p) {
 
 // Runs `rfem snapshot <arguments>`; stderr goes to `errors`.
 int snapshot(const std::string& arguments, std::string* errors = nullptr) {
-    const std::string errorFile = path("stderr.txt");
+    // one file per test: ctest runs the tests of this file in parallel processes
+    const std::string errorFile =
+        path(std::string("stderr-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
     const int status = test::runCommand(std::string(RFEM_BINARY) + " snapshot " + arguments + " -q 2> " + errorFile);
     if (errors) *errors = readText(errorFile);
     return status;
