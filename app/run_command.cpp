@@ -57,8 +57,13 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r) {
     std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
                 model.rfeCount(), model.dofs(), model.division().length);
     std::printf("method    %s", r.method.c_str());
-    if (r.method == "rk4")
+    if (r.method == "rk4" || (r.method == "dopri5" && scene.solver.fixedStep))
         std::printf(", dt = %.6g s\n", r.stats.lastStepSize);
+    else if (r.method == "newmark")
+        std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", r.stats.lastStepSize, scene.solver.hhtAlpha,
+                    scene.solver.rtol);
+    else if (r.method == "modal")
+        std::printf(", %d modes, rtol = %.3g, atol = %.3g\n", scene.solver.modes, scene.solver.rtol, scene.solver.atol);
     else
         std::printf(", rtol = %.3g, atol = %.3g, jacobian %s\n", scene.solver.rtol, scene.solver.atol,
                     scene.solver.jacobian.c_str());
