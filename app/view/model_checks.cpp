@@ -41,11 +41,7 @@ double estimateOmegaFirst(const Model& model) {
 
     Eigen::VectorXd mass(nd);
     const LinkDivision& div = model.division();
-    for (int i = 0; i < model.rfeCount(); ++i) {
-        const RigidElement& el = div.elements[i + 1];
-        const double Mi[6] = {el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2};
-        for (int j = 0; j < 6; ++j) mass[6 * i + j] = Mi[j];
-    }
+    for (int i = 0; i < model.rfeCount(); ++i) mass.segment<6>(6 * i) = massDiagonal(div.elements[i + 1]);
     // subspace inverse iteration on K x = λ M x: the two bending directions have nearly
     // equal frequencies, which a single vector separates only slowly
     const int width = std::min(nd, 4);

@@ -162,7 +162,7 @@ void Model::dampingForces(const double* qdot, double* out) const {
     if (def_.rayleigh.alpha != 0.0)
         for (int i = 1; i <= div_.n; ++i) {
             const RigidElement& el = div_.elements[i];
-            const double Mi[6] = {el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2};
+            const Vec6 Mi = massDiagonal(el);
             for (int j = 0; j < 6; ++j) out[6 * (i - 1) + j] += def_.rayleigh.alpha * Mi[j] * qdot[6 * (i - 1) + j];
         }
 }
@@ -220,7 +220,7 @@ void Model::stateDerivative(double t, const double* y, double* ydot) const {
             gi -= kb.B * vi + kb.C * qi + kb.F;
             Mi = kb.M;
         } else {
-            Mi << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;
+            Mi = massDiagonal(el);
         }
         for (int j = 0; j < 6; ++j) {
             ydot[12 * i + j] = v[6 * i + j];
@@ -262,8 +262,7 @@ void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
     }
     for (int i = 0; i < n; ++i) {
         const RigidElement& el = div_.elements[i + 1];
-        Vec6 Mi;
-        Mi << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;
+        const Vec6 Mi = massDiagonal(el);
         Block& D = out.diag[i];
         D.block<6, 6>(0, 6).setIdentity();
         D.block<6, 6>(6, 6).diagonal() -= def_.rayleigh.alpha * Mi;

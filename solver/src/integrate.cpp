@@ -140,8 +140,7 @@ double estimateOmegaMax(const Model& model) {
     Eigen::VectorXd invSqrtM(nd);
     for (int i = 0; i < model.rfeCount(); ++i) {
         const RigidElement& el = div.elements[i + 1];
-        const double Mi[6] = {el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2};
-        for (int j = 0; j < 6; ++j) invSqrtM[6 * i + j] = 1.0 / std::sqrt(Mi[j]);
+        invSqrtM.segment<6>(6 * i) = massDiagonal(el).cwiseSqrt().cwiseInverse();
     }
     Eigen::VectorXd x = Eigen::VectorXd::Ones(nd), Kx(nd), q(nd);
     for (int k = 0; k < nd; ++k) x[k] = 1.0 + 0.37 * std::sin(1.3 * k);  // no symmetry

@@ -62,8 +62,7 @@ private:
         }
         Eigen::VectorXd M(dofs_);
         for (int i = 0; i < dofs_ / 6; ++i) {
-            const RigidElement& el = model_.division().elements[i + 1];
-            M.segment<6>(6 * i) << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;
+            M.segment<6>(6 * i) = massDiagonal(model_.division().elements[i + 1]);
         }
         const Eigen::VectorXd invSqrtM = M.cwiseSqrt().cwiseInverse();
         const Eigen::MatrixXd A = invSqrtM.asDiagonal() * (0.5 * (K + K.transpose())) * invSqrtM.asDiagonal();

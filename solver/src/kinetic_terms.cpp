@@ -4,6 +4,12 @@
 
 namespace rfem {
 
+Eigen::Matrix<double, 6, 1> massDiagonal(const RigidElement& el) {
+    Eigen::Matrix<double, 6, 1> M;
+    M << el.m, el.m, el.m, el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2;  // (20)
+    return M;
+}
+
 KineticBlock kineticBlock(const RigidElement& el, const Eigen::Matrix4d& V,
                           const Eigen::Matrix4d& W) {
     const double h1 = el.h1, h2 = el.h2, h3 = el.h3, m = el.m;
@@ -12,7 +18,7 @@ KineticBlock kineticBlock(const RigidElement& el, const Eigen::Matrix4d& V,
     auto w = [&](int a, int b) { return W(a - 1, b - 1); };
 
     KineticBlock k;
-    k.M << m, m, m, h2 + h3, h1 + h3, h1 + h2;  // (20)
+    k.M = massDiagonal(el);
 
     // (21a) and (21b) share one pattern: x is V for B (times 2) and W for C
     auto fill = [&](Eigen::Matrix<double, 6, 6>& P, auto x, double scale) {

@@ -51,6 +51,9 @@ struct ModelDefinition {
     RayleighDamping rayleigh;
 };
 
+/// Diagonal of M_i, (20): [m, m, m, h2 + h3, h1 + h3, h1 + h2] [kg, kg m²].
+Eigen::Matrix<double, 6, 1> massDiagonal(const RigidElement& element);
+
 /// Kinetic terms of one RFE (closed forms (20)–(22)).
 struct KineticBlock {
     Eigen::Matrix<double, 6, 1> M;  ///< Diagonal of M_i [kg, kg m²].
