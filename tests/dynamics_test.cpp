@@ -78,17 +78,10 @@ TEST(Dynamics, LinearSpinUpDivergesAndIsReported) {
 // With the base at rest and no damping, a link released from a static deflection conserves
 // T + V (static-linear variant: the equations are M q̈ + K q = 0).
 TEST(Dynamics, StaticLinearConservesEnergy) {
-    ModelDefinition def;
-    def.segments = test::paperSegments();
-    def.n = 6;
-    def.variant = Variant::StaticLinear;
-    def.loads.push_back({8.0, {2.0, 1.0, 50.0}, {0.0, 0.0, 0.02}});
-    const Eigen::VectorXd q0 = test::staticDeflection(Model(def));
-    def.loads.clear();
-    const Model model(def);
+    const test::ReleasedLink link = test::releasedFromStaticDeflection();
+    const Model& model = link.model;
     RunControl control;
-    control.initialState.resize(static_cast<size_t>(model.stateSize()));
-    Eigen::Map<Eigen::VectorXd>(control.initialState.data(), model.stateSize()) = test::stateOf(q0, Eigen::VectorXd::Zero(q0.size()));
+    control.initialState = link.y0;
     // RK4's energy error on an undamped oscillator falls like dt⁵ per period (it damps as
     // (ω dt)⁶): halving dt must shrink the drift by far more than 2, so it is numerical
     auto drift = [&](double dt, double* maxKinetic) {

@@ -122,16 +122,9 @@ double energyDrift(const Model& model, const std::vector<double>& y0, SolverOpti
 // Newmark conserves the energy at any step, even ω_max dt ≈ 70; HHT-α dissipates; the drift
 // of each method is reported.
 TEST(Energy, NewmarkConservesAtAnyStepAndHhtDissipates) {
-    ModelDefinition def;
-    def.segments = test::paperSegments();
-    def.n = 6;
-    def.variant = Variant::StaticLinear;
-    def.loads.push_back({8.0, {2.0, 1.0, 50.0}, {0.0, 0.0, 0.02}});
-    const Eigen::VectorXd q0 = test::staticDeflection(Model(def));
-    def.loads.clear();
-    const Model model(def);
-    const Eigen::VectorXd y = test::stateOf(q0, Eigen::VectorXd::Zero(q0.size()));
-    const std::vector<double> y0(y.data(), y.data() + y.size());
+    const test::ReleasedLink link = test::releasedFromStaticDeflection();
+    const Model& model = link.model;
+    const std::vector<double>& y0 = link.y0;
     SolverOptions o;
     o.method = "newmark";
     o.rtol = 1e-12, o.atol = 1e-15;

@@ -163,4 +163,23 @@ inline Eigen::VectorXd stateOf(const Eigen::VectorXd& q, const Eigen::VectorXd& 
     return y;
 }
 
+/// The paper's link (n = 6, static-linear, base at rest, no damping) and the state released
+/// from its static deflection under a tip force and torque: every mode is excited.
+struct ReleasedLink {
+    Model model;
+    std::vector<double> y0;
+};
+
+inline ReleasedLink releasedFromStaticDeflection() {
+    ModelDefinition def;
+    def.segments = paperSegments();
+    def.n = 6;
+    def.variant = Variant::StaticLinear;
+    def.loads.push_back({8.0, {2.0, 1.0, 50.0}, {0.0, 0.0, 0.02}});
+    const Eigen::VectorXd q0 = staticDeflection(Model(def));
+    def.loads.clear();
+    const Eigen::VectorXd y = stateOf(q0, Eigen::VectorXd::Zero(q0.size()));
+    return {Model(def), std::vector<double>(y.data(), y.data() + y.size())};
+}
+
 }  // namespace rfem::test

@@ -136,29 +136,26 @@ std::vector<KineticBlock> Model::kineticBlocks(const BasePose& base) const {
     return blocks;
 }
 
-void Model::elasticForces(const double* q, double* out) const {
+void Model::assembleSdeForces(const double* x, std::array<double, 3> SpringDampingElement::*c,
+                              std::array<double, 3> SpringDampingElement::*k, bool withOmega, double* out) const {
     std::fill(out, out + dofs(), 0.0);
-    const bool omega = hasOmega();
     for (int i = 1; i <= div_.n; ++i) {
         const SpringDampingElement& s = div_.springs[i - 1];
-        const double* qL = i > 1 ? q + 6 * (i - 2) : nullptr;
-        const SdeForce f = sdeForce(s, s.c, s.k, qL, q + 6 * (i - 1), omega);
-        if (qL)
+        const double* xL = i > 1 ? x + 6 * (i - 2) : nullptr;
+        const SdeForce f = sdeForce(s, s.*c, s.*k, xL, x + 6 * (i - 1), withOmega);
+        if (xL)
             for (int j = 0; j < 6; ++j) out[6 * (i - 2) + j] += f.onL[j];
         for (int j = 0; j < 6; ++j) out[6 * (i - 1) + j] += f.onP[j];
     }
 }
 
+void Model::elasticForces(const double* q, double* out) const {
+    assembleSdeForces(q, &SpringDampingElement::c, &SpringDampingElement::k, hasOmega(), out);
+}
+
 void Model::dampingForces(const double* qdot, double* out) const {
-    std::fill(out, out + dofs(), 0.0);
-    for (int i = 1; i <= div_.n; ++i) {
-        const SpringDampingElement& s = div_.springs[i - 1];
-        const double* vL = i > 1 ? qdot + 6 * (i - 2) : nullptr;
-        const SdeForce f = sdeForce(s, s.dc, s.dk, vL, qdot + 6 * (i - 1), false);
-        if (vL)
-            for (int j = 0; j < 6; ++j) out[6 * (i - 2) + j] += f.onL[j];
-        for (int j = 0; j < 6; ++j) out[6 * (i - 1) + j] += f.onP[j];
-    }
+    // the SDE dampers (with Rayleigh's βK folded in) act like springs on the rates
+    assembleSdeForces(qdot, &SpringDampingElement::dc, &SpringDampingElement::dk, false, out);
     if (def_.rayleigh.alpha != 0.0)
         for (int i = 1; i <= div_.n; ++i) {
             const RigidElement& el = div_.elements[i];

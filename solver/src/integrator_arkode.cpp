@@ -9,18 +9,17 @@
 #include <string>
 
 #include "stepper.hpp"
+#include "sundials_handles.hpp"
 #include "structured_linear_solver.hpp"
 
 namespace rfem {
 namespace {
 
-void check(int flag, const char* function) {
-    if (flag < 0) throw StepperFailure(std::string("arkode-dirk: ") + function + " returned " + std::to_string(flag), 0.0);
-}
+constexpr const char* kMethod = "arkode-dirk";
+void check(int flag, const char* function) { sundials::check(flag, kMethod, function); }
+template <class T>
+T* checkHandle(T* handle, const char* function) { return sundials::checkHandle(handle, kMethod, function); }
 
-struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
-struct VectorDeleter { void operator()(_generic_N_Vector* v) const { N_VDestroy(v); } };
-struct SolverDeleter { void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); } };
 struct ArkodeDeleter { void operator()(void* mem) const { ARKStepFree(&mem); } };
 
 class ArkodeDirkStepper final : public Stepper {
@@ -30,11 +29,9 @@ public:
         SUNContext ctx = nullptr;
         check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
         context_.reset(ctx);
-        y_.reset(N_VNew_Serial(N, ctx));
-        if (!y_) throw StepperFailure("arkode-dirk: N_VNew_Serial failed", 0.0);
+        y_.reset(checkHandle(N_VNew_Serial(N, ctx), "N_VNew_Serial"));
         std::copy(y0, y0 + N, N_VGetArrayPointer(y_.get()));
-        memory_.reset(ARKStepCreate(nullptr, &ArkodeDirkStepper::rhs, 0.0, y_.get(), ctx));
-        if (!memory_) throw StepperFailure("arkode-dirk: ARKStepCreate failed", 0.0);
+        memory_.reset(checkHandle(ARKStepCreate(nullptr, &ArkodeDirkStepper::rhs, 0.0, y_.get(), ctx), "ARKStepCreate"));
         void* mem = memory_.get();
         check(ARKStepSetErrHandlerFn(mem, &ArkodeDirkStepper::recordError, this), "ARKStepSetErrHandlerFn");
         check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
@@ -50,8 +47,7 @@ public:
         probe.steps = [mem](long& n) { return ARKStepGetNumSteps(mem, &n); };
         probe.convergenceFailures = [mem](long& n) { return ARKStepGetNumNonlinSolvConvFails(mem, &n); };
         structured_ = std::make_unique<StructuredLinearSolver>(model, probe);
-        solver_.reset(structured_->create(ctx));
-        if (!solver_) throw StepperFailure("arkode-dirk: SUNLinSolNewEmpty failed", 0.0);
+        solver_.reset(checkHandle(structured_->create(ctx), "SUNLinSolNewEmpty"));
         check(ARKStepSetLinearSolver(mem, solver_.get(), nullptr), "ARKStepSetLinearSolver");
     }
 
@@ -95,10 +91,10 @@ private:
     }
 
     const Model& model_;
-    std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context_;
-    std::unique_ptr<_generic_N_Vector, VectorDeleter> y_;
+    sundials::Context context_;
+    sundials::Vector y_;
     std::unique_ptr<void, ArkodeDeleter> memory_;
-    std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter> solver_;
+    sundials::LinearSolver solver_;
     std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
 };

@@ -14,23 +14,16 @@
 
 #include "structured_linear_solver.hpp"
 #include "stepper.hpp"
+#include "sundials_handles.hpp"
 
 namespace rfem {
 namespace {
 
-void check(int flag, const char* function) {
-    if (flag < 0) throw StepperFailure(std::string("cvode-bdf: ") + function + " returned " + std::to_string(flag), 0.0);
-}
+constexpr const char* kMethod = "cvode-bdf";
+void check(int flag, const char* function) { sundials::check(flag, kMethod, function); }
 template <class T>
-T* checkHandle(T* handle, const char* function) {
-    if (!handle) throw StepperFailure(std::string("cvode-bdf: ") + function + " failed", 0.0);
-    return handle;
-}
+T* checkHandle(T* handle, const char* function) { return sundials::checkHandle(handle, kMethod, function); }
 
-struct ContextDeleter { void operator()(SUNContext c) const { SUNContext_Free(&c); } };
-struct VectorDeleter { void operator()(_generic_N_Vector* v) const { N_VDestroy(v); } };
-struct MatrixDeleter { void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); } };
-struct SolverDeleter { void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); } };
 struct CvodeDeleter { void operator()(void* mem) const { CVodeFree(&mem); } };
 
 class CvodeBdfStepper final : public Stepper {
@@ -111,11 +104,11 @@ private:
     }
 
     const Model& model_;
-    std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> context_;
-    std::unique_ptr<_generic_N_Vector, VectorDeleter> y_;
+    sundials::Context context_;
+    sundials::Vector y_;
     std::unique_ptr<void, CvodeDeleter> memory_;
-    std::unique_ptr<_generic_SUNMatrix, MatrixDeleter> matrix_;
-    std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter> solver_;
+    sundials::Matrix matrix_;
+    sundials::LinearSolver solver_;
     std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
 };

@@ -154,6 +154,9 @@ public:
 private:
     bool hasOmega() const;
     bool movingBase() const;
+    // Σ over SDEs of sdeForce with the coefficients c, k of each SDE, on coordinates x (6n)
+    void assembleSdeForces(const double* x, std::array<double, 3> SpringDampingElement::*c,
+                           std::array<double, 3> SpringDampingElement::*k, bool withOmega, double* out) const;
 
     ModelDefinition def_;
     LinkDivision div_;
