@@ -47,12 +47,22 @@ target_link_libraries(rfem_view_ui
   PUBLIC rfem_view_logic rfem_renderer rfem_plot rfem_app_io rfem_imgui_opengl3 rfem_imgui_glfw
   PRIVATE rfem_draw rfem_warnings)
 
-add_executable(rfem
-  main.cpp
-  run_command.cpp
-  snapshot_command.cpp
-  view_command.cpp
-  bench_command.cpp
-)
-target_include_directories(rfem PRIVATE .)
-target_link_libraries(rfem PRIVATE rfem_solver rfem_app_io rfem_offscreen rfem_draw rfem_view_ui rfem_bench_charts rfem_warnings CLI11::CLI11)
+# The command line of both executables, and `rfem run`.
+add_library(rfem_cli STATIC command_line.cpp run_command.cpp)
+target_include_directories(rfem_cli PUBLIC .)
+target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw PRIVATE rfem_warnings)
+
+# Two executables: rfem, without GL, runs `rfem run` and execs rfem-graphics for the subcommands
+# that draw (snapshot, view, bench). So a run never loads the GL libraries (OSMesa pulls in LLVM),
+# whose ~400 000 relocations alone cost ~60 ms of CPU; and rfem can be linked statically, which
+# saves the dynamic loader's ~3 ms more. A spin-up run is then ~10 ms of CPU in all.
+option(RFEM_STATIC_RUN "Link the rfem executable statically (fastest start)" ON)
+add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
+target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_warnings)
+
+add_executable(rfem main.cpp)
+target_link_libraries(rfem PRIVATE rfem_cli rfem_warnings)
+if(RFEM_STATIC_RUN AND NOT RFEM_SANITIZE)
+  target_link_options(rfem PRIVATE -static)
+endif()
+add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half

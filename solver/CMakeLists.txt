@@ -19,7 +19,15 @@ add_library(rfem_solver STATIC
   src/scene_writer.cpp
 )
 target_include_directories(rfem_solver PUBLIC include PRIVATE src)
+# SUNDIALS from its archives and toml++ compiled in (header-only mode): the solver needs no
+# shared library, so that the rfem executable can be static and start without the dynamic
+# loader (app/CMakeLists.txt).
 target_link_libraries(rfem_solver
   PUBLIC Eigen3::Eigen
-  PRIVATE rfem_warnings SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared tomlplusplus::tomlplusplus)
+  PRIVATE rfem_warnings SUNDIALS::cvode_static SUNDIALS::arkode_static SUNDIALS::nvecserial_static
+          SUNDIALS::sunmatrixband_static
+          # by file: Debian's imported target drags in the shared libsundials_sunmatrixband
+          $<TARGET_FILE:SUNDIALS::sunlinsolband_static>)
+target_include_directories(rfem_solver SYSTEM PRIVATE
+                           $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+set_source_files_properties(src/scene_loader.cpp PROPERTIES COMPILE_DEFINITIONS TOML_HEADER_ONLY=1)

@@ -1,0 +1,68 @@
+#include "command_line.hpp"
+
+#include "render/camera_framing.hpp"
+
+namespace rfem::app {
+
+CommandLine::CommandLine() {
+    app.require_subcommand(1);
+
+    runCmd = app.add_subcommand("run", "Integrate a scene headless and write its tip traces");
+    runCmd->add_option("scene", run.scenePath, "Scene file (TOML)")->required();
+    runCmd->add_option("-o,--output", run.outputPath, "CSV file for the traces t,U2,U3,theta,U,...");
+    runCmd->add_option("--set", run.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    runCmd->add_flag("-q,--quiet", run.quiet, "No summary");
+
+    snapshotCmd = app.add_subcommand(
+        "snapshot", "Render the manipulator (or the tip traces) at a time into a PNG, offscreen (no display)");
+    snapshotCmd->add_option("scene", snapshot.scenePath, "Scene file (TOML)")->required();
+    snapshotCmd->add_option("-o,--output", snapshot.outputPath, "PNG file; a sequence writes NAME_0000.png, ...")->required();
+    snapshotCmd->add_option("--time", snapshot.time, "Time to show [s]; with --every, the last time");
+    snapshotCmd->add_option("--times", snapshot.timesList, "Times to show [s], comma separated: a numbered sequence");
+    snapshotCmd->add_option("--every", snapshot.every, "Show every DT [s] from 0 to --time (or the scene's end)");
+    snapshotCmd->add_option("--width", snapshot.width, "Image width [px]")->capture_default_str();
+    snapshotCmd->add_option("--height", snapshot.height, "Image height [px]")->capture_default_str();
+    snapshotCmd->add_option("--camera", snapshot.camera,
+                        "Preset (" + render::cameraPresetNames() +
+                            ") or az,el,dist in degrees, degrees, metres (dist 0: frame the arm)")
+        ->capture_default_str();
+    snapshotCmd->add_option("--magnify", snapshot.magnify, "Deformation scale in the picture: a number (1: true scale) or auto (up to 10, tip moved at most L/10)")
+        ->capture_default_str();
+    snapshotCmd->add_flag("--plot", snapshot.plot, "Render the tip traces U2, U3, theta, U up to T instead of the 3D view");
+    snapshotCmd->add_option("--traces", snapshot.tracesPath, "With --plot: take the traces from this CSV of 'rfem run'");
+    snapshotCmd->add_option("--set", snapshot.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    snapshotCmd->add_option("--samples", snapshot.samples, "Multisampling samples, 0 for none")->capture_default_str();
+    snapshotCmd->add_flag("--flat", snapshot.flat, "No lighting: boxes in their exact colours");
+    snapshotCmd->add_flag("-q,--quiet", snapshot.quiet, "No report of the files written");
+
+    viewCmd = app.add_subcommand("view", "Interactive viewer: 3D manipulator, tip traces, profile editor");
+    viewCmd->add_option("scene", view.scenePath, "Scene file (TOML)")->capture_default_str();
+    viewCmd->add_option("--set", view.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    viewCmd->add_option("--frames", view.frames, "Run this many frames, then exit (playing from t = 0)")
+        ->check(CLI::NonNegativeNumber);
+    viewCmd->add_option("--screenshot", view.screenshotPath, "With --frames: PNG of the last frame, whole window");
+    viewCmd->add_option("--seconds-per-frame", view.secondsPerFrame, "With --frames: simulated time per frame [s]")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    viewCmd->add_flag("--realtime", view.realtime, "With --frames: play at wall-clock speed, never wait for the solver");
+    viewCmd->add_option("--magnify", view.magnify, "Deformation magnification 1..100 (1: true scale); default: auto, tip moved at most L/10")
+        ->check(CLI::Range(1.0, 100.0));
+    viewCmd->add_option("--msaa", view.msaaSamples, "Multisampling samples of the window (0: none)")
+        ->capture_default_str()->check(CLI::Range(0, 16));
+    viewCmd->add_option("--width", view.width, "Window width [px]")->capture_default_str()->check(CLI::Range(200, 8192));
+    viewCmd->add_option("--height", view.height, "Window height [px]")->capture_default_str()->check(CLI::Range(200, 8192));
+
+    benchCmd = app.add_subcommand(
+        "bench", "Work-precision study: every method over its tolerances or steps and over n, against a reference");
+    benchCmd->add_option("scene", bench.scenePath, "Scene file (TOML)")->required();
+    benchCmd->add_option("-o,--output", bench.outputDir, "Directory for work_precision.csv, work_precision.png, convergence.png")
+        ->required();
+    benchCmd->add_option("--methods", bench.methods, "Methods, comma separated")->capture_default_str();
+    benchCmd->add_option("--n", bench.nList, "Numbers of RFEs, comma separated")->capture_default_str();
+    benchCmd->add_option("--budget", bench.budgetSeconds, "CPU seconds per run before it is cancelled (timeout)")
+        ->capture_default_str();
+    benchCmd->add_option("--jobs", bench.jobs, "Runs at a time (each on its own thread)")->capture_default_str();
+    benchCmd->add_option("--set", bench.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    benchCmd->add_flag("-q,--quiet", bench.quiet, "No progress lines");
+}
+
+}  // namespace rfem::app

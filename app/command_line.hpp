@@ -1,0 +1,31 @@
+// The command line of rfem, shared by its two executables: `rfem` runs `run` itself and hands
+// the subcommands that draw (snapshot, view, bench with its charts) to `rfem-graphics`, so that
+// `rfem run` never loads the GL libraries (main.cpp). Both parse the same options.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "bench_command.hpp"
+#include "run_command.hpp"
+#include "snapshot_command.hpp"
+#include "view_command.hpp"
+
+namespace rfem::app {
+
+struct CommandLine {
+    CommandLine();
+    CommandLine(const CommandLine&) = delete;
+    CommandLine& operator=(const CommandLine&) = delete;
+
+    CLI::App app{"rfem: flexible manipulator links by the Rigid Finite Element Method"};
+    RunCommandOptions run;
+    SnapshotCommandOptions snapshot;
+    ViewCommandOptions view;
+    BenchCommandOptions bench;
+    CLI::App* runCmd = nullptr;
+    CLI::App* snapshotCmd = nullptr;
+    CLI::App* viewCmd = nullptr;
+    CLI::App* benchCmd = nullptr;
+};
+
+}  // namespace rfem::app

@@ -1,0 +1,18 @@
+// rfem-graphics: the subcommands of rfem that draw (snapshot, view, bench and its charts), with
+// the GL libraries linked in. `rfem` execs it with its own arguments, so it parses the same
+// command line (command_line.hpp); it also runs `run`, like rfem.
+#include "command_line.hpp"
+
+int main(int argc, char** argv) {
+    rfem::app::CommandLine cli;
+    try {
+        cli.app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return cli.app.exit(e) == 0 ? 0 : 1;
+    }
+    if (*cli.runCmd) return rfem::app::runCommand(cli.run);
+    if (*cli.snapshotCmd) return rfem::app::snapshotCommand(cli.snapshot);
+    if (*cli.viewCmd) return rfem::app::viewCommand(cli.view);
+    if (*cli.benchCmd) return rfem::app::benchCommand(cli.bench);
+    return 1;
+}
