@@ -62,6 +62,9 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r) {
     else if (r.method == "newmark")
         std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", r.stats.lastStepSize, scene.solver.hhtAlpha,
                     scene.solver.rtol);
+    else if (r.method == "gauss6" || r.method == "radau5")
+        std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", r.stats.lastStepSize, scene.solver.rtol,
+                    scene.solver.atol);
     else if (r.method == "modal")
         std::printf(", %d modes, rtol = %.3g, atol = %.3g\n", scene.solver.modes, scene.solver.rtol, scene.solver.atol);
     else

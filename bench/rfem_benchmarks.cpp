@@ -50,6 +50,32 @@ void BM_Jacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_Jacobian)->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
 
+// The base pose A0, Ȧ0, Ä0 of the WII manipulator (three DH joints, one moving), which every
+// right-hand side evaluates once.
+void BM_BasePose(benchmark::State& state) {
+    const rfem::Model model(spinupScene(6).model);
+    double t = 6.0;
+    for (auto _ : state) {
+        const rfem::BasePose pose = model.basePose(t);
+        benchmark::DoNotOptimize(pose.A0ddot.data());
+        t += 1e-6;
+    }
+}
+BENCHMARK(BM_BasePose);
+
+// Output samples: tip displacement and energies at (t, y), once per output interval.
+void BM_Energies(benchmark::State& state) {
+    const rfem::Model model(spinupScene(6).model);
+    const std::vector<double> y = smallState(model);
+    double t = 6.0;
+    for (auto _ : state) {
+        const rfem::Energies e = model.energies(t, y.data());
+        benchmark::DoNotOptimize(e.kinetic);
+        t += 1e-6;
+    }
+}
+BENCHMARK(BM_Energies);
+
 // A whole WII run, 30 s at n = 6, per method setting.
 void runSpinup(benchmark::State& state, const std::vector<std::string>& overrides) {
     const rfem::Scene scene = rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/spinup.toml", overrides);
@@ -64,6 +90,8 @@ void runSpinup(benchmark::State& state, const std::vector<std::string>& override
 BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, newmark_dt1e-3, {"solver.method=newmark", "solver.dt=1e-3"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=0.04"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -9,6 +9,7 @@ add_library(rfem_solver STATIC
   src/integrator_rk4.cpp
   src/integrator_dopri5.cpp
   src/integrator_newmark.cpp
+  src/integrator_collocation.cpp
   src/integrator_cvode.cpp
   src/newton_system.cpp
   src/structured_linear_solver.cpp

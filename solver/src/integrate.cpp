@@ -128,7 +128,7 @@ std::string causeName(FailureCause c) {
     return "?";
 }
 
-std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "cvode-bdf", "arkode-dirk", "modal"}; }
+std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "gauss6", "radau5", "cvode-bdf", "arkode-dirk", "modal"}; }
 
 double rk4StabilityLimit(double omegaMax) { return 2.0 * std::sqrt(2.0) / omegaMax; }
 
@@ -207,6 +207,8 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
                 stepper = makeDopri5Stepper(model, options, grid.outputInterval, y.data());
             else if (options.method == "newmark")
                 stepper = makeNewmarkStepper(model, options, grid.outputInterval, y.data());
+            else if (options.method == "gauss6" || options.method == "radau5")
+                stepper = makeCollocationStepper(model, options, grid.outputInterval, y.data());
             else if (options.method == "modal")
                 stepper = makeModalStepper(model, options, grid.outputInterval, y.data());
             else if (options.method == "arkode-dirk")

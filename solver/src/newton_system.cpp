@@ -1,26 +1,57 @@
 #include "newton_system.hpp"
 
 namespace rfem {
+namespace {
+
+using Block6 = NewtonSystem::Block6;
+using Vec6 = NewtonSystem::Vec6;
+
+// Block LU of S = I − c1 D − c2 A in the scalar type of c1, c2: the blocks S_{i,i+1}, the
+// eliminators S_{i,i−1} P_{i−1}⁻¹ and the inverse pivots P_i⁻¹, P_i = S_ii − E_i S_{i−1,i}.
+template <class Scalar>
+struct BlockLu {
+    using Block = Eigen::Matrix<Scalar, 6, 6>;
+    std::vector<Block> sUpper, eliminator, pivotInverses;
+
+    void factor(const BlockJacobian& J, Scalar c1, Scalar c2) {
+        const size_t n = J.diag.size();
+        sUpper.resize(n), eliminator.resize(n), pivotInverses.resize(n);
+        auto s = [&](const Eigen::Matrix<double, 12, 12>& b) -> Block {
+            return -c1 * b.block<6, 6>(6, 6).template cast<Scalar>() - c2 * b.block<6, 6>(6, 0).template cast<Scalar>();
+        };
+        for (size_t i = 0; i < n; ++i) {
+            Block sDiag = Block::Identity() + s(J.diag[i]);
+            sUpper[i] = s(J.upper[i]);
+            if (i > 0) {
+                eliminator[i] = s(J.lower[i]) * pivotInverses[i - 1];
+                sDiag -= eliminator[i] * sUpper[i - 1];
+            }
+            pivotInverses[i] = sDiag.partialPivLu().inverse();
+        }
+    }
+};
+
+void copyStiffness(const BlockJacobian& J, std::vector<Block6>& lower, std::vector<Block6>& diag,
+                   std::vector<Block6>& upper) {
+    const size_t n = J.diag.size();
+    lower.resize(n), diag.resize(n), upper.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        diag[i] = J.diag[i].block<6, 6>(6, 0);
+        lower[i] = J.lower[i].block<6, 6>(6, 0);
+        upper[i] = J.upper[i].block<6, 6>(6, 0);
+    }
+}
+
+}  // namespace
 
 void NewtonSystem::factor(const BlockJacobian& J, double c1, double c2) {
     n_ = static_cast<int>(J.diag.size());
     c1_ = c1;
-    aLower_.resize(n_), aDiag_.resize(n_), aUpper_.resize(n_);
-    sUpper_.resize(n_), eliminator_.resize(n_), pivotInverses_.resize(n_), work_.resize(n_);
-    for (int i = 0; i < n_; ++i) {
-        aDiag_[i] = J.diag[i].block<6, 6>(6, 0);
-        aLower_[i] = J.lower[i].block<6, 6>(6, 0);
-        aUpper_[i] = J.upper[i].block<6, 6>(6, 0);
-        Block6 sDiag = Block6::Identity() - c1 * J.diag[i].block<6, 6>(6, 6) - c2 * aDiag_[i];
-        sUpper_[i] = -c1 * J.upper[i].block<6, 6>(6, 6) - c2 * aUpper_[i];
-        if (i > 0) {
-            const Block6 sLower = -c1 * J.lower[i].block<6, 6>(6, 6) - c2 * aLower_[i];
-            // eliminate S_{i,i−1} with the previous pivot block: E = S_{i,i−1} P⁻¹
-            eliminator_[i] = sLower * pivotInverses_[i - 1];
-            sDiag -= eliminator_[i] * sUpper_[i - 1];
-        }
-        pivotInverses_[i] = sDiag.partialPivLu().inverse();
-    }
+    copyStiffness(J, aLower_, aDiag_, aUpper_);
+    BlockLu<double> lu;
+    lu.factor(J, c1, c2);
+    sUpper_.swap(lu.sUpper), eliminator_.swap(lu.eliminator), pivotInverses_.swap(lu.pivotInverses);
+    work_.resize(n_);
 }
 
 void NewtonSystem::solveBlocks(std::vector<Vec6>& x) const {
@@ -50,6 +81,66 @@ void NewtonSystem::solveFirstOrder(double* b) const {
     for (int i = 0; i < n_; ++i) {
         Eigen::Map<Vec6>(b + 12 * i) += gamma * work_[i];  // x_q = b_q + γ x_v
         Eigen::Map<Vec6>(b + 12 * i + 6) = work_[i];
+    }
+}
+
+void ComplexNewtonSystem::factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma) {
+    n_ = static_cast<int>(J.diag.size());
+    gamma_ = gamma;
+    copyStiffness(J, aLower_, aDiag_, aUpper_);
+    BlockLu<std::complex<double>> lu;
+    lu.factor(J, gamma, gamma * gamma);
+    auto split = [&](const std::vector<Eigen::Matrix<std::complex<double>, 6, 6>>& from, std::vector<Split>& to) {
+        to.resize(from.size());
+        for (size_t i = 0; i < from.size(); ++i) to[i] = {from[i].real(), from[i].imag()};
+    };
+    split(lu.sUpper, sUpper_), split(lu.eliminator, eliminator_), split(lu.pivotInverses, pivotInverses_);
+    workRe_.resize(n_), workIm_.resize(n_);
+}
+
+void ComplexNewtonSystem::solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& xi) const {
+    // x ← x − M y and x ← M x with M = Mr + i Mi, four real products each
+    for (int i = 1; i < n_; ++i) {
+        const Split& E = eliminator_[i];
+        xr[i] -= E.re * xr[i - 1] - E.im * xi[i - 1];
+        xi[i] -= E.re * xi[i - 1] + E.im * xr[i - 1];
+    }
+    for (int i = n_ - 1; i >= 0; --i) {
+        if (i + 1 < n_) {
+            const Split& U = sUpper_[i];
+            xr[i] -= U.re * xr[i + 1] - U.im * xi[i + 1];
+            xi[i] -= U.re * xi[i + 1] + U.im * xr[i + 1];
+        }
+        const Split& P = pivotInverses_[i];
+        const Vec6 r = P.re * xr[i] - P.im * xi[i];
+        xi[i] = P.re * xi[i] + P.im * xr[i];
+        xr[i] = r;
+    }
+}
+
+void ComplexNewtonSystem::solveFirstOrder(double* re, double* im) const {
+    // as NewtonSystem::solveFirstOrder: S x_v = b_v + γ A b_q, x_q = b_q + γ x_v, in complex γ
+    const double gr = gamma_.real(), gi = gamma_.imag();
+    for (int i = 0; i < n_; ++i) {
+        Vec6 ar = aDiag_[i] * Eigen::Map<const Vec6>(re + 12 * i);  // A b_q, real and imaginary parts
+        Vec6 ai = aDiag_[i] * Eigen::Map<const Vec6>(im + 12 * i);
+        if (i > 0) {
+            ar += aLower_[i] * Eigen::Map<const Vec6>(re + 12 * (i - 1));
+            ai += aLower_[i] * Eigen::Map<const Vec6>(im + 12 * (i - 1));
+        }
+        if (i + 1 < n_) {
+            ar += aUpper_[i] * Eigen::Map<const Vec6>(re + 12 * (i + 1));
+            ai += aUpper_[i] * Eigen::Map<const Vec6>(im + 12 * (i + 1));
+        }
+        workRe_[i] = Eigen::Map<const Vec6>(re + 12 * i + 6) + gr * ar - gi * ai;
+        workIm_[i] = Eigen::Map<const Vec6>(im + 12 * i + 6) + gr * ai + gi * ar;
+    }
+    solveBlocks(workRe_, workIm_);
+    for (int i = 0; i < n_; ++i) {
+        Eigen::Map<Vec6>(re + 12 * i) += gr * workRe_[i] - gi * workIm_[i];
+        Eigen::Map<Vec6>(im + 12 * i) += gr * workIm_[i] + gi * workRe_[i];
+        Eigen::Map<Vec6>(re + 12 * i + 6) = workRe_[i];
+        Eigen::Map<Vec6>(im + 12 * i + 6) = workIm_[i];
     }
 }
 

@@ -3,10 +3,13 @@
 // method here needs S = I − c1 D − c2 A (6n, block tridiagonal), solved by block LU (the
 // Thomas algorithm on 6×6 blocks): O(n) with small constants, unlike a 12n band LU.
 // - BDF and DIRK stages: I − γJ reduces to S with c1 = γ, c2 = γ² (solveFirstOrder);
-// - Newmark/HHT: ∂(residual)/∂q̈ is M·S with c1 = (1+α)γ_N h, c2 = (1+α)β h² (solveReduced).
+// - Newmark/HHT: ∂(residual)/∂q̈ is M·S with c1 = (1+α)γ_N h, c2 = (1+α)β h² (solveReduced);
+// - three-stage collocation (gauss6, radau5): the stage system splits into I − γJ for one real
+//   γ and one complex γ (ComplexNewtonSystem).
 #pragma once
 
 #include <Eigen/Dense>
+#include <complex>
 #include <vector>
 
 #include "rfem/model.hpp"
@@ -15,6 +18,9 @@ namespace rfem {
 
 class NewtonSystem {
 public:
+    using Block6 = Eigen::Matrix<double, 6, 6>;
+    using Vec6 = Eigen::Matrix<double, 6, 1>;
+
     /// Factors S = I − c1 D − c2 A for the Jacobian blocks `J` of Model::stateJacobian.
     void factor(const BlockJacobian& J, double c1, double c2);
     /// Factors I − γJ (first-order form): S with c1 = γ, c2 = γ².
@@ -25,8 +31,6 @@ public:
     void solveReduced(double* r) const;
 
 private:
-    using Block6 = Eigen::Matrix<double, 6, 6>;
-    using Vec6 = Eigen::Matrix<double, 6, 1>;
     void solveBlocks(std::vector<Vec6>& x) const;
 
     double c1_ = 0.0;
@@ -35,6 +39,31 @@ private:
     std::vector<Block6> sUpper_, eliminator_;       // S_{i,i+1} and S_{i,i−1} P_{i−1}⁻¹
     std::vector<Block6> pivotInverses_;             // P_i⁻¹, P_i = S_ii − eliminator_i S_{i−1,i}
     mutable std::vector<Vec6> work_;
+};
+
+/// I − γJ for a complex γ, solved on real and imaginary parts held apart (the blocks of the LU
+/// as pairs of real matrices), so that every product is a real, vectorised one.
+class ComplexNewtonSystem {
+public:
+    using Block6 = NewtonSystem::Block6;
+    using Vec6 = NewtonSystem::Vec6;
+
+    void factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma);
+    /// Solves (I − γJ)(x + iy) = b + ic in place: `re` holds b, then x; `im` holds c, then y
+    /// (12n each, interleaved state order).
+    void solveFirstOrder(double* re, double* im) const;
+
+private:
+    struct Split {
+        Block6 re, im;
+    };
+    void solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& xi) const;
+
+    std::complex<double> gamma_ = 0.0;
+    int n_ = 0;
+    std::vector<Block6> aLower_, aDiag_, aUpper_;
+    std::vector<Split> sUpper_, eliminator_, pivotInverses_;
+    mutable std::vector<Vec6> workRe_, workIm_;
 };
 
 }  // namespace rfem

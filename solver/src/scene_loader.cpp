@@ -444,7 +444,11 @@ Scene readScene(const Reader& r, const toml::table& root) {
         const Range unit{0.0, 1.0, true, true, ""};
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
         s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
-        s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, s.solver.dt);
+        // gauss6 and radau5 interpolate between their steps, which may span many output intervals
+        if (s.solver.method == "gauss6" || s.solver.method == "radau5")
+            s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.end, true, false, "s (≤ time.end)"}, s.solver.dt);
+        else
+            s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, s.solver.dt);
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
         s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", {-1.0 / 3.0, 0.0, false, false, "(HHT-α)"}, 0.0);
         s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);

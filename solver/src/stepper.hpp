@@ -39,6 +39,9 @@ std::unique_ptr<Stepper> makeModalStepper(const Model& model, const SolverOption
                                           double outputInterval, const double* y0);
 std::unique_ptr<Stepper> makeNewmarkStepper(const Model& model, const SolverOptions& options,
                                             double outputInterval, const double* y0);
+/// gauss6 or radau5 (options.method): three-stage collocation, fixed step, dense output.
+std::unique_ptr<Stepper> makeCollocationStepper(const Model& model, const SolverOptions& options,
+                                                double outputInterval, const double* y0);
 std::unique_ptr<Stepper> makeArkodeDirkStepper(const Model& model, const SolverOptions& options, const double* y0);
 std::unique_ptr<Stepper> makeCvodeBdfStepper(const Model& model, const SolverOptions& options,
                                              const double* y0);
