@@ -1,5 +1,6 @@
 #include "trace_csv.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -9,11 +10,24 @@ namespace rfem::app {
 
 std::string traceCsv(const RunResult& result) {
     std::string out = "t,U2,U3,theta,U,kinetic,elastic\n";
+    // as printf's "%.10g,%.12e,%.12e,%.12e,%.12e,%.9e,%.9e\n", by std::to_chars: printf spent
+    // ~2 ms on the 3001 rows of a spin-up, a fifth of the whole run
+    out.reserve(out.size() + 140 * result.samples.size());
     char line[256];
     for (const Sample& s : result.samples) {
-        std::snprintf(line, sizeof line, "%.10g,%.12e,%.12e,%.12e,%.12e,%.9e,%.9e\n", s.t, s.tip.U2, s.tip.U3,
-                      s.tip.theta, s.tip.U, s.energy.kinetic, s.energy.elastic);
-        out += line;
+        char* p = line;
+        auto put = [&](double value, std::chars_format format, int precision, char separator) {
+            p = std::to_chars(p, line + sizeof line, value, format, precision).ptr;
+            *p++ = separator;
+        };
+        put(s.t, std::chars_format::general, 10, ',');
+        put(s.tip.U2, std::chars_format::scientific, 12, ',');
+        put(s.tip.U3, std::chars_format::scientific, 12, ',');
+        put(s.tip.theta, std::chars_format::scientific, 12, ',');
+        put(s.tip.U, std::chars_format::scientific, 12, ',');
+        put(s.energy.kinetic, std::chars_format::scientific, 9, ',');
+        put(s.energy.elastic, std::chars_format::scientific, 9, '\n');
+        out.append(line, p);
     }
     if (result.status != RunStatus::Ok) {
         std::string message = result.message;

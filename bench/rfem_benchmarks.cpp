@@ -91,7 +91,8 @@ BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"}
 BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, newmark_dt1e-3, {"solver.method=newmark", "solver.dt=1e-3"})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=0.04"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, gauss6_dt0.05, {"solver.method=gauss6", "solver.dt=0.05", "solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=0.04", "solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
 
 }  // namespace

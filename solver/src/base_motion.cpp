@@ -36,34 +36,72 @@ DhTransform dhTransform(const DhJoint& joint, double q) {
 
 namespace {
 
+// Craig's DH matrix alone, for joints at rest.
+Eigen::Matrix4d dhMatrix(const DhJoint& joint, double q) {
+    const double th = joint.type == DhJoint::Type::Rotary ? joint.theta + q : joint.theta;
+    const double d = joint.type == DhJoint::Type::Sliding ? joint.d + q : joint.d;
+    const double ct = std::cos(th), st = std::sin(th);
+    const double ca = std::cos(joint.alpha), sa = std::sin(joint.alpha);
+    Eigen::Matrix4d T;
+    T << ct, -st, 0, joint.a,
+         st * ca, ct * ca, -sa, -sa * d,
+         st * sa, ct * sa, ca, ca * d,
+         0, 0, 0, 1;
+    return T;
+}
+
+// X·Y for 4×4 matrices whose bottom row is [0 0 0 1] (rigid: a pose) or zero (a time
+// derivative of one): only the top three rows are computed, from the top-left 3×3 of X.
+Eigen::Matrix4d product(const Eigen::Matrix4d& X, bool xRigid, const Eigen::Matrix4d& Y, bool yRigid) {
+    Eigen::Matrix4d P;
+    P.topRows<3>().noalias() = X.topLeftCorner<3, 3>() * Y.topRows<3>();
+    if (yRigid) P.topRightCorner<3, 1>() += X.topRightCorner<3, 1>();
+    P.row(3).setZero();
+    if (xRigid && yRigid) P(3, 3) = 1.0;
+    return P;
+}
+
 // Product T1·T2⋯Tj·ʲ_rT with its first and second time derivatives, built left to right:
-// P' = P T, Ṗ' = Ṗ T + P Ṫ, P̈' = P̈ T + 2 Ṗ Ṫ + P T̈.
+// P' = P T, Ṗ' = Ṗ T + P Ṫ, P̈' = P̈ T + 2 Ṗ Ṫ + P T̈. Every right-hand side evaluates it, so
+// products known to be zero are skipped (before the first moving joint Ṗ = P̈ = 0; a joint at
+// rest has Ṫ = T̈ = 0) and the rest use the rigid structure (product above).
 template <class Visit>
 BasePose chainProduct(const BaseChain& chain, double t, Visit&& visitFrame) {
     BasePose p;
+    bool first = true;    // P = I so far
+    bool moving = false;  // Ṗ, P̈ not known to be zero
     for (const DhJoint& joint : chain.joints) {
         const JointValue psi = evaluateProfile(joint.profile, t);
-        const DhTransform dh = dhTransform(joint, psi.value);
         if (psi.velocity == 0.0 && psi.acceleration == 0.0) {
-            // a joint at rest only transforms: skip the products with zero derivatives
-            p.A0 = p.A0 * dh.T;
-            p.A0dot = p.A0dot * dh.T;
-            p.A0ddot = p.A0ddot * dh.T;
+            const Eigen::Matrix4d T = dhMatrix(joint, psi.value);
+            if (moving) {
+                p.A0dot = product(p.A0dot, false, T, true);
+                p.A0ddot = product(p.A0ddot, false, T, true);
+            }
+            p.A0 = first ? T : product(p.A0, true, T, true);
         } else {
+            const DhTransform dh = dhTransform(joint, psi.value);
             const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
             const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
-            const Eigen::Matrix4d A = p.A0 * dh.T;
-            const Eigen::Matrix4d Ad = p.A0dot * dh.T + p.A0 * Tdot;
-            const Eigen::Matrix4d Add = p.A0ddot * dh.T + 2.0 * p.A0dot * Tdot + p.A0 * Tddot;
-            p.A0 = A;
-            p.A0dot = Ad;
-            p.A0ddot = Add;
+            if (moving) {
+                p.A0ddot = product(p.A0ddot, false, dh.T, true) + 2.0 * product(p.A0dot, false, Tdot, false) +
+                           product(p.A0, true, Tddot, false);
+                p.A0dot = product(p.A0dot, false, dh.T, true) + product(p.A0, true, Tdot, false);
+            } else {
+                p.A0ddot = first ? Tddot : product(p.A0, true, Tddot, false);
+                p.A0dot = first ? Tdot : product(p.A0, true, Tdot, false);
+            }
+            p.A0 = first ? dh.T : product(p.A0, true, dh.T, true);
+            moving = true;
         }
+        first = false;
         visitFrame(p.A0);
     }
-    p.A0 = p.A0 * chain.lastToBase;
-    p.A0dot = p.A0dot * chain.lastToBase;
-    p.A0ddot = p.A0ddot * chain.lastToBase;
+    p.A0 = product(p.A0, true, chain.lastToBase, true);
+    if (moving) {
+        p.A0dot = product(p.A0dot, false, chain.lastToBase, true);
+        p.A0ddot = product(p.A0ddot, false, chain.lastToBase, true);
+    }
     visitFrame(p.A0);
     return p;
 }

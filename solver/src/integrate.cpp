@@ -226,9 +226,10 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     }
 
     std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
+    const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
+    result.samples.reserve(static_cast<size_t>(outputs) + 1);
     result.samples.push_back(makeSample(model, 0.0, y, keepStates));
     if (onSample) onSample(result.samples.back());
-    const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
     for (long k = 1; k <= outputs; ++k) {
         if (cancel && cancel->load()) {
             result.status = RunStatus::Cancelled;

@@ -41,8 +41,9 @@ struct CollocationMethod {
     double c[3] = {};
     Eigen::Matrix3d A, Ainv, T, Tinv;
     double gamma = 0.0, alpha = 0.0, beta = 0.0;  // eigenvalues γ and α ± iβ of A⁻¹
-    double end[3] = {};                           // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
-    double predictor[3][3] = {};                  // next step's Z_i ≈ Σ_j predictor_ij Z_j
+    Eigen::Matrix3d lambda;                       // Λ = T⁻¹A⁻¹T
+    Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
+    Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j
     bool endIsNode = false;                       // c_3 = 1: f(y1) = F_3 (stiffly accurate)
 
     CollocationMethod(const char* methodName, const double (&nodes)[3], const Eigen::Matrix3d& matrix)
@@ -66,6 +67,7 @@ struct CollocationMethod {
         T.col(1) = es.eigenvectors().col(upper).real();
         T.col(2) = es.eigenvectors().col(upper).imag();
         Tinv = T.inverse();
+        lambda << gamma, 0.0, 0.0, 0.0, alpha, beta, 0.0, -beta, alpha;
         // the collocation polynomial of a step, u(s) = y0 + Σ_j L_j(s) Z_j on the nodes {0, c_j}
         auto lagrange = [&](int j, double s) {
             double value = s / c[j];
@@ -77,7 +79,7 @@ struct CollocationMethod {
         endIsNode = c[2] == 1.0;
         // continued to the next step: Z_i ≈ u(1 + c_i) − u(1)
         for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) predictor[i][j] = lagrange(j, 1.0 + c[i]) - end[j];
+            for (int j = 0; j < 3; ++j) predictor(i, j) = lagrange(j, 1.0 + c[i]) - end[j];
     }
 };
 
@@ -116,13 +118,11 @@ public:
             h_ = outputInterval * std::max(1.0, std::round(options.dt / outputInterval));
         else
             h_ = outputInterval / std::ceil(outputInterval / options.dt - 1e-9);
-        const size_t n = static_cast<size_t>(size_);
-        y0_.assign(y0, y0 + n);
+        y0_ = Eigen::Map<const Eigen::VectorXd>(y0, size_);
         y1_ = y0_;
-        for (auto* v : {&f0_, &f1_, &stage_, &scale_}) v->assign(n, 0.0);
+        for (auto* v : {&f0_, &f1_, &stage_, &scale_}) v->setZero(size_);
+        for (auto* m : {&z_, &zLast_, &w_, &dw_, &f_, &r_}) m->setZero(size_, 3);
         derivative(0.0, y1_.data(), f1_.data());
-        for (int i = 0; i < 3; ++i)
-            for (auto* v : {&z_[i], &zLast_[i], &w_[i], &dw_[i], &f_[i]}) v->assign(n, 0.0);
     }
 
     void advanceTo(double tout, double* y) override {
@@ -147,11 +147,7 @@ private:
     }
 
     void predictStages() {
-        const auto& P = method_.predictor;
-        for (int k = 0; k < size_; ++k) {
-            const double z0 = zLast_[0][k], z1 = zLast_[1][k], z2 = zLast_[2][k];
-            for (int i = 0; i < 3; ++i) z_[i][k] = P[i][0] * z0 + P[i][1] * z1 + P[i][2] * z2;
-        }
+        z_.noalias() = zLast_.lazyProduct(method_.predictor.transpose());
     }
 
     // Simplified Newton on the stage equations from the predicted Z; false if it diverges or
@@ -159,43 +155,34 @@ private:
     bool solveStages(double& slowest) {
         const CollocationMethod& m = method_;
         const double h = h_;
-        const Eigen::Matrix3d& Ti = m.Tinv;
-        for (int k = 0; k < size_; ++k)
-            for (int i = 0; i < 3; ++i) w_[i][k] = Ti(i, 0) * z_[0][k] + Ti(i, 1) * z_[1][k] + Ti(i, 2) * z_[2][k];
+        // stages are the columns of n × 3 matrices: (T⁻¹ ⊗ I) Z is Z T⁻ᵀ
+        w_.noalias() = z_.lazyProduct(m.Tinv.transpose());
+        const Eigen::Matrix3d lambda = m.lambda.transpose() / h;
         const double cReal = h / m.gamma;
         const std::complex<double> cComplex = h / std::complex<double>(m.alpha, -m.beta);
+        const double cr = cComplex.real(), ci = cComplex.imag();
         double previous = 0.0;
         slowest = 0.0;
         for (int it = 0; it < kMaxNewtonIterations; ++it) {
             for (int i = 0; i < 3; ++i) {
-                for (int k = 0; k < size_; ++k) stage_[k] = y0_[k] + z_[i][k];
-                model_.stateDerivative(t0_ + m.c[i] * h, stage_.data(), f_[i].data());
+                stage_ = y0_ + z_.col(i);
+                model_.stateDerivative(t0_ + m.c[i] * h, stage_.data(), f_.col(i).data());
             }
             stats_.rhsEvaluations += 3;
             ++stats_.newtonIterations;
-            // right-hand sides of the transformed system, −(Λ/h) W + (T⁻¹ ⊗ I) F, times h/γ and h/μ
-            for (int k = 0; k < size_; ++k) {
-                const double f0 = f_[0][k], f1 = f_[1][k], f2 = f_[2][k];
-                const double r0 = Ti(0, 0) * f0 + Ti(0, 1) * f1 + Ti(0, 2) * f2 - m.gamma / h * w_[0][k];
-                const double r1 = Ti(1, 0) * f0 + Ti(1, 1) * f1 + Ti(1, 2) * f2 - (m.alpha * w_[1][k] + m.beta * w_[2][k]) / h;
-                const double r2 = Ti(2, 0) * f0 + Ti(2, 1) * f1 + Ti(2, 2) * f2 - (m.alpha * w_[2][k] - m.beta * w_[1][k]) / h;
-                dw_[0][k] = cReal * r0;
-                dw_[1][k] = cComplex.real() * r1 - cComplex.imag() * r2;
-                dw_[2][k] = cComplex.real() * r2 + cComplex.imag() * r1;
-            }
-            realSystem_.solveFirstOrder(dw_[0].data());
-            complexSystem_.solveFirstOrder(dw_[1].data(), dw_[2].data());
-            // W += ΔW, Z = (T ⊗ I) W; the norm of ΔZ = (T ⊗ I) ΔW in units of the tolerances
-            double norm = 0.0;
-            for (int k = 0; k < size_; ++k) {
-                const double d0 = dw_[0][k], d1 = dw_[1][k], d2 = dw_[2][k];
-                w_[0][k] += d0, w_[1][k] += d1, w_[2][k] += d2;
-                for (int i = 0; i < 3; ++i) {
-                    const double dz = m.T(i, 0) * d0 + m.T(i, 1) * d1 + m.T(i, 2) * d2;
-                    z_[i][k] += dz;
-                    norm = std::max(norm, std::abs(dz) * scale_[k]);
-                }
-            }
+            // right-hand sides of the transformed system, (T⁻¹ ⊗ I) F − (Λ/h) W, times h/γ and h/μ
+            r_.noalias() = f_.lazyProduct(m.Tinv.transpose());
+            r_.noalias() -= w_.lazyProduct(lambda);
+            dw_.col(0) = cReal * r_.col(0);
+            dw_.col(1) = cr * r_.col(1) - ci * r_.col(2);
+            dw_.col(2) = cr * r_.col(2) + ci * r_.col(1);
+            realSystem_.solveFirstOrder(dw_.col(0).data());
+            complexSystem_.solveFirstOrder(dw_.col(1).data(), dw_.col(2).data());
+            // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; the norm of ΔZ in units of the tolerances
+            w_ += dw_;
+            r_.noalias() = dw_.lazyProduct(m.T.transpose());
+            z_ += r_;
+            const double norm = (r_.cwiseAbs().array().colwise() * scale_.array()).maxCoeff();
             if (!std::isfinite(norm)) return false;
             // converged when the next correction, by the observed contraction, is within the
             // tolerances; at the first iteration, with no rate yet, when this correction is
@@ -241,16 +228,14 @@ private:
 
         ++stepIndex_;
         t1_ = static_cast<double>(stepIndex_) * h_;
-        const double* e = method_.end;
-        for (int k = 0; k < size_; ++k) y1_[k] = y0_[k] + e[0] * z_[0][k] + e[1] * z_[1][k] + e[2] * z_[2][k];
+        y1_.noalias() = y0_ + z_ * method_.end;
         if (method_.endIsNode) {
             // f(y1) = F_3 = ((A⁻¹ ⊗ I) Z)_3 / h, consistent with the converged stages
-            const Eigen::Matrix3d& Ai = method_.Ainv;
-            for (int k = 0; k < size_; ++k) f1_[k] = (Ai(2, 0) * z_[0][k] + Ai(2, 1) * z_[1][k] + Ai(2, 2) * z_[2][k]) / h_;
+            f1_.noalias() = z_ * (method_.Ainv.row(2).transpose() / h_);
         } else {
             derivative(t1_, y1_.data(), f1_.data());
         }
-        for (int i = 0; i < 3; ++i) zLast_[i].swap(z_[i]);
+        zLast_.swap(z_);
         ++stats_.steps;
         stats_.lastStepSize = h_;
         if (stats_.steps > options_.maxSteps)
@@ -262,7 +247,7 @@ private:
     // y(t) for t0 ≤ t ≤ t1 from (q, q̇, q̈) at both ends of the last step (quintic Hermite).
     void interpolate(double t, double* y) const {
         if (stats_.steps == 0 || t >= t1_) {
-            std::copy(y1_.begin(), y1_.end(), y);
+            Eigen::Map<Eigen::VectorXd>(y, size_) = y1_;
             return;
         }
         const double h = t1_ - t0_, s = (t - t0_) / h;
@@ -300,11 +285,11 @@ private:
     double h_ = 0.0;
     long stepIndex_ = 0;
     double t0_ = 0.0, t1_ = 0.0;
-    std::vector<double> y0_, y1_, f0_, f1_;     // y and ẏ at both ends of the last step
-    std::vector<double> stage_, scale_;         // a stage state; inverse error weights
-    std::vector<double> z_[3], w_[3], f_[3];    // stage increments, transformed, F(Z)
-    std::vector<double> dw_[3];                 // ΔW: of the real system, then of the complex one (re, im)
-    std::vector<double> zLast_[3];              // the last step's converged Z
+    Eigen::VectorXd y0_, y1_, f0_, f1_;  // y and ẏ at both ends of the last step
+    Eigen::VectorXd stage_, scale_;      // a stage state; inverse error weights
+    // per stage (columns): increments Z, the last step's Z, W = (T⁻¹ ⊗ I) Z, F(Z), ΔW (of the
+    // real system, then the complex one's real and imaginary parts), and work space
+    Eigen::Matrix<double, Eigen::Dynamic, 3> z_, zLast_, w_, f_, dw_, r_;
     BlockJacobian jacobian_;
     NewtonSystem realSystem_;
     ComplexNewtonSystem complexSystem_;

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -522,12 +523,23 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
         throw SceneError(file + " (--set " + key + ")", 0, 0, key,
                          message + " (--set takes key=value, e.g. --set beam.n=12 or --set beam.segments[0].E=7e10)");
     };
+    // a bare word (a method, a variant) is a string; anything else is read as TOML, and taken as
+    // a string if it is not TOML. Bare words skip the parser's exception, whose first throw in a
+    // static executable costs about a millisecond (the unwinder sorts its tables).
+    const bool bareWord = !text.empty() && std::isalpha(static_cast<unsigned char>(text[0])) &&
+                          text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                              std::string::npos &&
+                          text != "true" && text != "false" && text != "inf" && text != "nan";
     toml::table holder;
-    try {
-        holder = toml::parse("v = " + text);
-    } catch (const toml::parse_error&) {
-        holder = toml::table{};
-        holder.insert("v", text);  // not TOML: take it as a string
+    if (bareWord) {
+        holder.insert("v", text);
+    } else {
+        try {
+            holder = toml::parse("v = " + text);
+        } catch (const toml::parse_error&) {
+            holder = toml::table{};
+            holder.insert("v", text);  // not TOML: take it as a string
+        }
     }
     std::vector<std::string> parts;
     const std::string problem = splitPath(key, parts);
