@@ -9,8 +9,9 @@
 
 namespace {
 
-rfem::Scene spinupScene(int n) {
-    return rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/spinup.toml", {"beam.n=" + std::to_string(n)});
+rfem::Scene spinupScene(int n, const char* variant = "nonlinear") {
+    return rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/spinup.toml",
+                           {"beam.n=" + std::to_string(n), std::string("model.variant=") + variant});
 }
 
 std::vector<double> smallState(const rfem::Model& model) {
@@ -23,8 +24,8 @@ std::vector<double> smallState(const rfem::Model& model) {
 
 // One right-hand side ẏ(t, y) of the nonlinear WII model; items = RFEs, so the report shows
 // the time per RFE.
-void BM_RightHandSide(benchmark::State& state) {
-    const rfem::Model model(spinupScene(static_cast<int>(state.range(0))).model);
+void rightHandSide(benchmark::State& state, const char* variant) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant).model);
     const std::vector<double> y = smallState(model);
     std::vector<double> ydot(y.size());
     double t = 6.0;
@@ -35,11 +36,13 @@ void BM_RightHandSide(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_RightHandSide)->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(rightHandSide, nonlinear, "nonlinear")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(rightHandSide, exact, "exact")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
 
-// One analytic Jacobian in blocks (including the tangent of Ω).
-void BM_Jacobian(benchmark::State& state) {
-    const rfem::Model model(spinupScene(static_cast<int>(state.range(0))).model);
+// One Jacobian in blocks: analytic (nonlinear, including the tangent of Ω) or by difference
+// quotients on three colours of RFEs (exact, 37 right-hand sides).
+void jacobian(benchmark::State& state, const char* variant) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant).model);
     const std::vector<double> y = smallState(model);
     rfem::BlockJacobian J;
     for (auto _ : state) {
@@ -48,7 +51,8 @@ void BM_Jacobian(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_Jacobian)->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(jacobian, nonlinear, "nonlinear")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(jacobian, exact, "exact")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
 
 // A whole WII run, 30 s at n = 6, per method setting.
 void runSpinup(benchmark::State& state, const std::vector<std::string>& overrides) {
@@ -65,6 +69,9 @@ BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"}
 BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
+// the scenes' default (newmark, dt 0.5 ms) for the paper's model and the exact one
+BENCHMARK_CAPTURE(runSpinup, newmark_nonlinear, {"model.variant=nonlinear"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, newmark_exact, {"model.variant=exact"})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

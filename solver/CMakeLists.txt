@@ -6,6 +6,9 @@ add_library(rfem_solver STATIC
   src/kinetic_terms.cpp
   src/elastic_terms.cpp
   src/equations_of_motion.cpp
+  src/rotation_vector.cpp
+  src/exact_sde.cpp
+  src/exact_dynamics.cpp
   src/integrator_rk4.cpp
   src/integrator_dopri5.cpp
   src/integrator_newmark.cpp

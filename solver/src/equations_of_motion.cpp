@@ -18,7 +18,7 @@ struct VariantSpelling {
 constexpr VariantSpelling kVariants[] = {
     {Variant::StaticLinear, "static-linear"}, {Variant::StaticNonlinear, "static-nonlinear"},
     {Variant::Linear, "linear"},              {Variant::Nonlinear, "nonlinear"},
-    {Variant::Rigid, "rigid"},
+    {Variant::Rigid, "rigid"},                {Variant::Exact, "exact"},
 };
 
 // Pose of the undeformed frame {i'} of an RFE: A0 · translation(0, 0, x3c), and likewise for
@@ -86,7 +86,7 @@ bool Model::hasOmega() const {
 
 bool Model::movingBase() const {
     return def_.variant == Variant::Linear || def_.variant == Variant::Nonlinear ||
-           def_.variant == Variant::Rigid;
+           def_.variant == Variant::Rigid || def_.variant == Variant::Exact;
 }
 
 BasePose Model::basePose(double t) const {
@@ -150,6 +150,7 @@ void Model::assembleSdeForces(const double* x, std::array<double, 3> SpringDampi
 }
 
 void Model::elasticForces(const double* q, double* out) const {
+    if (def_.variant == Variant::Exact) return exactElasticForces(q, out);
     assembleSdeForces(q, &SpringDampingElement::c, &SpringDampingElement::k, hasOmega(), out);
 }
 
@@ -189,6 +190,7 @@ void Model::externalLoads(double t, double* out) const {
 void Model::stateDerivative(double t, const double* y, double* ydot) const {
     const int n = div_.n, nd = dofs();
     if (n == 0) return;
+    if (def_.variant == Variant::Exact) return exactStateDerivative(t, y, ydot);
     std::vector<double>& work = scratch(4 * static_cast<size_t>(nd));
     double *q = work.data(), *v = q + nd, *g = v + nd, *tmp = g + nd;
     for (int i = 0; i < n; ++i)
@@ -233,6 +235,7 @@ void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
     out.diag.assign(n, Block::Zero());
     out.upper.assign(n, Block::Zero());
     if (n == 0) return;
+    if (def_.variant == Variant::Exact) return exactStateJacobian(t, y, out);
     const bool omega = hasOmega(), moving = movingBase();
     const std::vector<KineticBlock> blocks = moving ? kineticBlocks(basePose(t)) : std::vector<KineticBlock>{};
 
@@ -278,6 +281,7 @@ TipDisplacement Model::tipDisplacement(const double* q) const {
     TipDisplacement tip;
     const int n = div_.n;
     if (n == 0) return tip;
+    if (def_.variant == Variant::Exact) return exactTipDisplacement(q);
     const double* qn = q + 6 * (n - 1);
     const Eigen::Vector3d x(qn[0], qn[1], qn[2]), phi(qn[3], qn[4], qn[5]);
     const Eigen::Vector3d eta(0.0, 0.0, div_.length - div_.elements[n].x3c);
@@ -290,6 +294,7 @@ TipDisplacement Model::tipDisplacement(const double* q) const {
 }
 
 Energies Model::energies(double t, const double* y) const {
+    if (def_.variant == Variant::Exact) return exactEnergies(t, y);
     Energies e;
     const BasePose base = basePose(t);
     for (int i = 0; i <= div_.n; ++i) {

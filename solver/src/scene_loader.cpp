@@ -408,7 +408,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
     if (const toml::table* model = r.table(root, "", "model", false)) {
         r.checkKeys(*model, "model", {"variant", "gravity"});
         const std::string v = r.choice(*model, "model", "variant",
-                                       {"static-linear", "static-nonlinear", "linear", "nonlinear", "rigid"}, "nonlinear");
+                                       {"static-linear", "static-nonlinear", "linear", "nonlinear", "rigid", "exact"}, "nonlinear");
         parseVariant(v, s.model.variant);
         const std::vector<double> g = r.numbers(*model, "model", "gravity", 3, any("m/s^2"), false);
         if (!g.empty()) s.model.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
@@ -456,6 +456,10 @@ Scene readScene(const Reader& r, const toml::table& root) {
         const long defSteps = s.solver.maxSteps;
         s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", 1, 1'000'000'000'000L, &defSteps);
         s.solver.divergenceLimit = r.optional(*sol, "solver", "divergence_limit", nonNegative("m (0: link length)"), 0.0);
+        if (s.solver.method == "modal" && s.model.variant == Variant::Exact)
+            r.fail(sol->get("method"), "solver.method",
+                   "\"modal\" projects on the modes of the small-deflection model and cannot integrate "
+                   "model.variant = \"exact\"; valid with it: newmark, cvode-bdf, arkode-dirk, rk4, dopri5");
     }
     s.model.base = readBase(r, r.table(root, "", "base", false));
     return s;

@@ -21,6 +21,8 @@ enum class Variant {
     Linear,           ///< Moving base, Ω = 0.
     Nonlinear,        ///< All terms (the paper's results).
     Rigid,            ///< n = 0: the link moves rigidly with the base.
+    Exact,            ///< Beyond the paper: finite rotations of the RFEs, exact kinetic energy
+                      ///< and the exact gradient of the SDE energy (see "The exact variant").
 };
 /// Scene spelling of a variant ("static-linear", ..., "rigid").
 std::string variantName(Variant v);
@@ -114,6 +116,15 @@ struct BlockJacobian {
 
 /// The compiled, immutable model. State y = [q_1, q̇_1, q_2, q̇_2, …] (12 per RFE,
 /// interleaved so that the Jacobian is banded: 17 above and 23 below the diagonal).
+///
+/// The exact variant: q_i = [u, φ], u = x_i − (0, 0, x3c_i) the displacement of the mass centre
+/// in {r} axes [m] and φ the rotation vector of the RFE's finite rotation R_i = exp([φ]×)
+/// relative to {r} [rad]. Each RFE is a rigid body (Newton–Euler in the moving frame {r}, with
+/// ω = J(φ) φ̇, J the right Jacobian of SO(3); singular only at |φ| = 2π, i.e. an element turned
+/// a full revolution against its clamp). Each SDE is the 6-DOF spring of exact_sde.hpp. Forces
+/// are exact; the Jacobian is by banded difference quotients (37 right-hand sides, O(n)).
+/// Gravity acts at the mass centres; a point load's force (in {r} axes) acts at its material
+/// point and its moment is fixed in {r} axes. Rayleigh αM damps the velocities relative to {r}.
 class Model {
 public:
     explicit Model(const ModelDefinition& definition);
@@ -139,7 +150,7 @@ public:
 
     /// K q + Ω(q) (Ω only in the nonlinear variants): generalised elastic forces, 6n.
     void elasticForces(const double* q, double* out) const;
-    /// Linear damping forces L q̇, 6n.
+    /// Linear damping forces L q̇, 6n (exact variant: linearised about the undeformed state).
     void dampingForces(const double* qdot, double* out) const;
     /// External loads Q at t (gravity and point loads), 6n.
     void externalLoads(double t, double* out) const;
@@ -148,11 +159,18 @@ public:
     TipDisplacement tipDisplacement(const double* q) const;
     /// Kinetic and elastic energy at (t, y).
     Energies energies(double t, const double* y) const;
-    /// Pose in {0} of RFE i (0..n) for coordinates q (linearised A_i of (5)); for drawing.
+    /// Pose in {0} of RFE i (0..n) for coordinates q: the rotation of the rotation vector φ_i
+    /// (exact in the exact variant; for the others it agrees with (5) to first order).
     Eigen::Matrix4d elementPose(double t, int i, const double* q) const;
 
 private:
     bool hasOmega() const;
+    // the exact variant (exact_dynamics.cpp)
+    void exactStateDerivative(double t, const double* y, double* ydot) const;
+    void exactStateJacobian(double t, const double* y, BlockJacobian& out) const;
+    void exactElasticForces(const double* q, double* out) const;
+    TipDisplacement exactTipDisplacement(const double* q) const;
+    Energies exactEnergies(double t, const double* y) const;
     bool movingBase() const;
     // Σ over SDEs of sdeForce with the coefficients c, k of each SDE, on coordinates x (6n)
     void assembleSdeForces(const double* x, std::array<double, 3> SpringDampingElement::*c,

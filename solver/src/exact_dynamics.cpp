@@ -1,0 +1,221 @@
+// The exact variant: each RFE a rigid body with a finite rotation, Newton–Euler equations in the
+// moving base frame {r}, SDE forces from exact_sde.hpp. O(n) right-hand side; the Jacobian by
+// difference quotients on three interleaved colours of RFEs (RFE i couples only to i ± 1).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "exact_sde.hpp"
+#include "rfem/model.hpp"
+#include "rotation_vector.hpp"
+
+namespace rfem {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+Vec3 vee(const Mat3& S) { return 0.5 * Vec3(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1)); }
+
+// The motion of {r} in its own axes: angular velocity Ω and acceleration Ω̇ ([Ω]× = R0ᵀṘ0),
+// velocity and acceleration of its origin.
+struct FrameMotion {
+    Mat3 R0;
+    Vec3 omega, omegaDot, velocity, acceleration;
+};
+
+FrameMotion frameMotion(const BasePose& b) {
+    FrameMotion f;
+    f.R0 = b.A0.topLeftCorner<3, 3>();
+    const Mat3 Rd = b.A0dot.topLeftCorner<3, 3>(), Rdd = b.A0ddot.topLeftCorner<3, 3>();
+    f.omega = vee(f.R0.transpose() * Rd);
+    f.omegaDot = vee(Rd.transpose() * Rd + f.R0.transpose() * Rdd);
+    f.velocity = f.R0.transpose() * b.A0dot.topRightCorner<3, 1>();
+    f.acceleration = f.R0.transpose() * b.A0ddot.topRightCorner<3, 1>();
+    return f;
+}
+
+Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2}; }
+
+// Poses and velocities of RFEs 0..n from the state; per thread, to avoid allocating per call.
+struct ChainState {
+    std::vector<ElementPose> pose;
+    std::vector<ElementVelocity> velocity;
+    std::vector<Wrench> load;
+};
+
+ChainState& chainState(int n) {
+    thread_local ChainState s;
+    s.pose.resize(n + 1);
+    s.velocity.resize(n + 1);
+    s.load.resize(n + 1);
+    return s;
+}
+
+void readChain(const LinkDivision& div, const double* y, bool withVelocities, ChainState& s) {
+    s.pose[0] = {};
+    s.velocity[0] = {};
+    for (int i = 1; i <= div.n; ++i) {
+        const double* q = y + 12 * (i - 1);
+        const Vec3 phi(q[3], q[4], q[5]);
+        s.pose[i].turn = turnOfVector(phi);
+        s.pose[i].R = Mat3::Identity() + s.pose[i].turn;
+        s.pose[i].u = Vec3(q[0], q[1], q[2]);
+        if (withVelocities) {
+            s.velocity[i].v = Vec3(q[6], q[7], q[8]);
+            s.velocity[i].w = rightJacobian(phi) * Vec3(q[9], q[10], q[11]);
+        }
+    }
+}
+
+// Σ of the SDE wrenches on every RFE into s.load
+void sdeLoads(const LinkDivision& div, bool withDampers, ChainState& s) {
+    std::fill(s.load.begin(), s.load.end(), Wrench{});
+    for (int i = 1; i <= div.n; ++i) {
+        const ExactSdeWrenches w =
+            exactSdeWrenches(div.springs[i - 1], s.pose[i - 1], s.pose[i], s.velocity[i - 1], s.velocity[i], withDampers);
+        s.load[i - 1].force += w.onL.force;
+        s.load[i - 1].torque += w.onL.torque;
+        s.load[i].force += w.onP.force;
+        s.load[i].torque += w.onP.torque;
+    }
+}
+
+std::vector<double>& scratchVector(int slot, size_t size) {
+    thread_local std::vector<double> buffers[3];
+    std::vector<double>& b = buffers[slot];
+    if (b.size() < size) b.resize(size);
+    return b;
+}
+
+}  // namespace
+
+void Model::exactStateDerivative(double t, const double* y, double* ydot) const {
+    const int n = div_.n;
+    ChainState& s = chainState(n);
+    readChain(div_, y, true, s);
+    sdeLoads(div_, hasDamping_, s);
+    const FrameMotion base = frameMotion(basePose(t));
+    const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
+    for (size_t k = 0; k < def_.loads.size(); ++k) {
+        const int i = loadElement_[k];
+        if (i == 0) continue;  // carried by the clamp
+        const PointLoad& load = def_.loads[k];
+        const Vec3 eta(0.0, 0.0, load.x3 - div_.elements[i].x3c);
+        const Mat3& R = s.pose[i].R;
+        s.load[i].force += load.force;
+        s.load[i].torque += R.transpose() * load.moment + eta.cross(R.transpose() * load.force);
+    }
+    for (int i = 1; i <= n; ++i) {
+        const RigidElement& el = div_.elements[i];
+        const ElementPose& pose = s.pose[i];
+        const ElementVelocity& vel = s.velocity[i];
+        const Vec3 x = pose.u + Vec3(0.0, 0.0, el.x3c);
+        const Vec3 inertia = principalInertia(el);
+        Vec3 force = s.load[i].force + el.m * gravity, torque = s.load[i].torque;
+        if (def_.rayleigh.alpha != 0.0) {
+            force -= def_.rayleigh.alpha * el.m * vel.v;
+            torque -= def_.rayleigh.alpha * inertia.cwiseProduct(vel.w);
+        }
+        // translation in {r}: m(a_O + Ω̇×x + Ω×(Ω×x) + 2Ω×ẋ + ẍ) = f
+        const Vec3 xdd = force / el.m - base.acceleration - base.omegaDot.cross(x) -
+                         base.omega.cross(base.omega.cross(x)) - 2.0 * base.omega.cross(vel.v);
+        // rotation: Euler's equations in the absolute angular velocity a = RᵀΩ + w (body axes),
+        // ȧ = RᵀΩ̇ − w × RᵀΩ + ẇ
+        const Vec3 omegaBody = pose.R.transpose() * base.omega;
+        const Vec3 a = omegaBody + vel.w;
+        const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseQuotient(inertia);
+        const Vec3 wdot = adot - pose.R.transpose() * base.omegaDot + vel.w.cross(omegaBody);
+        const double* q = y + 12 * (i - 1);
+        const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
+        const Vec3 phidd = rightJacobianInverse(phi) * (wdot - rightJacobianRate(phi, phidot));
+        double* out = ydot + 12 * (i - 1);
+        for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
+        for (int j = 0; j < 3; ++j) {
+            out[6 + j] = xdd[j];
+            out[9 + j] = phidd[j];
+        }
+    }
+}
+
+void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) const {
+    const int n = div_.n;
+    const size_t N = static_cast<size_t>(stateSize());
+    std::vector<double>& f0 = scratchVector(0, N);
+    std::vector<double>& f1 = scratchVector(1, N);
+    std::vector<double>& yp = scratchVector(2, N);
+    exactStateDerivative(t, y, f0.data());
+    const double root = std::sqrt(std::numeric_limits<double>::epsilon());
+    // RFEs of one colour (i mod 3) are perturbed together: each ẏ_m depends only on
+    // y_{m−1}, y_m, y_{m+1}, exactly one of which has the colour
+    for (int colour = 0; colour < std::min(3, n); ++colour)
+        for (int c = 0; c < 12; ++c) {
+            std::copy(y, y + N, yp.begin());
+            for (int i = colour; i < n; i += 3) yp[12 * i + c] += root * std::max(1.0, std::abs(y[12 * i + c]));
+            exactStateDerivative(t, yp.data(), f1.data());
+            for (int m = 0; m < n; ++m) {
+                const int j = m - 1 + ((colour - (m - 1)) % 3 + 3) % 3;  // the coloured one of m−1, m, m+1
+                if (j < 0 || j >= n) continue;
+                const double h = yp[12 * j + c] - y[12 * j + c];
+                Eigen::Matrix<double, 12, 12>& block = j == m ? out.diag[m] : (j < m ? out.lower[m] : out.upper[m]);
+                for (int r = 6; r < 12; ++r) block(r, c) = (f1[12 * m + r] - f0[12 * m + r]) / h;
+            }
+        }
+    // the kinematic rows q̇ are exact
+    for (int m = 0; m < n; ++m) out.diag[m].block<6, 6>(0, 6).setIdentity();
+}
+
+void Model::exactElasticForces(const double* q, double* out) const {
+    // ∂V/∂q: the spring wrench with the torque mapped to φ by δ = J(φ) δφ
+    const int n = div_.n;
+    ChainState& s = chainState(n);
+    std::vector<double>& y = scratchVector(2, static_cast<size_t>(stateSize()));
+    std::fill(y.begin(), y.begin() + stateSize(), 0.0);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < 6; ++j) y[12 * i + j] = q[6 * i + j];
+    readChain(div_, y.data(), false, s);
+    sdeLoads(div_, false, s);
+    for (int i = 1; i <= n; ++i) {
+        const Vec3 phi(q[6 * (i - 1) + 3], q[6 * (i - 1) + 4], q[6 * (i - 1) + 5]);
+        const Vec3 torque = rightJacobian(phi).transpose() * s.load[i].torque;
+        for (int j = 0; j < 3; ++j) {
+            out[6 * (i - 1) + j] = -s.load[i].force[j];
+            out[6 * (i - 1) + 3 + j] = -torque[j];
+        }
+    }
+}
+
+TipDisplacement Model::exactTipDisplacement(const double* q) const {
+    const int n = div_.n;
+    const double* qn = q + 6 * (n - 1);
+    const Vec3 phi(qn[3], qn[4], qn[5]);
+    const Mat3 R = rotationOfVector(phi);
+    const Vec3 eta(0.0, 0.0, div_.length - div_.elements[n].x3c);
+    const Vec3 u = Vec3(qn[0], qn[1], qn[2]) + turnOfVector(phi) * eta;
+    TipDisplacement tip;
+    tip.U2 = -u[0];
+    tip.U3 = -u[1];
+    tip.theta = eulerXyzAngles(R)[2];
+    tip.U = u[2];
+    return tip;
+}
+
+Energies Model::exactEnergies(double t, const double* y) const {
+    const int n = div_.n;
+    ChainState& s = chainState(n);
+    readChain(div_, y, true, s);
+    const FrameMotion base = frameMotion(basePose(t));
+    Energies e;
+    for (int i = 0; i <= n; ++i) {
+        const RigidElement& el = div_.elements[i];
+        const Vec3 x = s.pose[i].u + Vec3(0.0, 0.0, el.x3c);
+        const Vec3 v = base.velocity + base.omega.cross(x) + s.velocity[i].v;  // in {0}, {r} axes
+        const Vec3 a = s.pose[i].R.transpose() * base.omega + s.velocity[i].w;
+        e.kinetic += 0.5 * el.m * v.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
+    }
+    for (int i = 1; i <= n; ++i) e.elastic += exactSdeEnergy(div_.springs[i - 1], s.pose[i - 1], s.pose[i]);
+    return e;
+}
+
+}  // namespace rfem

@@ -1,0 +1,74 @@
+// The gradient of the SDE energy by the chain rule through θ(Q) and d:
+//   body variations δ_l, δ_p: δQ_body = δ_p − Qᵀδ_l, δθ = E⁻¹ δQ_body,
+//   δd = R_lᵀ(δx_p − δx_l) − Q[η_p]× δ_p + [d + η_l]× δ_l.
+// The rates θ̇, ḋ follow from the same map with (δx, δ) → (v, w).
+#include "exact_sde.hpp"
+
+#include "rotation_vector.hpp"
+
+namespace rfem {
+namespace {
+
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+struct Kinematics {
+    Eigen::Matrix3d Q;     // R_lᵀ R_p
+    Eigen::Vector3d theta, d, etaL, etaP;
+};
+
+Kinematics kinematics(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p) {
+    Kinematics k;
+    k.etaL = vec(sde.etaL);
+    k.etaP = vec(sde.etaP);
+    k.Q = l.R.transpose() * p.R;
+    k.theta = eulerXyzAngles(k.Q);
+    // o_M − o_F = (u_p − u_l) + (R_p − I)η_p − (R_l − I)η_l: the undeformed places of both
+    // points are the SDE point, so they cancel exactly
+    k.d = l.R.transpose() * (p.u - l.u + p.turn * k.etaP - l.turn * k.etaL);
+    return k;
+}
+
+}  // namespace
+
+ElementPose elementPose(const Eigen::Matrix3d& R, const Eigen::Vector3d& u) {
+    return {R, R - Eigen::Matrix3d::Identity(), u};
+}
+
+ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p) {
+    const Kinematics k = kinematics(sde, l, p);
+    return {k.theta, k.d};
+}
+
+double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p) {
+    const Kinematics k = kinematics(sde, l, p);
+    double e = 0.0;
+    for (int j = 0; j < 3; ++j) e += 0.5 * (sde.k[j] * k.theta[j] * k.theta[j] + sde.c[j] * k.d[j] * k.d[j]);
+    return e;
+}
+
+ExactSdeWrenches exactSdeWrenches(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
+                                  const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers) {
+    const Kinematics k = kinematics(sde, l, p);
+    const Eigen::Matrix3d Einv = eulerXyzRateMatrix(k.theta);
+    // the stresses conjugate to θ and d
+    Eigen::Vector3d rotational = vec(sde.k).cwiseProduct(k.theta);
+    Eigen::Vector3d translational = vec(sde.c).cwiseProduct(k.d);
+    if (withDampers) {
+        const Eigen::Vector3d thetaRate = Einv * (vp.w - k.Q.transpose() * vl.w);
+        const Eigen::Vector3d dRate =
+            l.R.transpose() * (vp.v - vl.v) + k.Q * vp.w.cross(k.etaP) + (k.d + k.etaL).cross(vl.w);
+        rotational += vec(sde.dk).cwiseProduct(thetaRate);
+        translational += vec(sde.dc).cwiseProduct(dRate);
+    }
+    // ∂V/∂δ_p of the rotational part is E⁻ᵀ(kθ); of δ_l, −Q E⁻ᵀ(kθ)
+    const Eigen::Vector3d tauQ = Einv.transpose() * rotational;
+    const Eigen::Vector3d force = l.R * translational;  // ∂V/∂x_p
+    ExactSdeWrenches w;
+    w.onP.force = -force;
+    w.onL.force = force;
+    w.onP.torque = -(tauQ + k.etaP.cross(k.Q.transpose() * translational));
+    w.onL.torque = k.Q * tauQ + (k.d + k.etaL).cross(translational);
+    return w;
+}
+
+}  // namespace rfem

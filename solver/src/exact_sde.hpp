@@ -1,0 +1,58 @@
+// One spring-damping element of the exact variant: a 6-DOF spring between frame F, fixed on
+// RFE l at the SDE point with l's axes, and frame M, fixed on RFE p at the same point.
+// Deformation: θ, the body-fixed X-Y-Z Euler angles of M relative to F (R_lᵀR_p =
+// Rx(θ1)Ry(θ2)Rz(θ3); θ2 must stay within ±π/2), and d = R_lᵀ(o_M − o_F). Energy ½ Σ k_j θ_j² + ½ Σ c_j d_j²; the dampers
+// act on θ̇ and ḋ. Forces are the exact gradient: nothing is truncated.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "rfem/link.hpp"
+
+namespace rfem {
+
+/// Pose of an RFE relative to {r}: rotation R [-], the same less the identity (kept apart so
+/// that small rotations keep their digits in the SDE deformation), and u, the displacement of
+/// the mass centre from its undeformed place (0, 0, x3c) in {r} axes [m].
+struct ElementPose {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d turn = Eigen::Matrix3d::Zero();  ///< R − I.
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+};
+/// The pose of rotation R and centre displacement u (turn = R − I as computed).
+ElementPose elementPose(const Eigen::Matrix3d& R, const Eigen::Vector3d& u);
+
+/// Velocity of an RFE relative to {r}: v = ẋ in {r} axes [m/s]; w, the angular velocity
+/// relative to {r} in the RFE's own axes (Ṙ = R[w]×) [rad/s].
+struct ElementVelocity {
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    Eigen::Vector3d w = Eigen::Vector3d::Zero();
+};
+
+/// θ [rad] and d [m] of one SDE.
+struct ExactSdeDeformation {
+    Eigen::Vector3d theta = Eigen::Vector3d::Zero();
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+};
+ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p);
+
+/// Strain energy ½ Σ k_j θ_j² + ½ Σ c_j d_j² [J].
+double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p);
+
+/// What an SDE exerts on one RFE: force in {r} axes [N], torque in the RFE's own axes [N m]
+/// (the work conjugate of a body-fixed rotation increment R → R exp([δ]×)).
+struct Wrench {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+};
+struct ExactSdeWrenches {
+    Wrench onL, onP;
+};
+
+/// The spring forces −∂V/∂(pose) and, with `withDampers`, the damper forces for the rates θ̇, ḋ
+/// of the given velocities (the same gradient applied to the damper stresses).
+ExactSdeWrenches exactSdeWrenches(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
+                                  const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers);
+
+}  // namespace rfem

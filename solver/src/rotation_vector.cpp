@@ -1,0 +1,94 @@
+// Rotation-vector kinematics. Near φ = 0 the closed forms cancel digits, so below |φ| = 0.05
+// their Taylor series are used (truncation below 1e-16 there).
+#include "rotation_vector.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace rfem {
+namespace {
+
+constexpr double kSeriesBelow = 0.05;
+
+// The coefficients of J and its derivative as functions of θ = |φ|: J = I − a S + b S²,
+// da/dθ / θ and db/dθ / θ.
+struct JacobianCoefficients {
+    double a, b, aPrimeOverTheta, bPrimeOverTheta;
+};
+
+JacobianCoefficients coefficients(double theta) {
+    const double t2 = theta * theta;
+    if (theta < kSeriesBelow)
+        return {0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0,
+                1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0,
+                -1.0 / 12.0 + t2 / 180.0 - t2 * t2 / 6720.0 + t2 * t2 * t2 / 453600.0,
+                -1.0 / 60.0 + t2 / 1260.0 - t2 * t2 / 60480.0 + t2 * t2 * t2 / 4989600.0};
+    const double s = std::sin(theta), c = std::cos(theta), t4 = t2 * t2;
+    return {(1.0 - c) / t2, (theta - s) / (t2 * theta), (theta * s - 2.0 * (1.0 - c)) / t4,
+            (1.0 - c) / t4 - 3.0 * (theta - s) / (t4 * theta)};
+}
+
+}  // namespace
+
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& w) {
+    Eigen::Matrix3d S;
+    S << 0.0, -w[2], w[1], w[2], 0.0, -w[0], -w[1], w[0], 0.0;
+    return S;
+}
+
+Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi) { return Eigen::Matrix3d::Identity() + turnOfVector(phi); }
+
+Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi) {
+    const double theta = phi.norm(), t2 = theta * theta;
+    const double sinc = theta < kSeriesBelow ? 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0
+                                             : std::sin(theta) / theta;
+    const double a = coefficients(theta).a;
+    const Eigen::Matrix3d S = crossMatrix(phi);
+    return sinc * S + a * S * S;
+}
+
+Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
+    const Eigen::AngleAxisd aa(R);
+    return aa.angle() * aa.axis();
+}
+
+Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
+    const JacobianCoefficients k = coefficients(phi.norm());
+    const Eigen::Matrix3d S = crossMatrix(phi);
+    return Eigen::Matrix3d::Identity() - k.a * S + k.b * S * S;
+}
+
+Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
+    const double theta = phi.norm(), t2 = theta * theta;
+    // c = 1/θ² − cot(θ/2)/(2θ), finite through θ = π, singular at 2π
+    const double c = theta < kSeriesBelow ? 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0
+                                          : 1.0 / t2 - std::cos(0.5 * theta) / (2.0 * theta * std::sin(0.5 * theta));
+    const Eigen::Matrix3d S = crossMatrix(phi);
+    return Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
+}
+
+Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
+    // J̇ = −(a'θ̇) S − a Ṡ + (b'θ̇) S² + b (Ṡ S + S Ṡ) with θ̇ = φ·φ̇/θ; applied to φ̇ the Ṡ φ̇ terms vanish
+    const JacobianCoefficients k = coefficients(phi.norm());
+    const double p = phi.dot(phidot);
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return -k.aPrimeOverTheta * p * c + k.bPrimeOverTheta * p * phi.cross(c) + k.b * phidot.cross(c);
+}
+
+Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {
+    // R = Rx(θ1)Ry(θ2)Rz(θ3): R02 = sin θ2, R12 = −sin θ1 cos θ2, R22 = cos θ1 cos θ2,
+    // R01 = −cos θ2 sin θ3, R00 = cos θ2 cos θ3
+    return {std::atan2(-R(1, 2), R(2, 2)), std::atan2(R(0, 2), std::hypot(R(1, 2), R(2, 2))),
+            std::atan2(-R(0, 1), R(0, 0))};
+}
+
+Eigen::Matrix3d eulerXyzRateMatrix(const Eigen::Vector3d& theta) {
+    // ω = E θ̇ with E = [Rz(θ3)ᵀRy(θ2)ᵀe1, Rz(θ3)ᵀe2, e3] = [[cb cc, sc, 0], [−cb sc, cc, 0], [sb, 0, 1]]
+    const double sb = std::sin(theta[1]), cb = std::cos(theta[1]);
+    const double sc = std::sin(theta[2]), cc = std::cos(theta[2]);
+    Eigen::Matrix3d Einv;
+    Einv << cc / cb, -sc / cb, 0.0, sc, cc, 0.0, -sb * cc / cb, sb * sc / cb, 1.0;
+    return Einv;
+}
+
+}  // namespace rfem

@@ -1,0 +1,42 @@
+// The rotation vector φ of a finite rotation R = exp([φ]×) and its kinematics, for the exact
+// variant: the body angular velocity is ω = J(φ) φ̇ with J the right Jacobian of SO(3), so
+// φ̈ = J⁻¹(ω̇ − J̇ φ̇). J is singular only at |φ| = 2π.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace rfem {
+
+/// [w]×, the cross-product matrix: [w]× v = w × v.
+Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& w);
+
+/// R = exp([φ]×) (Rodrigues).
+Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi);
+
+/// R − I for R = exp([φ]×), without the cancellation of forming R first: small rotations keep
+/// their digits.
+Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi);
+
+/// A rotation vector of R with |φ| ≤ π.
+Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R);
+
+/// Right Jacobian J(φ) = I − a[φ]× + b[φ]×², a = (1 − cos|φ|)/|φ|², b = (|φ| − sin|φ|)/|φ|³:
+/// body angular velocity ω = J φ̇ of R = exp([φ]×).
+Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi);
+
+/// J(φ)⁻¹ (finite for |φ| < 2π).
+Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
+
+/// J̇ φ̇ = d/dt[J(φ(t))] φ̇, the velocity-product term of ω̇ = J φ̈ + J̇ φ̇.
+Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
+
+/// The body-fixed X-Y-Z Euler angles θ of R = Rx(θ1) Ry(θ2) Rz(θ3), θ1, θ3 ∈ (−π, π],
+/// θ2 ∈ [−π/2, π/2].
+Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R);
+
+/// E⁻¹(θ): θ̇ = E⁻¹ ω for the body angular velocity ω of Rx(θ1) Ry(θ2) Rz(θ3); singular at
+/// cos θ2 = 0 (gimbal lock).
+Eigen::Matrix3d eulerXyzRateMatrix(const Eigen::Vector3d& theta);
+
+}  // namespace rfem

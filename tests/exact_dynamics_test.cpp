@@ -1,0 +1,218 @@
+// The exact variant as a whole: generalised forces against its energy, its difference-quotient
+// Jacobian, its outputs for rigid turns, its linearisation, energy conservation over 100
+// periods, and agreement with the paper's nonlinear model for small deflections.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "rfem/integrators.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+Model exactPaperLink(int n = 6) {
+    ModelDefinition def;
+    def.segments = test::paperSegments();
+    def.n = n;
+    def.variant = Variant::Exact;
+    return Model(def);
+}
+
+// A state far from the small-angle range: rotations up to ~0.5 rad, rates of order 1
+Eigen::VectorXd largeState(const Model& model, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Eigen::VectorXd y(model.stateSize());
+    for (int i = 0; i < model.rfeCount(); ++i)
+        for (int j = 0; j < 12; ++j) y[12 * i + j] = u(rng) * (j < 3 ? 0.01 : j < 6 ? 0.5 : 1.0);
+    return y;
+}
+
+TEST(ExactDynamics, ElasticForcesAreTheGradientOfTheElasticEnergy) {
+    const Model model = exactPaperLink();
+    std::mt19937 rng(21);
+    const Eigen::VectorXd y = largeState(model, rng);
+    Eigen::VectorXd q(model.dofs()), forces(model.dofs());
+    for (int i = 0; i < model.rfeCount(); ++i) q.segment<6>(6 * i) = y.segment<6>(12 * i);
+    model.elasticForces(q.data(), forces.data());
+    const auto energy = [&](const Eigen::VectorXd& x) {
+        const Eigen::VectorXd state = test::stateOf(x, Eigen::VectorXd::Zero(x.size()));
+        return Eigen::VectorXd::Constant(1, model.energies(0.0, state.data()).elastic);
+    };
+    const Eigen::MatrixXd gradient = test::finiteDifferenceJacobian(energy, q, 1e-7).transpose();
+    EXPECT_LT(test::relativeError(forces, gradient), 1e-6);
+}
+
+TEST(ExactDynamics, BlockJacobianEqualsTheDenseDifferenceQuotient) {
+    // checks the colouring: every 12×12 block lands where it belongs, nothing is lost
+    ModelDefinition def;
+    def.segments = test::paperSegments();
+    def.n = 7;
+    def.variant = Variant::Exact;
+    def.base = loadScene(test::scenePath("spinup.toml")).model.base;
+    def.gravity = {0.0, 0.0, -9.81};
+    const Model model(def);
+    std::mt19937 rng(22);
+    const Eigen::VectorXd y = largeState(model, rng);
+    const double t = 7.3;
+    const test::Linearisation lin = test::linearise(model, t, y);
+    const auto rhs = [&](const Eigen::VectorXd& x) {
+        Eigen::VectorXd f(x.size());
+        model.stateDerivative(t, x.data(), f.data());
+        return f;
+    };
+    const Eigen::MatrixXd dense = test::finiteDifferenceJacobian(rhs, y, 1e-6);
+    EXPECT_LT(test::relativeError(lin.stateMatrix, dense), 1e-5);
+}
+
+TEST(ExactDynamics, RigidTurnsAboutTheFirstSpringGiveTheExactTipOutputsAndEnergy) {
+    // RFEs 1..n turned together by R about the point of SDE 1: only SDE 1 deforms, by θ = the
+    // angle about one axis and d = 0, and the tip moves as a rigid body would
+    const Model model = exactPaperLink();
+    const int n = model.rfeCount();
+    const double L = model.division().length;
+    const SpringDampingElement& first = model.division().springs[0];
+    const Eigen::Vector3d pivot(0.0, 0.0, first.x3e);
+    for (double angle : {0.2, 1.0, 2.5}) {
+        for (int axis : {0, 1, 2}) {
+            if (axis == 1 && angle > 1.5) continue;  // θ2 of X-Y-Z angles stays within ±π/2
+            const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+            Eigen::VectorXd q(6 * n);
+            for (int i = 1; i <= n; ++i) {
+                const Eigen::Vector3d c(0.0, 0.0, model.division().elements[i].x3c);
+                q.segment<3>(6 * (i - 1)) = pivot + R * (c - pivot) - c;
+                q.segment<3>(6 * (i - 1) + 3) = angle * Eigen::Vector3d::Unit(axis);
+            }
+            const TipDisplacement tip = model.tipDisplacement(q.data());
+            const Eigen::Vector3d tip0(0.0, 0.0, L), u = pivot + R * (tip0 - pivot) - tip0;
+            EXPECT_NEAR(tip.U2, -u[0], 1e-12);
+            EXPECT_NEAR(tip.U3, -u[1], 1e-12);
+            EXPECT_NEAR(tip.U, u[2], 1e-12);
+            EXPECT_NEAR(tip.theta, axis == 2 ? angle : 0.0, 1e-12);
+            const Eigen::VectorXd y = test::stateOf(q, Eigen::VectorXd::Zero(6 * n));
+            const double expected = 0.5 * first.k[axis] * angle * angle;
+            EXPECT_NEAR(model.energies(0.0, y.data()).elastic, expected, 1e-12 * expected);
+        }
+    }
+}
+
+TEST(ExactDynamics, LinearisationAtRestIsThePapersOnTheBaseAtRest) {
+    // without base rotation the paper's linearised model is exact to first order: same M, K
+    ModelDefinition def;
+    def.segments = test::paperSegments();
+    def.n = 6;
+    def.gravity = {0.3, -9.81, 1.0};
+    def.variant = Variant::Exact;
+    const Model exact(def);
+    def.variant = Variant::StaticLinear;
+    const Model linear(def);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(exact.stateSize());
+    EXPECT_LT(test::relativeError(test::linearise(exact, 0.0, zero).stateMatrix,
+                                  test::linearise(linear, 0.0, zero).stateMatrix),
+              1e-6);
+    Eigen::VectorXd a(exact.stateSize()), b(exact.stateSize());
+    exact.stateDerivative(0.0, zero.data(), a.data());
+    linear.stateDerivative(0.0, zero.data(), b.data());
+    EXPECT_LT(test::relativeError(a, b), 1e-14);  // gravity alike
+}
+
+TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
+    // a stubby cantilever keeps ω_max/ω_1 small; flung by the velocity of its two lowest
+    // modes (bending in both planes) into tip deflections of ~25 % of L, it must keep T + V to
+    // the integration tolerance
+    Segment s;
+    s.length = 1.0;
+    s.F = 1e-2, s.J1 = 8.3e-6, s.J2 = 6.1e-6, s.kappa = 1.2e-5;
+    ModelDefinition def;
+    def.segments = {s};
+    def.n = 4;
+    def.variant = Variant::Exact;
+    const Model model(def);
+    const Eigen::VectorXd invSqrtM = test::massDiagonal(model).cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd K = test::stiffnessMatrix(model);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(invSqrtM.asDiagonal() * K * invSqrtM.asDiagonal());
+    Eigen::VectorXd velocity = Eigen::VectorXd::Zero(model.dofs());
+    for (int k = 0; k < 2; ++k) {
+        const Eigen::VectorXd shape = invSqrtM.cwiseProduct(modes.eigenvectors().col(k));
+        const TipDisplacement tip = model.tipDisplacement(Eigen::VectorXd(1e-9 * shape).data());
+        const double scale = 0.25 * s.length / (1e9 * std::hypot(tip.U2, tip.U3));
+        velocity += std::sqrt(modes.eigenvalues()[k]) * scale * shape;
+    }
+    RunControl control;
+    const Eigen::VectorXd y0 = test::stateOf(Eigen::VectorXd::Zero(model.dofs()), velocity);
+    control.initialState.assign(y0.data(), y0.data() + y0.size());
+    const double omega1 = std::sqrt(modes.eigenvalues()[0]), periods = 100.0, end = periods * 2.0 * M_PI / omega1;
+    SolverOptions options;
+    options.method = "dopri5";
+    options.rtol = 1e-8;
+    options.atol = 1e-8;
+    const RunResult r = integrate(model, options, {end, end / 2000.0}, control);
+    ASSERT_EQ(r.status, RunStatus::Ok) << r.message;
+    const double E0 = r.samples.front().energy.kinetic + r.samples.front().energy.elastic;
+    double drift = 0.0, maxElastic = 0.0, maxDeflection = 0.0;
+    for (const Sample& smp : r.samples) {
+        drift = std::max(drift, std::abs(smp.energy.kinetic + smp.energy.elastic - E0) / E0);
+        maxElastic = std::max(maxElastic, smp.energy.elastic / E0);
+        maxDeflection = std::max(maxDeflection, std::hypot(smp.tip.U2, smp.tip.U3) / s.length);
+    }
+    std::printf("energy drift over %.0f periods: %.2e (elastic share up to %.2f, tip deflection up to %.2f L; "
+                "%ld steps, ω_1 %.0f rad/s, ω_max %.0f rad/s)\n",
+                periods, drift, maxElastic, maxDeflection, r.stats.steps, omega1, estimateOmegaMax(model));
+    EXPECT_LT(drift, 100.0 * options.rtol);  // measured 3e-8
+    EXPECT_GT(maxElastic, 0.5);     // the energy does slosh between T and V
+    EXPECT_GT(maxDeflection, 0.2);  // far beyond the small-angle range
+}
+
+// WII with the spin rate scaled: the difference between the exact and the paper's nonlinear
+// model is of higher order in the deflection, so it shrinks faster than the deflection.
+struct SpinUpDifference {
+    double peakU2 = 0, peakTheta = 0, dU2 = 0, dTheta = 0;
+};
+
+SpinUpDifference spinUpDifference(double rate) {
+    const std::string r = "base.joints[1].profile.rate=" + std::to_string(rate);
+    SpinUpDifference d;
+    RunResult runs[2];
+    int k = 0;
+    for (const char* variant : {"model.variant=\"nonlinear\"", "model.variant=\"exact\""}) {
+        Scene scene = loadScene(test::scenePath("spinup.toml"), {r, variant});
+        scene.solver.method = "rk4";
+        scene.solver.dt = 2e-4;
+        runs[k] = integrate(Model(scene.model), scene.solver, scene.time);
+        EXPECT_EQ(runs[k].status, RunStatus::Ok) << runs[k].message;
+        ++k;
+    }
+    for (size_t i = 0; i < runs[0].samples.size() && i < runs[1].samples.size(); ++i) {
+        const TipDisplacement &a = runs[0].samples[i].tip, &b = runs[1].samples[i].tip;
+        d.peakU2 = std::max(d.peakU2, std::abs(a.U2));
+        d.peakTheta = std::max(d.peakTheta, std::abs(a.theta));
+        d.dU2 = std::max(d.dU2, std::abs(a.U2 - b.U2));
+        d.dTheta = std::max(d.dTheta, std::abs(a.theta - b.theta));
+    }
+    return d;
+}
+
+TEST(ExactDynamics, AgreesWithTheNonlinearModelForSmallDeflections) {
+    const SpinUpDifference fast = spinUpDifference(1.0), slow = spinUpDifference(0.1);
+    std::printf("Ω = 1: ΔU2 %.3e of %.3e m, Δθ %.3e of %.3e rad; Ω = 0.1: ΔU2 %.3e of %.3e m, Δθ %.3e of %.3e rad\n",
+                fast.dU2, fast.peakU2, fast.dTheta, fast.peakTheta, slow.dU2, slow.peakU2, slow.dTheta, slow.peakTheta);
+    EXPECT_LT(slow.dU2, 1e-4 * slow.peakU2);
+    EXPECT_LT(slow.dTheta, 1e-4 * slow.peakTheta);
+    EXPECT_GT(fast.dU2 / slow.dU2, 50.0);
+    EXPECT_GT(fast.dTheta / slow.dTheta, 50.0);
+}
+
+TEST(ExactDynamics, ScenesAcceptTheVariantButNotTheModalMethod) {
+    const Scene s = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\""});
+    EXPECT_EQ(s.model.variant, Variant::Exact);
+    try {
+        loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\"", "solver.method=\"modal\""});
+        FAIL() << "modal with the exact variant was accepted";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.key(), "solver.method");
+        EXPECT_NE(std::string(e.what()).find("exact"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace rfem

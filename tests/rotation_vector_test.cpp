@@ -1,0 +1,107 @@
+// The rotation-vector kinematics of the exact variant against finite differences of the
+// exponential map, across the series/closed-form switch and up to |φ| near 2π.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "rotation_vector.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+// Rotation vectors of several sizes, in random directions: tiny, at the series switch, large
+const double kAngles[] = {0.0, 1e-7, 0.01, 0.0499, 0.0501, 0.3, 1.5, 3.0, 3.14159, 4.5, 6.0};
+
+Eigen::Vector3d randomUnit(std::mt19937& rng) {
+    std::normal_distribution<double> n(0.0, 1.0);
+    return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+}
+
+TEST(RotationVector, ExpMapIsRodriguesAngleAxis) {
+    std::mt19937 rng(1);
+    for (double angle : kAngles) {
+        const Eigen::Vector3d axis = randomUnit(rng);
+        const Eigen::Matrix3d expected = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+        EXPECT_LT((rotationOfVector(angle * axis) - expected).cwiseAbs().maxCoeff(), 1e-15) << angle;
+    }
+}
+
+TEST(RotationVector, VectorOfRotationInvertsTheExpMapUpToPi) {
+    std::mt19937 rng(2);
+    for (double angle : kAngles) {
+        if (angle > 3.1) continue;
+        const Eigen::Vector3d phi = angle * randomUnit(rng);
+        EXPECT_LT((vectorOfRotation(rotationOfVector(phi)) - phi).norm(), 1e-12) << angle;
+    }
+}
+
+TEST(RotationVector, RightJacobianGivesTheBodyAngularVelocity) {
+    // Rᵀ Ṙ = [J φ̇]×, with Ṙ by central differences along φ + h φ̇
+    std::mt19937 rng(3);
+    for (double angle : kAngles) {
+        const Eigen::Vector3d phi = angle * randomUnit(rng), phidot = randomUnit(rng);
+        const double h = 1e-6;
+        const Eigen::Matrix3d Rdot = (rotationOfVector(phi + h * phidot) - rotationOfVector(phi - h * phidot)) / (2 * h);
+        const Eigen::Matrix3d W = rotationOfVector(phi).transpose() * Rdot;
+        const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
+        EXPECT_LT((rightJacobian(phi) * phidot - w).norm(), 1e-9) << angle;
+    }
+}
+
+TEST(RotationVector, InverseJacobianInvertsItAwayFromTwoPi) {
+    std::mt19937 rng(4);
+    for (double angle : kAngles) {
+        const Eigen::Vector3d phi = angle * randomUnit(rng);
+        const double expected = angle < 5.0 ? 1e-13 : 1e-11;  // J⁻¹ grows like 1/(2π − |φ|)
+        EXPECT_LT((rightJacobianInverse(phi) * rightJacobian(phi) - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+                  expected)
+            << angle;
+    }
+}
+
+TEST(RotationVector, JacobianRateIsTheDerivativeAlongTheMotion) {
+    std::mt19937 rng(5);
+    for (double angle : kAngles) {
+        const Eigen::Vector3d phi = angle * randomUnit(rng), phidot = 0.7 * randomUnit(rng);
+        const double h = 1e-5;
+        const Eigen::Vector3d expected =
+            (rightJacobian(phi + h * phidot) - rightJacobian(phi - h * phidot)) / (2 * h) * phidot;
+        EXPECT_LT((rightJacobianRate(phi, phidot) - expected).norm(), 1e-9) << angle;
+    }
+}
+
+TEST(RotationVector, EulerXyzAnglesRoundTrip) {
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> a(-3.1, 3.1), b(-1.5, 1.5);
+    for (int k = 0; k < 50; ++k) {
+        const Eigen::Vector3d theta(a(rng), b(rng), a(rng));
+        const Eigen::Matrix3d R = (Eigen::AngleAxisd(theta[0], Eigen::Vector3d::UnitX()) *
+                                   Eigen::AngleAxisd(theta[1], Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(theta[2], Eigen::Vector3d::UnitZ()))
+                                      .toRotationMatrix();
+        EXPECT_LT((eulerXyzAngles(R) - theta).norm(), 1e-12);
+    }
+}
+
+TEST(RotationVector, EulerRateMatrixMapsBodyAngularVelocityToAngleRates) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> a(-3.0, 3.0), b(-1.4, 1.4);
+    for (int k = 0; k < 20; ++k) {
+        const Eigen::Vector3d theta(a(rng), b(rng), a(rng)), w = randomUnit(rng);
+        // angles of R exp(±h[w]×): their central difference is θ̇ = E⁻¹ w
+        const auto rot = [](const Eigen::Vector3d& t) {
+            return (Eigen::AngleAxisd(t[0], Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(t[1], Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(t[2], Eigen::Vector3d::UnitZ()))
+                .toRotationMatrix();
+        };
+        const double h = 1e-6;
+        const Eigen::Vector3d rate = (eulerXyzAngles(rot(theta) * rotationOfVector(h * w)) -
+                                      eulerXyzAngles(rot(theta) * rotationOfVector(-h * w))) /
+                                     (2 * h);
+        EXPECT_LT((eulerXyzRateMatrix(theta) * w - rate).norm(), 1e-8);
+    }
+}
+
+}  // namespace
+}  // namespace rfem
