@@ -5,7 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include "exact_sde.hpp"
 #include "rfem/integrators.hpp"
+#include "rotation_vector.hpp"
 #include "test_support.hpp"
 
 namespace rfem {
@@ -161,6 +163,55 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
     EXPECT_LT(drift, 100.0 * options.rtol);  // measured 3e-8
     EXPECT_GT(maxElastic, 0.5);     // the energy does slosh between T and V
     EXPECT_GT(maxDeflection, 0.2);  // far beyond the small-angle range
+}
+
+// On the moving base the link's energy T + V (in {0}, RFEs 1..n) changes by the work the clamp
+// does through SDE 1: P = −(f·v_0 + τ·ω_0), with (f, τ) the wrench of SDE 1 on RFE 0 and
+// (v_0, ω_0) RFE 0's absolute velocity. Checked on the full WII spin-up, deflections ~0.35 m.
+TEST(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
+    Scene scene = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\"", "time.end=12.0",
+                                                             "time.output_dt=0.002"});
+    scene.solver.method = "rk4";
+    scene.solver.dt = 2e-4;
+    const Model model(scene.model);
+    RunControl control;
+    control.keepStates = true;
+    const RunResult r = integrate(model, scene.solver, scene.time, control);
+    ASSERT_EQ(r.status, RunStatus::Ok) << r.message;
+    const LinkDivision& div = model.division();
+    const RigidElement& clamp = div.elements[0];
+    const Eigen::Vector3d clampInertia(clamp.h2 + clamp.h3, clamp.h1 + clamp.h3, clamp.h1 + clamp.h2);
+    std::vector<double> energy, power;
+    for (const Sample& smp : r.samples) {
+        const BasePose base = model.basePose(smp.t);
+        const Eigen::Matrix3d R0 = base.A0.topLeftCorner<3, 3>();
+        const Eigen::Matrix3d W = R0.transpose() * base.A0dot.topLeftCorner<3, 3>();
+        const Eigen::Vector3d omega(W(2, 1), W(0, 2), W(1, 0));  // of {r}, in {r} axes
+        const Eigen::Vector3d x0(0.0, 0.0, clamp.x3c);
+        const Eigen::Vector3d v0 = R0.transpose() * base.A0dot.topRightCorner<3, 1>() + omega.cross(x0);
+        const double* q = smp.y.data();
+        const Eigen::Vector3d phi(q[3], q[4], q[5]);
+        ElementVelocity vel1;
+        vel1.v = Eigen::Vector3d(q[6], q[7], q[8]);
+        vel1.w = rightJacobian(phi) * Eigen::Vector3d(q[9], q[10], q[11]);
+        const ExactSdeWrenches w = exactSdeWrenches(div.springs[0], ElementPose{},
+                                                    elementPose(rotationOfVector(phi), Eigen::Vector3d(q[0], q[1], q[2])),
+                                                    ElementVelocity{}, vel1, false);
+        power.push_back(-(w.onL.force.dot(v0) + w.onL.torque.dot(omega)));
+        const double clampKinetic = 0.5 * clamp.m * v0.squaredNorm() + 0.5 * omega.dot(clampInertia.cwiseProduct(omega));
+        energy.push_back(smp.energy.kinetic - clampKinetic + smp.energy.elastic);
+    }
+    // ∫P dt by Simpson's rule over pairs of output intervals, against the change of T + V
+    const double h = scene.time.outputInterval;
+    double work = 0.0, worst = 0.0, scale = 0.0;
+    for (size_t k = 2; k < power.size(); k += 2) {
+        work += h / 3.0 * (power[k - 2] + 4.0 * power[k - 1] + power[k]);
+        worst = std::max(worst, std::abs(energy[k] - energy[0] - work));
+        scale = std::max(scale, std::abs(energy[k] - energy[0]));
+    }
+    std::printf("clamp work against ΔE over 12 s of WII: worst mismatch %.3e J of ΔE up to %.3e J\n", worst, scale);
+    EXPECT_GT(scale, 100.0);  // the spin-up does pump energy into the link
+    EXPECT_LT(worst, 1e-9 * scale);  // measured 1e-12
 }
 
 // WII with the spin rate scaled: the difference between the exact and the paper's nonlinear

@@ -122,6 +122,22 @@ TEST(ModelChecks, WarningsForTheLinearVariantAndLargeRotations) {
     EXPECT_NE(modelWarnings(scene, f, 0.0)[0].find("stability limit"), std::string::npos);
 }
 
+TEST(ModelChecks, LargeRotationsPointSmallAngleVariantsToTheExactOne) {
+    Scene scene = loadScene(test::scenePath("spinup.toml"));
+    const ModelFigures f = computeModelFigures(Model(scene.model), scene);
+    const std::vector<std::string> nonlinear = modelWarnings(scene, f, 0.35);
+    ASSERT_EQ(nonlinear.size(), 1u);
+    EXPECT_NE(nonlinear[0].find("small-angle"), std::string::npos) << nonlinear[0];
+    EXPECT_NE(nonlinear[0].find("2.04 %"), std::string::npos) << "φ²/6 at 0.35 rad: " << nonlinear[0];
+    EXPECT_NE(nonlinear[0].find("exact"), std::string::npos) << nonlinear[0];
+    EXPECT_TRUE(modelWarnings(scene, f, kSmallAngleLimit).empty()) << "at the limit itself";
+    scene.model.variant = Variant::Exact;
+    EXPECT_TRUE(modelWarnings(scene, f, 0.35).empty()) << "the exact variant has no small-angle range";
+    scene.solver.method = "modal";
+    ASSERT_EQ(modelWarnings(scene, f, 0.0).size(), 1u);
+    EXPECT_NE(modelWarnings(scene, f, 0.0)[0].find("cannot integrate"), std::string::npos);
+}
+
 TEST(ModelChecks, PeakRotationReadsThePhiCoordinates) {
     auto s = std::make_shared<ViewSample>();
     s->q = {0.5, 0.0, 0.0, 0.01, -0.02, 0.0, /* RFE 2 */ 0.0, 0.0, 0.0, 0.0, 0.0, -0.25};

@@ -5,6 +5,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "view/profile_editing.hpp"
@@ -102,13 +103,22 @@ std::vector<std::string> modelWarnings(const Scene& scene, const ModelFigures& f
         warnings.push_back(w.str());
         w.str("");
     }
-    if (peakRotationRad > kSmallAngleLimit) {
-        w << "rotations reach " << peakRotationRad << " rad > " << kSmallAngleLimit
-          << " rad: outside the small-angle range of the SDE strain";
+    if (peakRotationRad > kSmallAngleLimit && scene.model.variant != Variant::Exact) {
+        const double phi2 = peakRotationRad * peakRotationRad;
+        w << std::setprecision(3) << "element rotations reach " << peakRotationRad << " rad (" << peakRotationRad * 180.0 / M_PI
+          << " deg) > " << kSmallAngleLimit << " rad, the small-angle range of the model: sin(phi) ~ phi is off by "
+          << 100.0 * phi2 / 6.0 << " %, cos(phi) ~ 1 by " << 100.0 * phi2 / 2.0
+          << " % there, and the link cannot shorten as it bends";
         if (scene.model.variant == Variant::Linear || scene.model.variant == Variant::StaticLinear)
             w << "; the linear variant is unreliable here";
+        w << " (model.variant = exact keeps finite rotations)";
         warnings.push_back(w.str());
         w.str("");
+        w << std::setprecision(6);
+    }
+    if (scene.model.variant == Variant::Exact && scene.solver.method == "modal") {
+        warnings.push_back("modal projects on the modes of the small-deflection model and cannot integrate the exact "
+                           "variant: choose newmark, cvode-bdf, arkode-dirk, rk4 or dopri5");
     }
     if (scene.solver.method == "rk4" && f.rk4Limit > 0.0 && scene.solver.dt > f.rk4Limit) {
         w << "rk4: dt = " << scene.solver.dt << " s is above the stability limit " << f.rk4Limit

@@ -29,11 +29,14 @@ double estimateOmegaFirst(const Model& model);
 /// Largest |φ| of any RFE over the samples (bending and twist rotations) [rad].
 double peakRotation(const std::vector<SharedSample>& samples);
 
-/// Rotations beyond this leave the small-angle range of the linearised SDE strain (34) [rad].
+/// Rotations beyond this leave the small-angle range of the linearised transform (5) and SDE
+/// strain (34) [rad]: there sin φ ≈ φ is off by φ²/6 ≈ 0.7 % and cos φ ≈ 1 by φ²/2 = 2 %.
 constexpr double kSmallAngleLimit = 0.2;
 
 /// Human-readable warnings for the panel: the linear variant spun beyond the first
-/// frequency, rotations beyond kSmallAngleLimit, an RK4 step above its stability limit.
+/// frequency, rotations of a small-angle variant beyond kSmallAngleLimit (with the exact
+/// variant as the remedy), an RK4 step above its stability limit, a method that cannot
+/// integrate the variant.
 std::vector<std::string> modelWarnings(const Scene& scene, const ModelFigures& figures, double peakRotationRad);
 
 }  // namespace rfem::view

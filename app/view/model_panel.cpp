@@ -11,7 +11,7 @@ namespace rfem::view {
 namespace {
 
 const Variant kVariants[] = {Variant::StaticLinear, Variant::StaticNonlinear, Variant::Linear, Variant::Nonlinear,
-                             Variant::Rigid};
+                             Variant::Rigid, Variant::Exact};
 
 /// A number field that reports a change only when the edit is complete (Enter or focus
 /// lost), so that typing "1e-6" does not start a run per keystroke.
@@ -53,7 +53,8 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
         scene.solver.method = methods[method];
         changed = true;
     }
-    if (scene.solver.method == "rk4") {
+    if (scene.solver.method == "rk4" || scene.solver.method == "newmark" ||
+        (scene.solver.method == "dopri5" && scene.solver.fixedStep)) {  // fixed-step methods
         changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.outputInterval);
     } else {
         changed |= inputDouble("rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);
