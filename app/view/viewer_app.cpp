@@ -270,7 +270,6 @@ void ViewerApp::frameCamera(const render::DrawList& list) {
     }
     if (bounds.empty()) return;
     state_.camera = render::frameCamera(render::CameraSpec{}, bounds, area_.width / std::max(1.0f, area_.height));
-    state_.camera.distance *= 0.7;  // the swept volume is mostly empty: fill the view with the arm
     state_.cameraFramed = true;
     state_.resetViewRequested = false;
 }
