@@ -66,11 +66,15 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r) {
         std::printf(", %d modes, rtol = %.3g, atol = %.3g\n", scene.solver.modes, scene.solver.rtol, scene.solver.atol);
     else
         std::printf(", rtol = %.3g, atol = %.3g, jacobian %s\n", scene.solver.rtol, scene.solver.atol,
-                    scene.solver.jacobian.c_str());
+                    scene.model.variant == Variant::Exact ? "by difference quotients (exact variant)"
+                                                          : scene.solver.jacobian.c_str());
     std::printf("status    %s, t = %.6g of %.6g s\n", statusName(r.status).c_str(), simulated, scene.time.end);
     std::printf("steps     %ld accepted, %ld rejected; %ld RHS, %ld Jacobian evaluations, %ld Newton iterations\n",
                 r.stats.steps, r.stats.rejectedSteps, r.stats.rhsEvaluations, r.stats.jacobianEvaluations,
                 r.stats.newtonIterations);
+    if (r.stats.reparametrizations > 0)
+        std::printf("rotation  vectors of elements turned past π re-expressed %ld times (exact variant)\n",
+                    r.stats.reparametrizations);
     std::printf("cpu       %.4f s (%.0f× faster than real time)\n", r.stats.cpuSeconds,
                 r.stats.cpuSeconds > 0 ? simulated / r.stats.cpuSeconds : 0.0);
     std::printf("peak |U2| %.6e m at t = %.4g s\n", u2.value, u2.time);

@@ -214,6 +214,61 @@ TEST(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
     EXPECT_LT(worst, 1e-9 * scale);  // measured 1e-12
 }
 
+// A cantilever of n = 9 held as an open regular polygon (80 % of a circle) by the tip moment
+// that closes 80 %, then loaded with the full 2πEJ1/L: it rolls up into the closed circle.
+// RFE 5 turns from 160° to 200° on the way, past the π where its rotation vector is re-expressed
+// and every method restarts; damped, the link settles with its tip on the clamp.
+std::vector<double> openPolygonState(const Model& model, double fraction) {
+    const LinkDivision& div = model.division();
+    const int n = div.n;
+    const double delta = div.delta, beta = fraction * 2.0 * M_PI / n;
+    std::vector<double> y(model.stateSize(), 0.0);
+    Eigen::Vector3d point(0.0, 0.0, 0.5 * delta);  // SDE i's point
+    for (int i = 1; i <= n; ++i) {
+        const Eigen::Matrix3d R = Eigen::AngleAxisd(i * beta, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        const double half = i < n ? 0.5 * delta : 0.25 * delta;  // RFE n is half as long
+        const Eigen::Vector3d centre = point + R * Eigen::Vector3d(0.0, 0.0, half);
+        const Eigen::Vector3d u = centre - Eigen::Vector3d(0.0, 0.0, div.elements[i].x3c), phi = vectorOfRotation(R);
+        for (int j = 0; j < 3; ++j) {
+            y[12 * (i - 1) + j] = u[j];
+            y[12 * (i - 1) + 3 + j] = phi[j];
+        }
+        point += R * Eigen::Vector3d(0.0, 0.0, delta);
+    }
+    return y;
+}
+
+TEST(ExactDynamics, RollsUpIntoACircleThroughTheRotationVectorSwitch) {
+    const double L = 2.0;
+    const Segment seg = test::uniformSegment(L);
+    ModelDefinition def;
+    def.segments = {seg};
+    def.n = 9;
+    def.variant = Variant::Exact;
+    def.rayleigh = {30.0, 2e-4};
+    def.loads.push_back({L, Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0 * M_PI * seg.E * seg.J1 / L, 0.0, 0.0)});
+    const Model model(def);
+    RunControl control;
+    control.initialState = openPolygonState(model, 0.8);
+    for (const char* method : {"cvode-bdf", "newmark"}) {
+        SolverOptions options;
+        options.method = method;
+        options.dt = 1e-4;
+        options.rtol = 1e-8;
+        options.atol = 1e-10;
+        options.maxOrder = 2;
+        const RunResult r = integrate(model, options, {3.0, 0.01}, control);
+        ASSERT_EQ(r.status, RunStatus::Ok) << method << ": " << r.message;
+        EXPECT_GE(r.stats.reparametrizations, 1) << method;
+        const TipDisplacement& tip = r.samples.back().tip;
+        // u = tip − (0, 0, L): closed, the tip is back on the clamp at the origin
+        const double gap = std::hypot(tip.U2, tip.U3, tip.U + L);
+        std::printf("%s: %ld re-expressions, final gap %.2e L, %ld steps\n", method, r.stats.reparametrizations,
+                    gap / L, r.stats.steps);
+        EXPECT_LT(gap, 1e-6 * L) << method;
+    }
+}
+
 // WII with the spin rate scaled: the difference between the exact and the paper's nonlinear
 // model is of higher order in the deflection, so it shrinks faster than the deflection.
 struct SpinUpDifference {

@@ -186,6 +186,25 @@ void Model::exactElasticForces(const double* q, double* out) const {
     }
 }
 
+bool Model::reparametrize(double* y) const {
+    if (def_.variant != Variant::Exact) return false;
+    bool changed = false;
+    for (int i = 0; i < div_.n; ++i) {
+        double* q = y + 12 * i;
+        const Vec3 phi(q[3], q[4], q[5]);
+        const double angle = phi.norm();
+        if (angle <= M_PI) continue;
+        const Vec3 shadow = phi * (1.0 - 2.0 * M_PI / angle);
+        const Vec3 phidot = rightJacobianInverse(shadow) * (rightJacobian(phi) * Vec3(q[9], q[10], q[11]));
+        for (int j = 0; j < 3; ++j) {
+            q[3 + j] = shadow[j];
+            q[9 + j] = phidot[j];
+        }
+        changed = true;
+    }
+    return changed;
+}
+
 TipDisplacement Model::exactTipDisplacement(const double* q) const {
     const int n = div_.n;
     const double* qn = q + 6 * (n - 1);

@@ -171,7 +171,9 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     RunResult result;
     result.method = options.method;
     const double cpuStart = threadCpuSeconds();
-    const double limit = options.divergenceLimit > 0.0 ? options.divergenceLimit : model.division().length;
+    // the exact variant may curl up: its tip can be up to 2L from its undeformed place
+    const double defaultLimit = (model.variant() == Variant::Exact ? 3.0 : 1.0) * model.division().length;
+    const double limit = options.divergenceLimit > 0.0 ? options.divergenceLimit : defaultLimit;
     std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
     if (!control.initialState.empty()) {
         if (control.initialState.size() != y.size()) {
@@ -224,6 +226,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     }
 
     std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
+    long reparametrizations = 0;
     result.samples.push_back(makeSample(model, 0.0, y, keepStates));
     if (onSample) onSample(result.samples.back());
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
@@ -249,6 +252,18 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
                 break;
             }
         }
+        if (stepper && model.reparametrize(y.data())) {
+            try {
+                stepper->restartFrom(tout, y.data());
+            } catch (const StepperFailure& f) {
+                result.status = RunStatus::Failed;
+                result.cause = FailureCause::SolverFailure;
+                result.message = options.method + ": an element turned by more than π, and its rotation vector was "
+                                 "re-expressed at t = " + std::to_string(tout) + " s, but " + f.what();
+                break;
+            }
+            ++reparametrizations;
+        }
         const bool finite = finiteState(y);
         Sample s = makeSample(model, tout, y, keepStates);
         const double tipDisplacement = std::hypot(s.tip.U2, s.tip.U3, s.tip.U);
@@ -263,6 +278,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         if (onSample) onSample(result.samples.back());
     }
     if (stepper) result.stats = stepper->stats();
+    result.stats.reparametrizations = reparametrizations;
     result.stats.cpuSeconds = threadCpuSeconds() - cpuStart;
     return result;
 }

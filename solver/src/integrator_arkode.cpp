@@ -59,6 +59,11 @@ public:
         std::copy(yv, yv + model_.stateSize(), y);
     }
 
+    void restartFrom(double t, const double* y) override {
+        std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
+        check(ARKStepReInit(memory_.get(), nullptr, &ArkodeDirkStepper::rhs, t, y_.get()), "ARKStepReInit");
+    }
+
     RunStats stats() const override {
         void* mem = memory_.get();
         long steps = 0, fe = 0, fi = 0, newton = 0, errFails = 0, convFails = 0;

@@ -69,6 +69,11 @@ public:
         std::copy(yv, yv + model_.stateSize(), y);
     }
 
+    void restartFrom(double t, const double* y) override {
+        std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
+        check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
+    }
+
     RunStats stats() const override {
         void* mem = memory_.get();
         long steps = 0, rhs = 0, lsRhs = 0, jac = 0, newton = 0, errFails = 0, convFails = 0;

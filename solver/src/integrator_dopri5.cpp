@@ -94,6 +94,12 @@ public:
 
     RunStats stats() const override { return stats_; }
 
+    void restartFrom(double t, const double* y) override {
+        t_ = tPrev_ = t;  // an adaptive step may have run past t: it is taken again
+        y_.assign(y, y + size_);
+        rhs(t, y_.data(), k1_.data());
+    }
+
 private:
     void rhs(double t, const double* y, double* f) {
         f_(t, y, f);

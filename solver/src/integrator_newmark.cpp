@@ -19,6 +19,7 @@ namespace {
 
 constexpr int kMaxNewtonIterations = 12;
 constexpr int kJacobianAge = 10;  // steps before the iteration matrix is refreshed anyway
+constexpr int kMaxRefreshes = 3;  // new matrices within one step when Newton is slow
 
 class NewmarkStepper final : public Stepper {
 public:
@@ -51,6 +52,13 @@ public:
     }
 
     RunStats stats() const override { return stats_; }
+
+    void restartFrom(double t, const double* y) override {
+        split(y, q_.data(), v_.data());
+        accelerations(t, q_.data(), v_.data(), a_.data());
+        fOld_ = a_;
+        factoredStep_ = 0.0;  // the iteration matrix belongs to the old coordinates
+    }
 
 private:
     void split(const double* y, double* q, double* v) const {
@@ -96,10 +104,11 @@ private:
     void step(double t, double h) {
         a1_ = a_;  // predictor: constant acceleration
         predict(h);
-        bool fresh = false;
+        // iterations done with the current matrix in this step; "many" if it is from an earlier step
+        int itersOnMatrix = 1000, refreshes = 0;
         if (stats_.steps == 0 || stats_.steps - jacobianStep_ >= kJacobianAge || h != factoredStep_) {
             refreshIterationMatrix(t + h, h);
-            fresh = true;
+            itersOnMatrix = 0;
         }
         double previous = INFINITY;
         for (int it = 0;; ++it) {
@@ -115,12 +124,17 @@ private:
                 norm = std::max(norm, std::abs(dq) / (options_.atol + options_.rtol * std::abs(q1_[k])));
             }
             predict(h);
+            ++itersOnMatrix;
             if (!std::isfinite(norm)) fail(t, "the Newton iteration produced non-finite values");
             if (norm <= 1.0) break;
+            // modified Newton stalled or slow (a stale matrix, or one of a predictor far from
+            // the solution, as in violent large-rotation steps): a new matrix at this iterate
             const bool slow = it > 0 && norm > 0.5 * previous;
-            if ((slow || it + 1 >= kMaxNewtonIterations / 2) && !fresh) {
-                refreshIterationMatrix(t + h, h);  // modified Newton stalled: a new matrix
-                fresh = true;
+            const bool late = it + 1 >= kMaxNewtonIterations / 2;
+            if ((slow || late) && itersOnMatrix >= 2 && refreshes < kMaxRefreshes) {
+                refreshIterationMatrix(t + h, h);
+                itersOnMatrix = 0;
+                ++refreshes;
             } else if (it + 1 >= kMaxNewtonIterations) {
                 std::ostringstream why;
                 why << "the Newton iteration did not converge in " << kMaxNewtonIterations

@@ -29,6 +29,7 @@ public:
     }
 
     RunStats stats() const override { return stats_; }
+    void restartFrom(double, const double*) override {}  // keeps no memory: y comes with each call
 
 private:
     void step(double h, double* y) {

@@ -24,6 +24,12 @@ public:
     virtual void advanceTo(double tout, double* y) = 0;
     /// Counters so far (cpuSeconds is filled by the driver).
     virtual RunStats stats() const = 0;
+    /// The state at the current output time t was re-expressed in other coordinates of the same
+    /// physical state (Model::reparametrize): continue from y (12n), forgetting past steps.
+    virtual void restartFrom(double t, const double* y) {
+        (void)y;
+        throw StepperFailure("this method cannot continue from re-expressed coordinates", t);
+    }
 };
 
 std::unique_ptr<Stepper> makeRk4Stepper(const Model& model, const SolverOptions& options,

@@ -30,7 +30,7 @@ struct SolverOptions {
     long maxSteps = 10'000'000;        ///< Step budget over the whole run.
     double divergenceLimit = 0.0;      ///< Tip displacement [m] taken as divergence; 0: the
                                        ///< link length L (the small-deflection model has left
-                                       ///< its range long before).
+                                       ///< its range long before), 3L for the exact variant.
 };
 
 /// The time grid of a run.
@@ -48,6 +48,7 @@ struct RunStats {
     long newtonIterations = 0;     ///< Nonlinear iterations of implicit methods.
     double cpuSeconds = 0.0;       ///< CPU time of the integration [s].
     double lastStepSize = 0.0;     ///< Last step size used [s].
+    long reparametrizations = 0;   ///< Exact variant: restarts with rotation vectors re-expressed.
 };
 
 /// One output sample.
