@@ -18,7 +18,7 @@ namespace rfem {
 namespace {
 
 constexpr int kMaxNewtonIterations = 12;
-constexpr int kJacobianAge = 10;  // steps before the iteration matrix is refreshed anyway
+constexpr int kJacobianAge = 50;  // steps before the iteration matrix is refreshed anyway
 constexpr int kMaxRefreshes = 3;  // new matrices within one step when Newton is slow
 
 class NewmarkStepper final : public Stepper {
@@ -106,7 +106,8 @@ private:
         predict(h);
         // iterations done with the current matrix in this step; "many" if it is from an earlier step
         int itersOnMatrix = 1000, refreshes = 0;
-        if (stats_.steps == 0 || stats_.steps - jacobianStep_ >= kJacobianAge || h != factoredStep_) {
+        if (stats_.steps == 0 || stats_.steps - jacobianStep_ >= kJacobianAge ||
+            std::abs(h - factoredStep_) > 1e-9 * h) {  // h varies by rounding between output intervals
             refreshIterationMatrix(t + h, h);
             itersOnMatrix = 0;
         }
