@@ -132,6 +132,17 @@ public:
 
     RunStats stats() const override { return stats_; }
 
+    void restartFrom(double t, const double* y) override {
+        // a new step grid from t (the last step may have run past it), no predictor history,
+        // and a new Jacobian: the coordinates changed
+        origin_ = t1_ = t;
+        stepsFromOrigin_ = 0;
+        y1_ = Eigen::Map<const Eigen::VectorXd>(y, size_);
+        derivative(t, y1_.data(), f1_.data());
+        zLast_.setZero();
+        refreshNeeded_ = true;
+    }
+
 private:
     void derivative(double t, const double* y, double* ydot) {
         model_.stateDerivative(t, y, ydot);
@@ -226,8 +237,8 @@ private:
         jacobianFresh_ = false;
         refreshNeeded_ = slowest > kRefreshRate;
 
-        ++stepIndex_;
-        t1_ = static_cast<double>(stepIndex_) * h_;
+        ++stepsFromOrigin_;
+        t1_ = origin_ + static_cast<double>(stepsFromOrigin_) * h_;
         y1_.noalias() = y0_ + z_ * method_.end;
         if (method_.endIsNode) {
             // f(y1) = F_3 = ((A⁻¹ ⊗ I) Z)_3 / h, consistent with the converged stages
@@ -283,7 +294,8 @@ private:
     SolverOptions options_;
     int size_;
     double h_ = 0.0;
-    long stepIndex_ = 0;
+    double origin_ = 0.0;      // the step grid is origin + k h
+    long stepsFromOrigin_ = 0;
     double t0_ = 0.0, t1_ = 0.0;
     Eigen::VectorXd y0_, y1_, f0_, f1_;  // y and ẏ at both ends of the last step
     Eigen::VectorXd stage_, scale_;      // a stage state; inverse error weights
