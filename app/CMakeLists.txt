@@ -5,8 +5,8 @@ rfem_require_package(CLI11 libcli11-dev)
 add_subdirectory(render)
 add_subdirectory(plot)
 
-# Output plumbing shared by the subcommands (and tests): atomic files, trace CSV.
-add_library(rfem_app_io STATIC atomic_file.cpp trace_csv.cpp)
+# Output plumbing shared by the subcommands (and tests): atomic files, fast decimal formatting, trace CSV.
+add_library(rfem_app_io STATIC atomic_file.cpp decimal_format.cpp trace_csv.cpp)
 target_include_directories(rfem_app_io PUBLIC .)
 target_link_libraries(rfem_app_io PUBLIC rfem_solver PRIVATE rfem_warnings)
 

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 
-#include "atomic_file.hpp"
 #include "rfem/scene.hpp"
 #include "trace_csv.hpp"
 
@@ -17,6 +18,19 @@ struct Peak {
     double value = 0.0, time = 0.0;
     void update(double v, double t) {
         if (std::abs(v) > value) value = std::abs(v), time = t;
+    }
+};
+
+// The peaks of the tip traces and the last time, gathered as the samples come.
+struct TraceSummary {
+    Peak u2, u3, th, u;
+    double simulated = 0.0;
+    void add(const Sample& s) {
+        u2.update(s.tip.U2, s.t);
+        u3.update(s.tip.U3, s.t);
+        th.update(s.tip.theta, s.t);
+        u.update(s.tip.U, s.t);
+        simulated = s.t;
     }
 };
 
@@ -44,15 +58,9 @@ private:
     int last_ = -1;
 };
 
-void printSummary(const Scene& scene, const Model& model, const RunResult& r) {
-    Peak u2, u3, th, u;
-    for (const Sample& s : r.samples) {
-        u2.update(s.tip.U2, s.t);
-        u3.update(s.tip.U3, s.t);
-        th.update(s.tip.theta, s.t);
-        u.update(s.tip.U, s.t);
-    }
-    const double simulated = r.samples.empty() ? 0.0 : r.samples.back().t;
+void printSummary(const Scene& scene, const Model& model, const RunResult& r, const TraceSummary& traces) {
+    const Peak &u2 = traces.u2, &u3 = traces.u3, &th = traces.th, &u = traces.u;
+    const double simulated = traces.simulated;
     std::printf("scene     %s\n", scene.title.c_str());
     std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
                 model.rfeCount(), model.dofs(), model.division().length);
@@ -97,22 +105,27 @@ int runCommand(const RunCommandOptions& options) {
         return 2;
     }
     const Model model(scene.model);
+    // the samples go straight to the summary and the CSV, and are not kept
     RunResult result;
-    {
+    TraceSummary traces;
+    try {
+        std::unique_ptr<TraceCsvWriter> csv;
+        if (!options.outputPath.empty()) csv = std::make_unique<TraceCsvWriter>(options.outputPath);
         ProgressBar bar(scene.time.end);
         RunControl control;
-        control.onSample = [&](const Sample& s) { bar.update(s.t); };
+        control.keepSamples = false;
+        control.onSample = [&](const Sample& s) {
+            traces.add(s);
+            if (csv) csv->add(s);
+            bar.update(s.t);
+        };
         result = integrate(model, scene.solver, scene.time, control);
+        if (csv) csv->finish(result);
+    } catch (const std::runtime_error& e) {  // the output file (the solver reports by status)
+        std::cerr << "rfem run: " << e.what() << "\n";
+        return 2;
     }
-    if (!options.outputPath.empty()) {
-        try {
-            writeFileAtomically(options.outputPath, traceCsv(result));
-        } catch (const std::exception& e) {
-            std::cerr << "rfem run: " << e.what() << "\n";
-            return 2;
-        }
-    }
-    if (!options.quiet) printSummary(scene, model, result);
+    if (!options.quiet) printSummary(scene, model, result, traces);
     if (result.status != RunStatus::Ok) {
         std::cerr << "rfem run: " << statusName(result.status) << ": " << result.message << "\n";
         return 3;

@@ -1,41 +1,63 @@
 #include "trace_csv.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "decimal_format.hpp"
+
 namespace rfem::app {
 
+namespace {
+
+constexpr const char* kHeader = "t,U2,U3,theta,U,kinetic,elastic\n";
+
+// One row, as printf's "%.10g,%.12e,%.12e,%.12e,%.12e,%.9e,%.9e\n" by decimal_format.hpp
+// (printf itself spent ~2 ms on the 3001 rows of a spin-up); returns its end. Under 200 chars.
+char* formatRow(char* line, const Sample& s) {
+    char* p = formatGeneral(line, s.t, 10);
+    for (double v : {s.tip.U2, s.tip.U3, s.tip.theta, s.tip.U}) {
+        *p++ = ',';
+        p = formatScientific(p, v, 13);
+    }
+    for (double v : {s.energy.kinetic, s.energy.elastic}) {
+        *p++ = ',';
+        p = formatScientific(p, v, 10);
+    }
+    *p++ = '\n';
+    return p;
+}
+
+std::string statusLine(const RunResult& result) {
+    if (result.status == RunStatus::Ok) return "";
+    std::string message = result.message;
+    for (char& c : message)
+        if (c == '\n') c = ' ';
+    return "# status: " + statusName(result.status) + ": " + message + "\n";
+}
+
+}  // namespace
+
 std::string traceCsv(const RunResult& result) {
-    std::string out = "t,U2,U3,theta,U,kinetic,elastic\n";
-    // as printf's "%.10g,%.12e,%.12e,%.12e,%.12e,%.9e,%.9e\n", by std::to_chars: printf spent
-    // ~2 ms on the 3001 rows of a spin-up, a fifth of the whole run
+    std::string out = kHeader;
     out.reserve(out.size() + 140 * result.samples.size());
     char line[256];
-    for (const Sample& s : result.samples) {
-        char* p = line;
-        auto put = [&](double value, std::chars_format format, int precision, char separator) {
-            p = std::to_chars(p, line + sizeof line, value, format, precision).ptr;
-            *p++ = separator;
-        };
-        put(s.t, std::chars_format::general, 10, ',');
-        put(s.tip.U2, std::chars_format::scientific, 12, ',');
-        put(s.tip.U3, std::chars_format::scientific, 12, ',');
-        put(s.tip.theta, std::chars_format::scientific, 12, ',');
-        put(s.tip.U, std::chars_format::scientific, 12, ',');
-        put(s.energy.kinetic, std::chars_format::scientific, 9, ',');
-        put(s.energy.elastic, std::chars_format::scientific, 9, '\n');
-        out.append(line, p);
-    }
-    if (result.status != RunStatus::Ok) {
-        std::string message = result.message;
-        for (char& c : message)
-            if (c == '\n') c = ' ';
-        out += "# status: " + statusName(result.status) + ": " + message + "\n";
-    }
-    return out;
+    for (const Sample& s : result.samples) out.append(line, formatRow(line, s));
+    return out + statusLine(result);
+}
+
+TraceCsvWriter::TraceCsvWriter(const std::string& path) : file_(path) { file_.write(kHeader, std::strlen(kHeader)); }
+
+void TraceCsvWriter::add(const Sample& sample) {
+    char line[256];
+    file_.write(line, static_cast<std::size_t>(formatRow(line, sample) - line));
+}
+
+void TraceCsvWriter::finish(const RunResult& result) {
+    file_.write(statusLine(result));
+    file_.commit();
 }
 
 std::vector<Sample> parseTraceCsv(const std::string& text, const std::string& sourceName) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "rfem/integrators.hpp"
 
 namespace rfem::app {
@@ -11,6 +12,19 @@ namespace rfem::app {
 /// CSV text of a run. A run that did not reach its end time gets a final comment line
 /// `# status: <status>: <message>` so that a reader sees the traces stop early and why.
 std::string traceCsv(const RunResult& result);
+
+/// The same text streamed to `path` as the samples come (RunControl::onSample), without
+/// keeping them: add() each sample, then finish() with the result (its status line) to put the
+/// file in place. Destroyed unfinished, it leaves no file. Failures throw std::runtime_error.
+class TraceCsvWriter {
+public:
+    explicit TraceCsvWriter(const std::string& path);
+    void add(const Sample& sample);
+    void finish(const RunResult& result);
+
+private:
+    AtomicFileWriter file_;
+};
 
 /// Reads such text back: one Sample (t, tip, energies) per row; `#` comment lines are
 /// skipped. The header must start with t,U2,U3,theta,U. Throws std::runtime_error naming

@@ -62,6 +62,12 @@ if(TARGET rfem_view_ui)
   add_dependencies(viewer_window_test rfem)
 endif()
 
+# The CSV's number formatting (the app's output library).
+if(TARGET rfem_app_io)
+  rfem_test(decimal_format_test)
+  target_link_libraries(decimal_format_test PRIVATE rfem_app_io)
+endif()
+
 # rfem bench: CSV and sweep plan (no GL), the log axis of its charts, the command end to end.
 if(TARGET rfem_bench)
   rfem_test(bench_record_test)

@@ -5,11 +5,12 @@
 
 namespace rfem {
 
-DhTransform dhTransform(const DhJoint& joint, double q) {
+namespace {
+
+DhTransform dhTransform(const DhJoint& joint, double q, double ca, double sa) {
     const double th = joint.type == DhJoint::Type::Rotary ? joint.theta + q : joint.theta;
     const double d = joint.type == DhJoint::Type::Sliding ? joint.d + q : joint.d;
     const double ct = std::cos(th), st = std::sin(th);
-    const double ca = std::cos(joint.alpha), sa = std::sin(joint.alpha);
     DhTransform out;
     out.T << ct, -st, 0, joint.a,
              st * ca, ct * ca, -sa, -sa * d,
@@ -34,14 +35,11 @@ DhTransform dhTransform(const DhJoint& joint, double q) {
     return out;
 }
 
-namespace {
-
 // Craig's DH matrix alone, for joints at rest.
-Eigen::Matrix4d dhMatrix(const DhJoint& joint, double q) {
+Eigen::Matrix4d dhMatrix(const DhJoint& joint, double q, double ca, double sa) {
     const double th = joint.type == DhJoint::Type::Rotary ? joint.theta + q : joint.theta;
     const double d = joint.type == DhJoint::Type::Sliding ? joint.d + q : joint.d;
     const double ct = std::cos(th), st = std::sin(th);
-    const double ca = std::cos(joint.alpha), sa = std::sin(joint.alpha);
     Eigen::Matrix4d T;
     T << ct, -st, 0, joint.a,
          st * ca, ct * ca, -sa, -sa * d,
@@ -73,14 +71,14 @@ BasePose chainProduct(const BaseChain& chain, double t, Visit&& visitFrame) {
     for (const DhJoint& joint : chain.joints) {
         const JointValue psi = evaluateProfile(joint.profile, t);
         if (psi.velocity == 0.0 && psi.acceleration == 0.0) {
-            const Eigen::Matrix4d T = dhMatrix(joint, psi.value);
+            const Eigen::Matrix4d T = dhMatrix(joint, psi.value, std::cos(joint.alpha), std::sin(joint.alpha));
             if (moving) {
                 p.A0dot = product(p.A0dot, false, T, true);
                 p.A0ddot = product(p.A0ddot, false, T, true);
             }
             p.A0 = first ? T : product(p.A0, true, T, true);
         } else {
-            const DhTransform dh = dhTransform(joint, psi.value);
+            const DhTransform dh = dhTransform(joint, psi.value, std::cos(joint.alpha), std::sin(joint.alpha));
             const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
             const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
             if (moving) {
@@ -107,6 +105,63 @@ BasePose chainProduct(const BaseChain& chain, double t, Visit&& visitFrame) {
 }
 
 }  // namespace
+
+DhTransform dhTransform(const DhJoint& joint, double q) {
+    return dhTransform(joint, q, std::cos(joint.alpha), std::sin(joint.alpha));
+}
+
+CompiledBaseChain::CompiledBaseChain(const BaseChain& chain) {
+    // the running constant product goes into before_ until the first moving joint, then into
+    // the `after` of the last moving joint
+    Eigen::Matrix4d* constant = &before_;
+    for (const DhJoint& joint : chain.joints) {
+        const double ca = std::cos(joint.alpha), sa = std::sin(joint.alpha);
+        if (joint.profile.kind == JointProfile::Kind::Constant) {
+            *constant = product(*constant, true, dhMatrix(joint, joint.profile.initial, ca, sa), true);
+        } else {
+            moving_.push_back({joint, ca, sa, Eigen::Matrix4d::Identity()});
+            constant = &moving_.back().after;
+        }
+    }
+    *constant = product(*constant, true, chain.lastToBase, true);
+}
+
+BasePose CompiledBaseChain::evaluate(double t) const {
+    BasePose p;
+    p.A0 = before_;
+    bool moving = false;  // Ṗ, P̈ not known to be zero
+    for (const MovingJoint& m : moving_) {
+        const JointValue psi = evaluateProfile(m.joint.profile, t);
+        if (psi.velocity == 0.0 && psi.acceleration == 0.0) {  // at rest now
+            const Eigen::Matrix4d T = dhMatrix(m.joint, psi.value, m.cosAlpha, m.sinAlpha);
+            if (moving) {
+                p.A0dot = product(p.A0dot, false, T, true);
+                p.A0ddot = product(p.A0ddot, false, T, true);
+            }
+            p.A0 = product(p.A0, true, T, true);
+        } else {
+            const DhTransform dh = dhTransform(m.joint, psi.value, m.cosAlpha, m.sinAlpha);
+            const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
+            const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
+            if (moving) {
+                p.A0ddot = product(p.A0ddot, false, dh.T, true) + 2.0 * product(p.A0dot, false, Tdot, false) +
+                           product(p.A0, true, Tddot, false);
+                p.A0dot = product(p.A0dot, false, dh.T, true) + product(p.A0, true, Tdot, false);
+            } else {
+                p.A0ddot = product(p.A0, true, Tddot, false);
+                p.A0dot = product(p.A0, true, Tdot, false);
+            }
+            p.A0 = product(p.A0, true, dh.T, true);
+            moving = true;
+        }
+        p.A0 = product(p.A0, true, m.after, true);
+        if (moving) {
+            p.A0dot = product(p.A0dot, false, m.after, true);
+            p.A0ddot = product(p.A0ddot, false, m.after, true);
+        }
+    }
+    return p;
+}
 
 BasePose evaluateBase(const BaseChain& chain, double t) {
     return chainProduct(chain, t, [](const Eigen::Matrix4d&) {});

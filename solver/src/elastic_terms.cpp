@@ -63,24 +63,46 @@ SdeKinematics kinematics(const SpringDampingElement& sde, const double* qL, cons
 }  // namespace
 
 SdeDeformation sdeDeformation(const SpringDampingElement& sde, const double* qL, const double* qP) {
-    const SdeKinematics s = kinematics(sde, qL, qP);
-    return {s.dx, s.dphi};
+    const Vec3 xp(qP[0], qP[1], qP[2]), fp(qP[3], qP[4], qP[5]);
+    const Vec3 xl = qL ? Vec3(qL[0], qL[1], qL[2]) : Vec3::Zero();
+    const Vec3 fl = qL ? Vec3(qL[3], qL[4], qL[5]) : Vec3::Zero();
+    const Vec3 etaL(sde.etaL[0], sde.etaL[1], sde.etaL[2]), etaP(sde.etaP[0], sde.etaP[1], sde.etaP[2]);
+    return {(xp + fp.cross(etaP)) - (xl + fl.cross(etaL)), fp - fl};  // (34): J0 φ = φ × η
 }
+
+namespace {
+
+// J1(φ)ᵀ s, the transpose of quadraticJacobian(e, f) applied to s, written out
+Vec3 quadraticJacobianTransposed(const std::array<double, 3>& e, const Vec3& f, const Vec3& s) {
+    return Vec3((-f[0] * e[1] + f[1] * e[0]) * s[1] + (-f[0] * e[2] + f[2] * e[0]) * s[2],
+                -f[1] * e[0] * s[0] + f[0] * e[0] * s[1] + (-f[1] * e[2] + f[2] * e[1]) * s[2],
+                -f[2] * e[0] * s[0] - f[2] * e[1] * s[1] + (f[0] * e[0] + f[1] * e[1]) * s[2]);
+}
+
+Vec3 asVector(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
+
+}  // namespace
 
 SdeForce sdeForce(const SpringDampingElement& sde, const std::array<double, 3>& c,
                   const std::array<double, 3>& k, const double* qL, const double* qP,
                   bool withOmega) {
-    const SdeKinematics s = kinematics(sde, qL, qP);
-    const Vec3 sx = Vec3(c[0], c[1], c[2]).cwiseProduct(s.dx);    // c_j Δx_j
-    const Vec3 sf = Vec3(k[0], k[1], k[2]).cwiseProduct(s.dphi);  // k_j Δφ_j
-    Mat3 Jl = s.J0l, Jp = s.J0p;
+    // every right-hand side calls this once per SDE, so the products with J0 = −[η]× are written
+    // as cross products: J0 φ = φ × η and J0ᵀ s = η × s
+    const Vec3 etaL = asVector(sde.etaL), etaP = asVector(sde.etaP);
+    const Vec3 xp(qP[0], qP[1], qP[2]), fp(qP[3], qP[4], qP[5]);
+    const Vec3 xl = qL ? Vec3(qL[0], qL[1], qL[2]) : Vec3::Zero();
+    const Vec3 fl = qL ? Vec3(qL[3], qL[4], qL[5]) : Vec3::Zero();
+    const Vec3 dx = (xp + fp.cross(etaP)) - (xl + fl.cross(etaL));
+    const Vec3 sx = asVector(c).cwiseProduct(dx);        // c_j Δx_j
+    const Vec3 sf = asVector(k).cwiseProduct(fp - fl);   // k_j Δφ_j
+    Vec3 onP = etaP.cross(sx), onL = etaL.cross(sx);     // J0ᵀ c∘Δx
     if (withOmega) {
-        Jl += quadraticJacobian(sde.etaL, s.fl);
-        Jp += quadraticJacobian(sde.etaP, s.fp);
+        onP += quadraticJacobianTransposed(sde.etaP, fp, sx);
+        onL += quadraticJacobianTransposed(sde.etaL, fl, sx);
     }
     SdeForce out;
-    out.onP << sx, sf + Jp.transpose() * sx;     // (32)
-    out.onL << -sx, -sf - Jl.transpose() * sx;   // (33)
+    out.onP << sx, sf + onP;     // (32)
+    out.onL << -sx, -sf - onL;   // (33)
     return out;
 }
 

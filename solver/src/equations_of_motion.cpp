@@ -60,7 +60,7 @@ bool parseVariant(const std::string& name, Variant& out) {
     return false;
 }
 
-Model::Model(const ModelDefinition& definition) : def_(definition) {
+Model::Model(const ModelDefinition& definition) : def_(definition), base_(definition.base) {
     if (def_.variant == Variant::Rigid) def_.n = 0;
     div_ = divideLink(def_.segments, def_.n);
     // Rayleigh βK joins the SDE dampers: both are linear in the rates with K's pattern
@@ -90,7 +90,7 @@ bool Model::movingBase() const {
 }
 
 BasePose Model::basePose(double t) const {
-    BasePose pose = evaluateBase(def_.base, t);
+    BasePose pose = base_.evaluate(t);
     if (!movingBase()) {
         pose.A0dot.setZero();
         pose.A0ddot.setZero();
@@ -124,6 +124,26 @@ KineticBlock blockOf(const RigidElement& el, const BaseRates& r) {
     W.topLeftCorner<3, 3>() = r.W3;
     W.block<1, 3>(3, 0) = r.w0 + el.x3c * r.w1;
     return kineticBlock(el, V, W);
+}
+
+// B v + C q + F of one RFE, the closed forms (21)–(22) applied without forming B and C: both are
+// block diagonal, with m Xᵀ on the translations and the pattern of fill() in kinetic_terms.cpp
+// on the rotations (X = V for B, twice, and W for C). The right-hand side's inner loop.
+Vec6 kineticForce(const RigidElement& el, const BaseRates& r, const Vec6& q, const Vec6& v) {
+    const double h1 = el.h1, h2 = el.h2, h3 = el.h3, m = el.m;
+    auto rotations = [&](const Eigen::Matrix3d& X, const Eigen::Vector3d& u) {
+        return Eigen::Vector3d((h3 * X(1, 1) + h2 * X(2, 2)) * u[0] - h3 * X(0, 1) * u[1] - h2 * X(0, 2) * u[2],
+                               -h3 * X(1, 0) * u[0] + (h3 * X(0, 0) + h1 * X(2, 2)) * u[1] - h1 * X(1, 2) * u[2],
+                               -h2 * X(2, 0) * u[0] - h1 * X(2, 1) * u[1] + (h2 * X(0, 0) + h1 * X(1, 1)) * u[2]);
+    };
+    const Eigen::Matrix3d& V = r.V3;
+    const Eigen::Matrix3d& W = r.W3;
+    Vec6 out;
+    out.head<3>() = m * (2.0 * (V.transpose() * v.head<3>()) + W.transpose() * q.head<3>() +
+                         (r.w0 + el.x3c * r.w1).transpose());
+    out.tail<3>() = 2.0 * rotations(V, v.tail<3>()) + rotations(W, q.tail<3>()) +
+                    Eigen::Vector3d(-h3 * W(2, 1) + h2 * W(1, 2), h3 * W(2, 0) - h1 * W(0, 2), -h2 * W(1, 0) + h1 * W(0, 1));
+    return out;
 }
 
 }  // namespace
@@ -213,14 +233,8 @@ void Model::stateDerivative(double t, const double* y, double* ydot) const {
         const RigidElement& el = div_.elements[i + 1];
         Eigen::Map<const Vec6> qi(q + 6 * i), vi(v + 6 * i);
         Eigen::Map<Vec6> gi(g + 6 * i);
-        Vec6 Mi;
-        if (moving) {
-            const KineticBlock kb = blockOf(el, rates);
-            gi -= kb.B * vi + kb.C * qi + kb.F;
-            Mi = kb.M;
-        } else {
-            Mi = massDiagonal(el);
-        }
+        if (moving) gi -= kineticForce(el, rates, qi, vi);
+        const Vec6 Mi = massDiagonal(el);
         for (int j = 0; j < 6; ++j) {
             ydot[12 * i + j] = v[6 * i + j];
             ydot[12 * i + 6 + j] = gi[j] / Mi[j];
@@ -297,19 +311,25 @@ Energies Model::energies(double t, const double* y) const {
     if (def_.variant == Variant::Exact) return exactEnergies(t, y);
     Energies e;
     const BasePose base = basePose(t);
+    // Ḃ = d/dt (A0 · shift(x3c) · A_i) = shift(Ȧ0) A_i + shift(A0) Ȧ_i. Its bottom row is zero, and
+    // with A_i = I + [[φ]×, x; 0, 0] and Ȧ_i = [[φ̇]×, ẋ; 0, 0] its top rows are
+    // shift(Ȧ0)_top + Ṙ0 [[φ]×, x] + R0 [[φ̇]×, ẋ] (called once per output sample)
+    const Eigen::Matrix3d R0 = base.A0.topLeftCorner<3, 3>(), R0dot = base.A0dot.topLeftCorner<3, 3>();
     for (int i = 0; i <= div_.n; ++i) {
         const RigidElement& el = div_.elements[i];
-        Eigen::Matrix4d Ai = Eigen::Matrix4d::Identity(), Aidot = Eigen::Matrix4d::Zero();
+        Eigen::Matrix<double, 3, 4> Bdot = base.A0dot.topRows<3>();
+        Bdot.col(3) += Bdot.col(2) * el.x3c;
         if (i > 0) {
             const double* q = y + 12 * (i - 1);
             const double* v = q + 6;
-            Ai << 1, -q[5], q[4], q[0], q[5], 1, -q[3], q[1], -q[4], q[3], 1, q[2], 0, 0, 0, 1;
-            Aidot << 0, -v[5], v[4], v[0], v[5], 0, -v[3], v[1], -v[4], v[3], 0, v[2], 0, 0, 0, 0;
+            Eigen::Matrix<double, 3, 4> dA, dAdot;
+            dA << 0, -q[5], q[4], q[0], q[5], 0, -q[3], q[1], -q[4], q[3], 0, q[2];
+            dAdot << 0, -v[5], v[4], v[0], v[5], 0, -v[3], v[1], -v[4], v[3], 0, v[2];
+            Bdot.noalias() += R0dot * dA;
+            Bdot.noalias() += R0 * dAdot;
         }
-        const Eigen::Matrix4d Bdot = shiftAlongAxis3(base.A0dot, el.x3c) * Ai +
-                                     shiftAlongAxis3(base.A0, el.x3c) * Aidot;
         const Eigen::Vector4d H(el.h1, el.h2, el.h3, el.m);
-        e.kinetic += 0.5 * (Bdot * H.asDiagonal() * Bdot.transpose()).trace();
+        e.kinetic += 0.5 * Bdot.colwise().squaredNorm().dot(H.transpose());  // ½ tr(Ḃ H Ḃᵀ)
     }
     for (int i = 1; i <= div_.n; ++i) {
         const SpringDampingElement& s = div_.springs[i - 1];

@@ -230,13 +230,19 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
     long reparametrizations = 0;
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
-    result.samples.reserve(static_cast<size_t>(outputs) + 1);
-    result.samples.push_back(makeSample(model, 0.0, y, keepStates));
-    if (onSample) onSample(result.samples.back());
+    // the last accepted sample: the back of result.samples, or `latest` when they are not kept
+    const bool keep = control.keepSamples;
+    Sample latest = makeSample(model, 0.0, y, keepStates);
+    if (keep) {
+        result.samples.reserve(static_cast<size_t>(outputs) + 1);
+        result.samples.push_back(std::move(latest));
+    }
+    auto last = [&]() -> const Sample& { return keep ? result.samples.back() : latest; };
+    if (onSample) onSample(last());
     for (long k = 1; k <= outputs; ++k) {
         if (cancel && cancel->load()) {
             result.status = RunStatus::Cancelled;
-            result.message = "cancelled at t = " + std::to_string(result.samples.back().t) + " s";
+            result.message = "cancelled at t = " + std::to_string(last().t) + " s";
             break;
         }
         const double tout = std::min(grid.end, static_cast<double>(k) * grid.outputInterval);
@@ -248,7 +254,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
                 result.cause = FailureCause::SolverFailure;
                 std::ostringstream msg;
                 msg << f.what() << " (t = " << f.t << " s after " << stepper->stats().steps
-                    << " steps; last good output t = " << result.samples.back().t << " s)";
+                    << " steps; last good output t = " << last().t << " s)";
                 if (model.variant() == Variant::Linear)
                     msg << ". Suspected cause: the linear variant is physically unstable under this base motion.";
                 result.message = msg.str();
@@ -273,12 +279,15 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         if (!finite || !(tipDisplacement <= limit)) {
             const RunStats st = stepper ? stepper->stats() : RunStats{};
             result.status = RunStatus::Diverged;
-            diagnoseDivergence(model, options, s, result.samples.back(), lastGood, limit, st, result);
+            diagnoseDivergence(model, options, s, last(), lastGood, limit, st, result);
             break;
         }
         lastGood = y;
-        result.samples.push_back(std::move(s));
-        if (onSample) onSample(result.samples.back());
+        if (keep)
+            result.samples.push_back(std::move(s));
+        else
+            latest = std::move(s);
+        if (onSample) onSample(last());
     }
     if (stepper) result.stats = stepper->stats();
     result.stats.reparametrizations = reparametrizations;

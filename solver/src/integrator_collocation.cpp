@@ -5,18 +5,21 @@
 //           frequency, quadratic invariants (the energy of a linear undamped link) conserved;
 //   radau5  Radau IIA: order 5, L-stable, stiffly accurate: damps what it cannot resolve.
 //
-// Stages Y_i = y0 + Z_i at t0 + c_i h solve Z = h (A ⊗ I) F(Z), by simplified Newton with a
-// frozen Jacobian J of Model::stateJacobian, as in Hairer & Wanner's RADAU5 (Solving ODEs II,
-// IV.8): with T⁻¹A⁻¹T = Λ = [[γ, 0, 0], [0, α, β], [0, −β, α]] and W = (T⁻¹ ⊗ I) Z, the 3 × 12n
-// stage system splits into I − (h/γ) J (real γ) and I − (h/μ) J with μ = α − iβ, both solved
-// by the block-tridiagonal solver (newton_system.hpp). The factorisations are kept over many
-// steps and refreshed only when the iteration slows down. Each step's stages are predicted by
-// extrapolating the collocation polynomial of the previous step.
+// The equations are of second order, q̈ = a(t, q, q̇), so the unknowns are the stage velocity
+// increments Z_i = V_i − v0 alone: the stage positions follow exactly, Q_i = q0 + h c_i v0 +
+// h Σ_j a_ij Z_j, and the stages solve Z = h (A ⊗ I) a(Q, V). Simplified Newton with a frozen
+// Jacobian (A_q = ∂a/∂q, A_v = ∂a/∂q̇ of Model::stateJacobian), as in Hairer & Wanner's RADAU5
+// (Solving ODEs II, IV.8) but on half the unknowns: with T⁻¹A⁻¹T = Λ = [[γ, 0, 0], [0, α, β],
+// [0, −β, α]] and W = (T⁻¹ ⊗ I) Z, the 3 × 6n system splits into S(c) = I − c A_v − c² A_q for
+// the real c = h/γ and the complex c = h/μ, μ = α − iβ: the block-tridiagonal matrices of
+// newton_system.hpp. They are kept over many steps and refreshed only when the iteration slows
+// down. Each step's stages are predicted by extrapolating the last step's collocation polynomial.
 //
 // Outputs between steps come from the quintic Hermite interpolant of (q, q̇, q̈) at both ends of
-// the step: O(h⁶), below the error of the nodes, whereas the collocation polynomial itself is
-// only O(h⁴) between them. The end accelerations cost nothing for radau5 (its last node is the
-// step's end) and one evaluation of the right-hand side per step for gauss6.
+// the step, whereas the collocation polynomial itself is only O(h⁴) between the nodes. q and q̇
+// at the ends are the method's (O(h^p)); q̈ is the collocation polynomial's slope there, O(h³)
+// but weighted by h² in the interpolant, so the outputs are within O(h⁵) of the nodes' accuracy
+// at no cost (for radau5 it is exactly f(y1), its last node being the step's end).
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
@@ -29,10 +32,11 @@
 namespace rfem {
 namespace {
 
-constexpr int kMaxNewtonIterations = 7;
+constexpr int kMaxNewtonIterations = 8;
 constexpr double kDivergingRate = 0.9;  // contraction per iteration taken as divergence
+constexpr double kFirstRateLimit = 4.0; // the first correction, with a fresh matrix, may grow this much
 constexpr double kRestartRate = 0.5;    // slower than this within a step: new J, step again
-constexpr double kRefreshRate = 0.1;    // a step contracting slower refreshes J for the next
+constexpr double kRefreshRate = 0.25;    // a step contracting slower refreshes J for the next
 
 // A three-stage collocation method: its nodes c and matrix A, the transformation of A⁻¹ and the
 // predictor of the next stages.
@@ -43,8 +47,8 @@ struct CollocationMethod {
     double gamma = 0.0, alpha = 0.0, beta = 0.0;  // eigenvalues γ and α ± iβ of A⁻¹
     Eigen::Matrix3d lambda;                       // Λ = T⁻¹A⁻¹T
     Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
+    Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
     Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j
-    bool endIsNode = false;                       // c_3 = 1: f(y1) = F_3 (stiffly accurate)
 
     CollocationMethod(const char* methodName, const double (&nodes)[3], const Eigen::Matrix3d& matrix)
         : name(methodName), A(matrix) {
@@ -75,8 +79,20 @@ struct CollocationMethod {
                 if (k != j) value *= (s - c[k]) / (c[j] - c[k]);
             return value;
         };
-        for (int j = 0; j < 3; ++j) end[j] = lagrange(j, 1.0);
-        endIsNode = c[2] == 1.0;
+        // its derivative at s = 1 by the product rule over the factors s/c_j and (s − c_k)/(c_j − c_k)
+        auto lagrangeSlope = [&](int j, double s) {
+            double sum = 0.0;
+            for (int m = -1; m < 3; ++m) {
+                if (m == j) continue;
+                double term = m < 0 ? 1.0 / c[j] : 1.0 / (c[j] - c[m]);  // the derivative of factor m
+                if (m >= 0) term *= s / c[j];
+                for (int k = 0; k < 3; ++k)
+                    if (k != j && k != m) term *= (s - c[k]) / (c[j] - c[k]);
+                sum += term;
+            }
+            return sum;
+        };
+        for (int j = 0; j < 3; ++j) end[j] = lagrange(j, 1.0), slope[j] = lagrangeSlope(j, 1.0);
         // continued to the next step: Z_i ≈ u(1 + c_i) − u(1)
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) predictor(i, j) = lagrange(j, 1.0 + c[i]) - end[j];
@@ -107,22 +123,27 @@ const CollocationMethod& radauIIA() {
     return method;
 }
 
+using Stages = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+
+// out = X Mᵀ for stages X (columns): out_j = Σ_k M_jk X_k, as three vectorised column sums
+// (Eigen's general product has a large overhead at 3 columns). out must not be X.
+void combine(const Stages& X, const Eigen::Matrix3d& M, Stages& out) {
+    for (int j = 0; j < 3; ++j) out.col(j) = M(j, 0) * X.col(0) + M(j, 1) * X.col(1) + M(j, 2) * X.col(2);
+}
+
 class CollocationStepper final : public Stepper {
 public:
     CollocationStepper(const CollocationMethod& method, const Model& model, const SolverOptions& options,
                        double outputInterval, const double* y0)
-        : method_(method), model_(model), options_(options), size_(model.stateSize()) {
-        // steps of about solver.dt that land on every output time (dt ≤ output interval) or on
-        // every m-th one (dt ≈ m × output interval)
-        if (options.dt >= outputInterval)
-            h_ = outputInterval * std::max(1.0, std::round(options.dt / outputInterval));
-        else
-            h_ = outputInterval / std::ceil(outputInterval / options.dt - 1e-9);
-        y0_ = Eigen::Map<const Eigen::VectorXd>(y0, size_);
-        y1_ = y0_;
-        for (auto* v : {&f0_, &f1_, &stage_, &scale_}) v->setZero(size_);
-        for (auto* m : {&z_, &zLast_, &w_, &dw_, &f_, &r_}) m->setZero(size_, 3);
-        derivative(0.0, y1_.data(), f1_.data());
+        : method_(method), model_(model), options_(options), dofs_(model.dofs()) {
+        // steps of solver.dt, outputs interpolated between them; a dt below the output interval
+        // is rounded to divide it, as for the other fixed-step methods
+        h_ = options.dt >= outputInterval ? options.dt : outputInterval / std::ceil(outputInterval / options.dt - 1e-9);
+        for (auto* v : {&q0_, &v0_, &a0_, &q1_, &v1_, &a1_, &scaleQ_, &scaleV_}) v->setZero(dofs_);
+        for (auto* m : {&zq_, &zv_, &zvLast_, &w_, &f_, &dw_, &r_}) m->setZero(dofs_, 3);
+        state_.setZero(2 * dofs_);
+        rate_.setZero(2 * dofs_);
+        restartFrom(0.0, y0);
     }
 
     void advanceTo(double tout, double* y) override {
@@ -134,31 +155,61 @@ public:
 
     void restartFrom(double t, const double* y) override {
         // a new step grid from t (the last step may have run past it), no predictor history,
-        // and a new Jacobian: the coordinates changed
+        // and a new Jacobian: the coordinates may have changed
         origin_ = t1_ = t;
         stepsFromOrigin_ = 0;
-        y1_ = Eigen::Map<const Eigen::VectorXd>(y, size_);
-        derivative(t, y1_.data(), f1_.data());
-        zLast_.setZero();
+        split(y, q1_, v1_);
+        a1_ = acceleration(t, q1_, v1_);
+        zvLast_.setZero();
         refreshNeeded_ = true;
     }
 
 private:
-    void derivative(double t, const double* y, double* ydot) {
-        model_.stateDerivative(t, y, ydot);
+    // the model's interleaved state [q_1, q̇_1, q_2, …] from q and q̇, and back
+    void interleave(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+        for (int i = 0; i < dofs_ / 6; ++i) {
+            state_.segment<6>(12 * i) = q.segment<6>(6 * i);
+            state_.segment<6>(12 * i + 6) = v.segment<6>(6 * i);
+        }
+    }
+    void split(const double* y, Eigen::VectorXd& q, Eigen::VectorXd& v) const {
+        for (int i = 0; i < dofs_ / 6; ++i) {
+            q.segment<6>(6 * i) = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(y + 12 * i);
+            v.segment<6>(6 * i) = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(y + 12 * i + 6);
+        }
+    }
+
+    // q̈ = a(t, q, q̇) into `out`
+    template <class Out>
+    void accelerationInto(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v, Out&& out) {
+        interleave(q, v);
+        model_.stateDerivative(t, state_.data(), rate_.data());
         ++stats_.rhsEvaluations;
+        for (int i = 0; i < dofs_ / 6; ++i) out.template segment<6>(6 * i) = rate_.segment<6>(12 * i + 6);
+    }
+    Eigen::VectorXd acceleration(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+        Eigen::VectorXd a(dofs_);
+        accelerationInto(t, q, v, a);
+        return a;
     }
 
     void refreshJacobian() {
-        model_.stateJacobian(t0_, y0_.data(), jacobian_);
+        interleave(q0_, v0_);
+        model_.stateJacobian(t0_, state_.data(), jacobian_);
         ++stats_.jacobianEvaluations;
-        realSystem_.factorFirstOrder(jacobian_, h_ / method_.gamma);
-        complexSystem_.factorFirstOrder(jacobian_, h_ / std::complex<double>(method_.alpha, -method_.beta));
+        const double c = h_ / method_.gamma;
+        const std::complex<double> cc = h_ / std::complex<double>(method_.alpha, -method_.beta);
+        realSystem_.factor(jacobian_, c, c * c);
+        complexSystem_.factor(jacobian_, cc, cc * cc);
         jacobianFresh_ = true;
+        refreshNeeded_ = false;
     }
 
-    void predictStages() {
-        z_.noalias() = zLast_.lazyProduct(method_.predictor.transpose());
+    // stage positions from the velocity increments: Q_i − q0 = h c_i v0 + h Σ_j a_ij Z_j
+    void stagePositions() {
+        const CollocationMethod& m = method_;
+        for (int i = 0; i < 3; ++i)
+            zq_.col(i) = h_ * (m.A(i, 0) * zv_.col(0) + m.A(i, 1) * zv_.col(1) + m.A(i, 2) * zv_.col(2) + m.c[i] * v0_);
     }
 
     // Simplified Newton on the stage equations from the predicted Z; false if it diverges or
@@ -166,34 +217,40 @@ private:
     bool solveStages(double& slowest) {
         const CollocationMethod& m = method_;
         const double h = h_;
-        // stages are the columns of n × 3 matrices: (T⁻¹ ⊗ I) Z is Z T⁻ᵀ
-        w_.noalias() = z_.lazyProduct(m.Tinv.transpose());
-        const Eigen::Matrix3d lambda = m.lambda.transpose() / h;
+        // stages are the columns of 6n × 3 matrices: (T⁻¹ ⊗ I) Z is Z T⁻ᵀ
+        combine(zv_, m.Tinv, w_);
+        const Eigen::Matrix3d lambda = m.lambda / h;
         const double cReal = h / m.gamma;
         const std::complex<double> cComplex = h / std::complex<double>(m.alpha, -m.beta);
         const double cr = cComplex.real(), ci = cComplex.imag();
         double previous = 0.0;
         slowest = 0.0;
         for (int it = 0; it < kMaxNewtonIterations; ++it) {
+            stagePositions();
             for (int i = 0; i < 3; ++i) {
-                stage_ = y0_ + z_.col(i);
-                model_.stateDerivative(t0_ + m.c[i] * h, stage_.data(), f_.col(i).data());
+                q1_ = q0_ + zq_.col(i);  // q1_, v1_ as scratch: the step's end comes after
+                v1_ = v0_ + zv_.col(i);
+                accelerationInto(t0_ + m.c[i] * h, q1_, v1_, f_.col(i));
             }
-            stats_.rhsEvaluations += 3;
             ++stats_.newtonIterations;
             // right-hand sides of the transformed system, (T⁻¹ ⊗ I) F − (Λ/h) W, times h/γ and h/μ
-            r_.noalias() = f_.lazyProduct(m.Tinv.transpose());
-            r_.noalias() -= w_.lazyProduct(lambda);
+            combine(f_, m.Tinv, r_);
+            r_.col(0) -= lambda(0, 0) * w_.col(0);
+            r_.col(1) -= lambda(1, 1) * w_.col(1) + lambda(1, 2) * w_.col(2);
+            r_.col(2) -= lambda(2, 1) * w_.col(1) + lambda(2, 2) * w_.col(2);
             dw_.col(0) = cReal * r_.col(0);
             dw_.col(1) = cr * r_.col(1) - ci * r_.col(2);
             dw_.col(2) = cr * r_.col(2) + ci * r_.col(1);
-            realSystem_.solveFirstOrder(dw_.col(0).data());
-            complexSystem_.solveFirstOrder(dw_.col(1).data(), dw_.col(2).data());
-            // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; the norm of ΔZ in units of the tolerances
+            realSystem_.solveReduced(dw_.col(0).data());
+            complexSystem_.solveReduced(dw_.col(1).data(), dw_.col(2).data());
+            // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; ΔQ = h (A ⊗ I) ΔZ. The norm of both corrections in
+            // units of the tolerances
             w_ += dw_;
-            r_.noalias() = dw_.lazyProduct(m.T.transpose());
-            z_ += r_;
-            const double norm = (r_.cwiseAbs().array().colwise() * scale_.array()).maxCoeff();
+            combine(dw_, m.T, r_);
+            zv_ += r_;
+            double norm = (r_.cwiseAbs().array().colwise() * scaleV_.array()).maxCoeff();
+            combine(r_, h * m.A, dw_);  // ΔQ, into ΔW's place
+            norm = std::max(norm, (dw_.cwiseAbs().array().colwise() * scaleQ_.array()).maxCoeff());
             if (!std::isfinite(norm)) return false;
             // converged when the next correction, by the observed contraction, is within the
             // tolerances; at the first iteration, with no rate yet, when this correction is
@@ -202,9 +259,12 @@ private:
             } else {
                 const double rate = norm / previous;
                 slowest = std::max(slowest, rate);
-                if (rate >= kDivergingRate) return false;
-                if (rate / (1.0 - rate) * norm <= 1.0) return true;
-                if (rate > kRestartRate) return false;
+                // with a stale matrix, slow contraction asks for a new one; with a fresh one the
+                // first correction may not contract yet (it fixes the stiff components, and the
+                // soft ones follow), so divergence is judged from the second rate on
+                if (!jacobianFresh_ && rate > kRestartRate) return false;
+                if (rate >= (it == 1 ? kFirstRateLimit : kDivergingRate)) return false;
+                if (rate < 1.0 && rate / (1.0 - rate) * norm <= 1.0) return true;
             }
             previous = norm;
         }
@@ -214,23 +274,20 @@ private:
     void step() {
         // the new step starts where the last one ended
         t0_ = t1_;
-        y0_.swap(y1_);
-        f0_.swap(f1_);
+        q0_.swap(q1_), v0_.swap(v1_), a0_.swap(a1_);
         // inverse error weights; a velocity correction counts as the displacement it makes in a
         // step (an overestimate for the stiff modes, whose amplitude it changes by Δv/ω ≪ hΔv)
-        for (int k = 0; k < size_; ++k) {
-            const double unit = (k % 12) < 6 ? 1.0 : h_;
-            scale_[k] = unit / (options_.atol + options_.rtol * unit * std::abs(y0_[k]));
-        }
-        if (stats_.steps == 0 || refreshNeeded_) refreshJacobian();
-        predictStages();
+        scaleQ_ = (options_.atol + options_.rtol * q0_.array().abs()).inverse().matrix();
+        scaleV_ = (h_ / (options_.atol + options_.rtol * h_ * v0_.array().abs())).matrix();
+        if (refreshNeeded_) refreshJacobian();
+        combine(zvLast_, method_.predictor, zv_);
         double slowest = 0.0;
         bool converged = solveStages(slowest);
         if (!converged && !jacobianFresh_) {
             // the frozen matrix is too old: a new one at (t0, y0), and the step again
             ++stats_.rejectedSteps;
             refreshJacobian();
-            predictStages();
+            combine(zvLast_, method_.predictor, zv_);
             converged = solveStages(slowest);
         }
         if (!converged) fail();
@@ -239,14 +296,12 @@ private:
 
         ++stepsFromOrigin_;
         t1_ = origin_ + static_cast<double>(stepsFromOrigin_) * h_;
-        y1_.noalias() = y0_ + z_ * method_.end;
-        if (method_.endIsNode) {
-            // f(y1) = F_3 = ((A⁻¹ ⊗ I) Z)_3 / h, consistent with the converged stages
-            f1_.noalias() = z_ * (method_.Ainv.row(2).transpose() / h_);
-        } else {
-            derivative(t1_, y1_.data(), f1_.data());
-        }
-        zLast_.swap(z_);
+        // the collocation polynomial at the step's end
+        stagePositions();
+        q1_.noalias() = q0_ + zq_ * method_.end;
+        v1_.noalias() = v0_ + zv_ * method_.end;
+        a1_.noalias() = zv_ * (method_.slope / h_);
+        zvLast_.swap(zv_);
         ++stats_.steps;
         stats_.lastStepSize = h_;
         if (stats_.steps > options_.maxSteps)
@@ -256,9 +311,12 @@ private:
     }
 
     // y(t) for t0 ≤ t ≤ t1 from (q, q̇, q̈) at both ends of the last step (quintic Hermite).
-    void interpolate(double t, double* y) const {
+    void interpolate(double t, double* y) {
         if (stats_.steps == 0 || t >= t1_) {
-            Eigen::Map<Eigen::VectorXd>(y, size_) = y1_;
+            for (int i = 0; i < dofs_ / 6; ++i) {
+                Eigen::Map<Eigen::Matrix<double, 6, 1>>(y + 12 * i) = q1_.segment<6>(6 * i);
+                Eigen::Map<Eigen::Matrix<double, 6, 1>>(y + 12 * i + 6) = v1_.segment<6>(6 * i);
+            }
             return;
         }
         const double h = t1_ - t0_, s = (t - t0_) / h;
@@ -270,15 +328,13 @@ private:
         const double d[6] = {-30.0 * s2 + 60.0 * s3 - 30.0 * s4, 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4,
                              0.5 * (2.0 * s - 9.0 * s2 + 12.0 * s3 - 5.0 * s4), 30.0 * s2 - 60.0 * s3 + 30.0 * s4,
                              -12.0 * s2 + 28.0 * s3 - 15.0 * s4, 0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4)};
-        for (int i = 0; i < size_ / 12; ++i)
-            for (int j = 0; j < 6; ++j) {
-                const int q = 12 * i + j, v = q + 6;
-                const double a[6] = {y0_[q], h * y0_[v], h * h * f0_[v], y1_[q], h * y1_[v], h * h * f1_[v]};
-                double position = 0.0, rate = 0.0;
-                for (int b = 0; b < 6; ++b) position += p[b] * a[b], rate += d[b] * a[b];
-                y[q] = position;
-                y[v] = rate / h;
-            }
+        position_ = p[0] * q0_ + (p[1] * h) * v0_ + (p[2] * h * h) * a0_ + p[3] * q1_ + (p[4] * h) * v1_ +
+                    (p[5] * h * h) * a1_;
+        velocity_ = (d[0] / h) * q0_ + d[1] * v0_ + (d[2] * h) * a0_ + (d[3] / h) * q1_ + d[4] * v1_ + (d[5] * h) * a1_;
+        for (int i = 0; i < dofs_ / 6; ++i) {
+            Eigen::Map<Eigen::Matrix<double, 6, 1>>(y + 12 * i) = position_.segment<6>(6 * i);
+            Eigen::Map<Eigen::Matrix<double, 6, 1>>(y + 12 * i + 6) = velocity_.segment<6>(6 * i);
+        }
     }
 
     [[noreturn]] void fail() const {
@@ -292,20 +348,23 @@ private:
     const CollocationMethod& method_;
     const Model& model_;
     SolverOptions options_;
-    int size_;
+    int dofs_;
     double h_ = 0.0;
-    double origin_ = 0.0;      // the step grid is origin + k h
+    double origin_ = 0.0;  // the step grid is origin + k h
     long stepsFromOrigin_ = 0;
     double t0_ = 0.0, t1_ = 0.0;
-    Eigen::VectorXd y0_, y1_, f0_, f1_;  // y and ẏ at both ends of the last step
-    Eigen::VectorXd stage_, scale_;      // a stage state; inverse error weights
-    // per stage (columns): increments Z, the last step's Z, W = (T⁻¹ ⊗ I) Z, F(Z), ΔW (of the
-    // real system, then the complex one's real and imaginary parts), and work space
-    Eigen::Matrix<double, Eigen::Dynamic, 3> z_, zLast_, w_, f_, dw_, r_;
+    Eigen::VectorXd q0_, v0_, a0_, q1_, v1_, a1_;  // q, q̇, q̈ at both ends of the last step
+    Eigen::VectorXd scaleQ_, scaleV_;              // inverse error weights of the corrections
+    // per stage (columns): position and velocity increments, the last step's velocity
+    // increments, W = (T⁻¹ ⊗ I) Z, accelerations, ΔW (of the real system, then the complex
+    // one's real and imaginary parts) and work space
+    Stages zq_, zv_, zvLast_, w_, f_, dw_, r_;
+    Eigen::VectorXd state_, rate_;  // y and ẏ in the model's interleaved order
+    Eigen::VectorXd position_, velocity_;  // an interpolated output
     BlockJacobian jacobian_;
     NewtonSystem realSystem_;
     ComplexNewtonSystem complexSystem_;
-    bool jacobianFresh_ = false, refreshNeeded_ = false;
+    bool jacobianFresh_ = false, refreshNeeded_ = true;
     RunStats stats_;
 };
 

@@ -6,6 +6,32 @@ namespace {
 using Block6 = NewtonSystem::Block6;
 using Vec6 = NewtonSystem::Vec6;
 
+// The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
+// LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
+template <class Block>
+Block inverse6(Block M) {
+    Block X = Block::Identity();
+    for (int c = 0; c < 6; ++c) {
+        int pivot = c;
+        for (int r = c + 1; r < 6; ++r)
+            if (std::abs(M(r, c)) > std::abs(M(pivot, c))) pivot = r;
+        if (pivot != c) {
+            M.row(c).swap(M.row(pivot));
+            X.row(c).swap(X.row(pivot));
+        }
+        const auto scale = 1.0 / M(c, c);
+        M.row(c) *= scale;
+        X.row(c) *= scale;
+        for (int r = 0; r < 6; ++r) {
+            if (r == c) continue;
+            const auto f = M(r, c);
+            M.row(r) -= f * M.row(c);
+            X.row(r) -= f * X.row(c);
+        }
+    }
+    return X;
+}
+
 // Block LU of S = I − c1 D − c2 A in the scalar type of c1, c2: the blocks S_{i,i+1}, the
 // eliminators S_{i,i−1} P_{i−1}⁻¹ and the inverse pivots P_i⁻¹, P_i = S_ii − E_i S_{i−1,i}.
 template <class Scalar>
@@ -26,7 +52,7 @@ struct BlockLu {
                 eliminator[i] = s(J.lower[i]) * pivotInverses[i - 1];
                 sDiag -= eliminator[i] * sUpper[i - 1];
             }
-            pivotInverses[i] = sDiag.partialPivLu().inverse();
+            pivotInverses[i] = inverse6(sDiag);
         }
     }
 };
@@ -84,12 +110,12 @@ void NewtonSystem::solveFirstOrder(double* b) const {
     }
 }
 
-void ComplexNewtonSystem::factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma) {
+void ComplexNewtonSystem::factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2) {
     n_ = static_cast<int>(J.diag.size());
-    gamma_ = gamma;
+    gamma_ = c1;
     copyStiffness(J, aLower_, aDiag_, aUpper_);
     BlockLu<std::complex<double>> lu;
-    lu.factor(J, gamma, gamma * gamma);
+    lu.factor(J, c1, c2);
     auto split = [&](const std::vector<Eigen::Matrix<std::complex<double>, 6, 6>>& from, std::vector<Split>& to) {
         to.resize(from.size());
         for (size_t i = 0; i < from.size(); ++i) to[i] = {from[i].real(), from[i].imag()};
@@ -115,6 +141,18 @@ void ComplexNewtonSystem::solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& 
         const Vec6 r = P.re * xr[i] - P.im * xi[i];
         xi[i] = P.re * xi[i] + P.im * xr[i];
         xr[i] = r;
+    }
+}
+
+void ComplexNewtonSystem::solveReduced(double* re, double* im) const {
+    for (int i = 0; i < n_; ++i) {
+        workRe_[i] = Eigen::Map<const Vec6>(re + 6 * i);
+        workIm_[i] = Eigen::Map<const Vec6>(im + 6 * i);
+    }
+    solveBlocks(workRe_, workIm_);
+    for (int i = 0; i < n_; ++i) {
+        Eigen::Map<Vec6>(re + 6 * i) = workRe_[i];
+        Eigen::Map<Vec6>(im + 6 * i) = workIm_[i];
     }
 }
 

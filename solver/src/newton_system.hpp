@@ -41,17 +41,21 @@ private:
     mutable std::vector<Vec6> work_;
 };
 
-/// I − γJ for a complex γ, solved on real and imaginary parts held apart (the blocks of the LU
-/// as pairs of real matrices), so that every product is a real, vectorised one.
+/// S or I − γJ for complex c1, c2 or γ, solved on real and imaginary parts held apart (the
+/// blocks of the LU as pairs of real matrices), so that every product is a real, vectorised one.
 class ComplexNewtonSystem {
 public:
     using Block6 = NewtonSystem::Block6;
     using Vec6 = NewtonSystem::Vec6;
 
-    void factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma);
+    /// Factors S = I − c1 D − c2 A.
+    void factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2);
+    void factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma) { factor(J, gamma, gamma * gamma); }
     /// Solves (I − γJ)(x + iy) = b + ic in place: `re` holds b, then x; `im` holds c, then y
-    /// (12n each, interleaved state order).
+    /// (12n each, interleaved state order), after factorFirstOrder.
     void solveFirstOrder(double* re, double* im) const;
+    /// Solves S(x + iy) = b + ic in place (6n each, q̈ order).
+    void solveReduced(double* re, double* im) const;
 
 private:
     struct Split {

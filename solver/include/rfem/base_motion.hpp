@@ -77,6 +77,26 @@ DhTransform dhTransform(const DhJoint& joint, double jointVariable);
 /// A0, Ȧ0, Ä0 of {r} at time t [s].
 BasePose evaluateBase(const BaseChain& chain, double t);
 
+/// A chain prepared for evaluation at many times, as every right-hand side does: the DH
+/// matrices of joints with constant profiles and the fixed transform are multiplied into
+/// constant factors once, so that evaluate(t) multiplies out only the joints that move. Equal
+/// to evaluateBase(chain, t) up to rounding.
+class CompiledBaseChain {
+public:
+    CompiledBaseChain() = default;
+    explicit CompiledBaseChain(const BaseChain& chain);
+    BasePose evaluate(double t) const;
+
+private:
+    struct MovingJoint {
+        DhJoint joint;
+        double cosAlpha = 1.0, sinAlpha = 0.0;
+        Eigen::Matrix4d after = Eigen::Matrix4d::Identity();  ///< Constant product up to the next moving joint.
+    };
+    Eigen::Matrix4d before_ = Eigen::Matrix4d::Identity();  ///< Constant product before the first moving joint.
+    std::vector<MovingJoint> moving_;
+};
+
 /// Frames ⁰_iT of every joint i = 1..J followed by ⁰_rT, at time t [s]: for drawing the arm.
 std::vector<Eigen::Matrix4d> jointFrames(const BaseChain& chain, double t);
 

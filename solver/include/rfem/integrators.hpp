@@ -94,6 +94,9 @@ using SampleCallback = std::function<void(const Sample&)>;
 /// What a caller controls about one run besides the method.
 struct RunControl {
     bool keepStates = false;                 ///< Store the full state in every sample (12n doubles each).
+    bool keepSamples = true;                 ///< Store the samples in RunResult::samples; false:
+                                             ///< only onSample sees them (a caller that streams
+                                             ///< them saves the memory, and its page faults).
     SampleCallback onSample;                 ///< Optional, called with each new sample.
     const std::atomic<bool>* cancel = nullptr;  ///< Optional, polled once per output interval.
     std::vector<double> initialState;        ///< y(0) (12n); empty: at rest, undeformed.

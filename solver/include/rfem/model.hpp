@@ -182,6 +182,7 @@ private:
                            std::array<double, 3> SpringDampingElement::*k, bool withOmega, double* out) const;
 
     ModelDefinition def_;
+    CompiledBaseChain base_;  // def_.base, prepared for evaluation at every right-hand side
     LinkDivision div_;
     std::vector<int> loadElement_;  // RFE index of each point load (0: on the clamp, ignored)
     bool hasDamping_ = false;       // any SDE damper or Rayleigh term: else L q̇ is skipped
