@@ -2,8 +2,10 @@
 // e.g. RHS time per RFE at n = 60 against n = 6000 (the cost must be linear in n).
 #include <benchmark/benchmark.h>
 
+#include <complex>
 #include <random>
 
+#include "newton_system.hpp"
 #include "rfem/integrators.hpp"
 #include "rfem/scene.hpp"
 
@@ -94,13 +96,43 @@ void runSpinup(benchmark::State& state, const std::vector<std::string>& override
 BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.method=cvode-bdf", "solver.rtol=1e-6", "solver.atol=1e-8"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, newmark_dt1e-3, {"solver.method=newmark", "solver.dt=1e-3"})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runSpinup, gauss6_dt0.05, {"solver.method=gauss6", "solver.dt=0.05", "solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=0.04", "solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.rtol=1e-6", "solver.atol=1e-8"})->Unit(benchmark::kMillisecond);
-// the scenes' default (newmark, dt 0.5 ms) for the paper's model and the exact one
-BENCHMARK_CAPTURE(runSpinup, newmark_nonlinear, {"model.variant=nonlinear"})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runSpinup, newmark_exact, {"model.variant=exact"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, newmark_dt5e-4, {"solver.method=newmark", "solver.dt=5e-4"})->Unit(benchmark::kMillisecond);
+// the speed target of issue 3 (max tip error ≤ 1e-5 m): gauss6 at 40 ms steps; and radau5 alike
+BENCHMARK_CAPTURE(runSpinup, gauss6_dt0.04, {"solver.method=gauss6", "solver.dt=0.04", "solver.rtol=1e-5", "solver.atol=1e-7"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=0.04", "solver.rtol=1e-5", "solver.atol=1e-7"})
+    ->Unit(benchmark::kMillisecond);
+// the scene as it is (its default method), for the paper's model and the exact one
+BENCHMARK_CAPTURE(runSpinup, scene_nonlinear, {"model.variant=nonlinear"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, newmark_exact, {"model.variant=exact", "solver.method=newmark", "solver.dt=5e-4"})
+    ->Unit(benchmark::kMillisecond);
+
+// One simplified-Newton solve of the three-stage collocation methods at n RFEs: the real
+// system S(h/γ) and the complex one S(h/μ) on the 6n velocity unknowns (gauss6 at dt 40 ms).
+void BM_CollocationSolves(benchmark::State& state) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0))).model);
+    const std::vector<double> y = smallState(model);
+    rfem::BlockJacobian J;
+    model.stateJacobian(6.0, y.data(), J);
+    const double h = 0.04, gamma = 4.6443707092521, alpha = 3.6778146453739, beta = 3.5087619195674;  // of A⁻¹
+    const std::complex<double> c = h / std::complex<double>(alpha, -beta);
+    rfem::NewtonSystem real;
+    rfem::ComplexNewtonSystem complex;
+    real.factor(J, h / gamma, (h / gamma) * (h / gamma));
+    complex.factor(J, c, c * c);
+    std::vector<double> a(static_cast<size_t>(model.dofs()), 1e-3), b(a), d(a);
+    for (auto _ : state) {
+        real.solveReduced(a.data());
+        complex.solveReduced(b.data(), d.data());
+        benchmark::DoNotOptimize(a.data());
+        benchmark::DoNotOptimize(d.data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_CollocationSolves)->Arg(6)->Arg(60)->Arg(600);
 
 }  // namespace
 

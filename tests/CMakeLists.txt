@@ -29,6 +29,7 @@ rfem_test(rotating_beam_test)
 rfem_test(dynamics_test)
 rfem_test(newton_system_test)
 rfem_test(integrators_test)
+rfem_test(integrator_collocation_test)
 rfem_test(scene_loader_test)
 rfem_test(cli_test)
 
@@ -62,10 +63,12 @@ if(TARGET rfem_view_ui)
   add_dependencies(viewer_window_test rfem)
 endif()
 
-# The CSV's number formatting (the app's output library).
+# The CSV and its number formatting (the app's output library).
 if(TARGET rfem_app_io)
   rfem_test(decimal_format_test)
   target_link_libraries(decimal_format_test PRIVATE rfem_app_io)
+  rfem_test(trace_csv_test)
+  target_link_libraries(trace_csv_test PRIVATE rfem_app_io)
 endif()
 
 # rfem bench: CSV and sweep plan (no GL), the log axis of its charts, the command end to end.

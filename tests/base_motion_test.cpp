@@ -107,6 +107,37 @@ TEST(BaseMotion, DerivativesMatchFiniteDifferencesInTime) {
     }
 }
 
+// The compiled chain (constant joints multiplied out once) equals evaluateBase at every time:
+// random chains with some joints made constant, before, during and after the maneuvers (a
+// cycloidal joint is at rest after its end), and the paper's manipulator.
+TEST(BaseMotion, CompiledChainEqualsEvaluateBase) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> ang(-kPi, kPi);
+    std::vector<BaseChain> chains;
+    for (int trial = 0; trial < 10; ++trial) {
+        BaseChain chain = randomChain(rng, 1 + trial % 6);
+        for (size_t j = 0; j < chain.joints.size(); ++j)
+            if ((j + static_cast<size_t>(trial)) % 3 == 0) {
+                chain.joints[j].profile = JointProfile{};
+                chain.joints[j].profile.initial = ang(rng);
+            }
+        chains.push_back(chain);
+    }
+    chains.push_back(BaseChain{});  // a fixed base
+    chains.push_back(loadScene(test::scenePath("spinup.toml")).model.base);
+    chains.push_back(loadScene(test::scenePath("deployment.toml")).model.base);
+    for (size_t c = 0; c < chains.size(); ++c) {
+        const CompiledBaseChain compiled(chains[c]);
+        for (double t : {-1.0, 0.0, 0.35, 1.7, 2.9, 3.6, 4.5, 7.0, 16.0, 40.0}) {
+            const BasePose a = compiled.evaluate(t), b = evaluateBase(chains[c], t);
+            const std::string at = "chain " + std::to_string(c) + " t=" + std::to_string(t);
+            EXPECT_LT(relErr(a.A0, b.A0), 1e-14) << at;
+            EXPECT_LT(relErr(a.A0dot, b.A0dot), 1e-14) << at;
+            EXPECT_LT(relErr(a.A0ddot, b.A0ddot), 1e-14) << at;
+        }
+    }
+}
+
 // A0 of a random chain is the product of Craig transforms built independently, times ʲ_rT.
 TEST(BaseMotion, PoseIsProductOfCraigTransforms) {
     std::mt19937 rng(5);

@@ -221,9 +221,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(AgreementCase{"dopri5", {"solver.method=\"dopri5\"", "solver.rtol=1e-9", "solver.atol=1e-12"}, 1e-6},
                       AgreementCase{"newmark", {"solver.method=\"newmark\"", "solver.dt=2.5e-4"}, 1e-5},
                       AgreementCase{"hht", {"solver.method=\"newmark\"", "solver.dt=2.5e-4", "solver.hht_alpha=-0.05"}, 1e-4},
-                      AgreementCase{"bdf2", {"solver.max_order=2", "solver.rtol=1e-9", "solver.atol=1e-9"}, 1e-4},
+                      AgreementCase{"bdf2", {"solver.method=\"cvode-bdf\"", "solver.max_order=2", "solver.rtol=1e-9", "solver.atol=1e-9"}, 1e-4},
                       AgreementCase{"arkode", {"solver.method=\"arkode-dirk\"", "solver.rtol=1e-9", "solver.atol=1e-9"}, 1e-5},
-                      AgreementCase{"bdf_difference", {"solver.jacobian=\"difference\"", "solver.rtol=1e-8"}, 1e-6}),
+                      AgreementCase{"gauss6", {"solver.method=\"gauss6\"", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"}, 1e-6},
+                      AgreementCase{"radau5", {"solver.method=\"radau5\"", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"}, 1e-5},
+                      AgreementCase{"bdf_difference", {"solver.method=\"cvode-bdf\"", "solver.jacobian=\"difference\"", "solver.rtol=1e-9", "solver.atol=1e-12"}, 1e-6}),
     [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace

@@ -166,9 +166,10 @@ TEST(SceneFiles, DeploymentIsThePapersWI) {
     }
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "newmark");
-    EXPECT_EQ(s.solver.dt, 5e-4);
-    EXPECT_EQ(s.solver.atol, 1e-10);
+    EXPECT_EQ(s.solver.method, "gauss6");
+    EXPECT_EQ(s.solver.dt, 0.02);
+    EXPECT_EQ(s.solver.rtol, 1e-7);
+    EXPECT_EQ(s.solver.atol, 1e-9);
 }
 
 // spinup.toml is WII: ψ1 = π/2, ψ3 = 0 held, joint 2 spins up to 6 rad/s in 15 s.
@@ -189,9 +190,10 @@ TEST(SceneFiles, SpinupIsThePapersWII) {
     EXPECT_EQ(j[2].profile.initial, 0.0);
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "newmark");
-    EXPECT_EQ(s.solver.dt, 5e-4);
-    EXPECT_EQ(s.solver.atol, 1e-10);
+    EXPECT_EQ(s.solver.method, "gauss6");
+    EXPECT_EQ(s.solver.dt, 0.025);
+    EXPECT_EQ(s.solver.rtol, 1e-7);
+    EXPECT_EQ(s.solver.atol, 1e-9);
 }
 
 // uniform_spinup.toml: one uniform isotropic 8 m segment, n = 20, one joint about z0 with WII's profile.
@@ -206,9 +208,10 @@ TEST(SceneFiles, UniformSpinupIsKanesUniformBeam) {
     EXPECT_EQ(s.model.variant, Variant::Nonlinear);
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "newmark");
-    EXPECT_EQ(s.solver.dt, 5e-4);
-    EXPECT_EQ(s.solver.atol, 1e-10);
+    EXPECT_EQ(s.solver.method, "gauss6");
+    EXPECT_EQ(s.solver.dt, 0.02);
+    EXPECT_EQ(s.solver.rtol, 1e-7);
+    EXPECT_EQ(s.solver.atol, 1e-9);
 
     ASSERT_EQ(s.model.base.joints.size(), 1u);
     const DhJoint& j = s.model.base.joints[0];
@@ -429,7 +432,7 @@ TEST(SceneOverrides, TakeEffect) {
     EXPECT_EQ(s.solver.rtol, 1e-6);
     EXPECT_EQ(s.model.segments[1].E, 7e10);
     EXPECT_EQ(s.model.segments[0].E, 6.8950e10);  // the other segment is untouched
-    EXPECT_EQ(s.solver.atol, 1e-10);             // and so are the other keys
+    EXPECT_EQ(s.solver.atol, 1e-9);              // and so are the other keys
 }
 
 // A string value without quotes (model.variant=linear) is taken as a string.
@@ -441,7 +444,8 @@ TEST(SceneOverrides, UnquotedString) {
 // Overrides may add keys and tables the file lacks, and an integer is accepted for a float key.
 TEST(SceneOverrides, AddKeysAndTables) {
     const Scene s = loadScene(test::scenePath("spinup.toml"),
-                              {"time.end=2", "damping.beta=1e-4", "model.gravity=[0, 0, -9.81]", "solver.method=rk4"});
+                              {"time.end=2", "damping.beta=1e-4", "model.gravity=[0, 0, -9.81]", "solver.method=rk4",
+                               "solver.dt=1e-4"});
     EXPECT_EQ(s.time.end, 2.0);
     EXPECT_EQ(s.model.rayleigh.beta, 1e-4);
     EXPECT_EQ(s.model.gravity, (Eigen::Vector3d() << 0.0, 0.0, -9.81).finished());
@@ -642,8 +646,8 @@ const std::vector<BadCase>& badCases() {
          "(0, 1)"},
         {"unknown method", "method = \"cvode-bdf\"", "method = \"rk45\"", {}, "solver.method", "method = \"rk45\"",
          "\"rk4\", \"dopri5\""},
-        {"dt > output_dt", "atol = 1.0e-10", "atol = 1.0e-10\ndt = 0.02", {}, "solver.dt", "dt = 0.02",
-         "≤ time.output_dt"},
+        {"dt > output_dt", "method = \"cvode-bdf\"", "method = \"newmark\"\ndt = 0.02", {}, "solver.dt", "dt = 0.02",
+         "≤ time.output_dt: newmark steps at most one output interval"},
         {"unknown jacobian", "atol = 1.0e-10", "atol = 1.0e-10\njacobian = \"numeric\"", {}, "solver.jacobian",
          "jacobian = ", "\"analytic\", \"difference\""},
         // model

@@ -6,7 +6,8 @@
 namespace rfem::app::bench {
 
 const std::vector<std::string>& benchMethodNames() {
-    static const std::vector<std::string> names{"rk4", "dopri5", "newmark", "cvode-bdf", "arkode-dirk", "modal"};
+    static const std::vector<std::string> names{"rk4",       "dopri5",      "newmark", "gauss6",
+                                                "radau5",    "cvode-bdf",   "arkode-dirk", "modal"};
     return names;
 }
 
@@ -48,6 +49,20 @@ Family newmarkFamily(double hhtAlpha) {
     return f;
 }
 
+// gauss6 and radau5: steps spanning many output intervals down to one (Newton tolerances well
+// below the errors of the steps); the cost goes about as 1/dt
+Family collocationFamily(const std::string& method) {
+    Family f{method, method, {}};
+    double previous = 0.0;
+    for (double dt : {0.1, 0.05, 0.025, 0.01}) {
+        f.points.push_back({"dt=" + shortNumber(dt),
+                              {"solver.method=" + method, setKey("dt", dt), setKey("rtol", 1e-7), setKey("atol", 1e-9)},
+                              previous > 0.0 ? previous / dt : 0.0});
+        previous = dt;
+    }
+    return f;
+}
+
 }  // namespace
 
 std::vector<Family> familiesOf(const std::string& method, double rk4Limit) {
@@ -67,6 +82,7 @@ std::vector<Family> familiesOf(const std::string& method, double rk4Limit) {
     // tolerance, so three settings show their line
     if (method == "dopri5") return {toleranceFamily("dopri5", "dopri5", {1e-4, 1e-7, 1e-10})};
     if (method == "newmark") return {newmarkFamily(0.0), newmarkFamily(-0.05)};
+    if (method == "gauss6" || method == "radau5") return {collocationFamily(method)};
     if (method == "cvode-bdf")
         return {toleranceFamily("cvode-bdf", "cvode-bdf order 2", {1e-5, 1e-6, 1e-7, 1e-8, 1e-9}, {"solver.max_order=2"}),
                 toleranceFamily("cvode-bdf", "cvode-bdf order 5", {1e-4, 1e-6, 1e-8}, {"solver.max_order=5"})};

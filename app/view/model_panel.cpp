@@ -53,8 +53,12 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
         scene.solver.method = methods[method];
         changed = true;
     }
-    if (scene.solver.method == "rk4" || scene.solver.method == "newmark" ||
-        (scene.solver.method == "dopri5" && scene.solver.fixedStep)) {  // fixed-step methods
+    if (scene.solver.method == "gauss6" || scene.solver.method == "radau5") {  // steps spanning outputs
+        changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.end);
+        changed |= inputDouble("Newton rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);
+        changed |= inputDouble("Newton atol", scene.solver.atol, "%.3g", 1e-16, 0.5);
+    } else if (scene.solver.method == "rk4" || scene.solver.method == "newmark" ||
+               (scene.solver.method == "dopri5" && scene.solver.fixedStep)) {  // fixed-step methods
         changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.outputInterval);
     } else {
         changed |= inputDouble("rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);

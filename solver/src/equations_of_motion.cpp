@@ -251,7 +251,9 @@ void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
     if (n == 0) return;
     if (def_.variant == Variant::Exact) return exactStateJacobian(t, y, out);
     const bool omega = hasOmega(), moving = movingBase();
-    const std::vector<KineticBlock> blocks = moving ? kineticBlocks(basePose(t)) : std::vector<KineticBlock>{};
+    // the base reduced once; each RFE's kinetic block formed where it is used (a vector of all of
+    // them would be allocated, and its pages faulted in, at every call)
+    const BaseRates rates = moving ? baseRates(basePose(t)) : BaseRates{};
 
     // −∂(elastic + damping force)/∂y, assembled SDE by SDE into the rows of q̈
     for (int i = 1; i <= n; ++i) {
@@ -281,8 +283,9 @@ void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
         D.block<6, 6>(0, 6).setIdentity();
         D.block<6, 6>(6, 6).diagonal() -= def_.rayleigh.alpha * Mi;
         if (moving) {
-            D.block<6, 6>(6, 0) -= blocks[i].C;
-            D.block<6, 6>(6, 6) -= blocks[i].B;
+            const KineticBlock kb = blockOf(el, rates);
+            D.block<6, 6>(6, 0) -= kb.C;
+            D.block<6, 6>(6, 6) -= kb.B;
         }
         const Vec6 invM = Mi.cwiseInverse();
         D.bottomRows<6>() = invM.asDiagonal() * D.bottomRows<6>();

@@ -36,7 +36,8 @@ constexpr int kMaxNewtonIterations = 8;
 constexpr double kDivergingRate = 0.9;  // contraction per iteration taken as divergence
 constexpr double kFirstRateLimit = 4.0; // the first correction, with a fresh matrix, may grow this much
 constexpr double kRestartRate = 0.5;    // slower than this within a step: new J, step again
-constexpr double kRefreshRate = 0.25;    // a step contracting slower refreshes J for the next
+constexpr double kRefreshRate = 0.25;
+constexpr int kMaxHalvings = 5;         // steps down to h/32 where Newton fails at h    // a step contracting slower refreshes J for the next
 
 // A three-stage collocation method: its nodes c and matrix A, the transformation of A⁻¹ and the
 // predictor of the next stages.
@@ -48,7 +49,23 @@ struct CollocationMethod {
     Eigen::Matrix3d lambda;                       // Λ = T⁻¹A⁻¹T
     Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
     Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
-    Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j
+    Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j (same step)
+
+    // the collocation polynomial of a step, u(s) = y0 + Σ_j L_j(s) Z_j on the nodes {0, c_j}
+    double lagrange(int j, double s) const {
+        double value = s / c[j];
+        for (int k = 0; k < 3; ++k)
+            if (k != j) value *= (s - c[k]) / (c[j] - c[k]);
+        return value;
+    }
+
+    // continued into a next step r times as long: Z_i ≈ u(1 + r c_i) − u(1)
+    Eigen::Matrix3d predictorFor(double r) const {
+        Eigen::Matrix3d P;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) P(i, j) = lagrange(j, 1.0 + r * c[i]) - end[j];
+        return P;
+    }
 
     CollocationMethod(const char* methodName, const double (&nodes)[3], const Eigen::Matrix3d& matrix)
         : name(methodName), A(matrix) {
@@ -72,14 +89,7 @@ struct CollocationMethod {
         T.col(2) = es.eigenvectors().col(upper).imag();
         Tinv = T.inverse();
         lambda << gamma, 0.0, 0.0, 0.0, alpha, beta, 0.0, -beta, alpha;
-        // the collocation polynomial of a step, u(s) = y0 + Σ_j L_j(s) Z_j on the nodes {0, c_j}
-        auto lagrange = [&](int j, double s) {
-            double value = s / c[j];
-            for (int k = 0; k < 3; ++k)
-                if (k != j) value *= (s - c[k]) / (c[j] - c[k]);
-            return value;
-        };
-        // its derivative at s = 1 by the product rule over the factors s/c_j and (s − c_k)/(c_j − c_k)
+        // the derivative of u at s = 1 by the product rule over the factors s/c_j and (s − c_k)/(c_j − c_k)
         auto lagrangeSlope = [&](int j, double s) {
             double sum = 0.0;
             for (int m = -1; m < 3; ++m) {
@@ -93,9 +103,7 @@ struct CollocationMethod {
             return sum;
         };
         for (int j = 0; j < 3; ++j) end[j] = lagrange(j, 1.0), slope[j] = lagrangeSlope(j, 1.0);
-        // continued to the next step: Z_i ≈ u(1 + c_i) − u(1)
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) predictor(i, j) = lagrange(j, 1.0 + c[i]) - end[j];
+        predictor = predictorFor(1.0);
     }
 };
 
@@ -157,7 +165,9 @@ public:
         // a new step grid from t (the last step may have run past it), no predictor history,
         // and a new Jacobian: the coordinates may have changed
         origin_ = t1_ = t;
-        stepsFromOrigin_ = 0;
+        ticks_ = 0;
+        level_ = 0;
+        lastStep_ = h_;
         split(y, q1_, v1_);
         a1_ = acceleration(t, q1_, v1_);
         zvLast_.setZero();
@@ -193,30 +203,35 @@ private:
         return a;
     }
 
-    void refreshJacobian() {
+    void refreshJacobian(double h) {
         interleave(q0_, v0_);
         model_.stateJacobian(t0_, state_.data(), jacobian_);
         ++stats_.jacobianEvaluations;
-        const double c = h_ / method_.gamma;
-        const std::complex<double> cc = h_ / std::complex<double>(method_.alpha, -method_.beta);
-        realSystem_.factor(jacobian_, c, c * c);
-        complexSystem_.factor(jacobian_, cc, cc * cc);
         jacobianFresh_ = true;
         refreshNeeded_ = false;
+        factor(h);
+    }
+
+    // the iteration matrices S(h/γ), S(h/μ) of the current Jacobian for steps of h
+    void factor(double h) {
+        const double c = h / method_.gamma;
+        const std::complex<double> cc = h / std::complex<double>(method_.alpha, -method_.beta);
+        realSystem_.factor(jacobian_, c, c * c);
+        complexSystem_.factor(jacobian_, cc, cc * cc);
+        factoredStep_ = h;
     }
 
     // stage positions from the velocity increments: Q_i − q0 = h c_i v0 + h Σ_j a_ij Z_j
-    void stagePositions() {
+    void stagePositions(double h) {
         const CollocationMethod& m = method_;
         for (int i = 0; i < 3; ++i)
-            zq_.col(i) = h_ * (m.A(i, 0) * zv_.col(0) + m.A(i, 1) * zv_.col(1) + m.A(i, 2) * zv_.col(2) + m.c[i] * v0_);
+            zq_.col(i) = h * (m.A(i, 0) * zv_.col(0) + m.A(i, 1) * zv_.col(1) + m.A(i, 2) * zv_.col(2) + m.c[i] * v0_);
     }
 
     // Simplified Newton on the stage equations from the predicted Z; false if it diverges or
     // stalls. `slowest` is the slowest contraction seen.
-    bool solveStages(double& slowest) {
+    bool solveStages(double h, double& slowest) {
         const CollocationMethod& m = method_;
-        const double h = h_;
         // stages are the columns of 6n × 3 matrices: (T⁻¹ ⊗ I) Z is Z T⁻ᵀ
         combine(zv_, m.Tinv, w_);
         const Eigen::Matrix3d lambda = m.lambda / h;
@@ -226,7 +241,7 @@ private:
         double previous = 0.0;
         slowest = 0.0;
         for (int it = 0; it < kMaxNewtonIterations; ++it) {
-            stagePositions();
+            stagePositions(h);
             for (int i = 0; i < 3; ++i) {
                 q1_ = q0_ + zq_.col(i);  // q1_, v1_ as scratch: the step's end comes after
                 v1_ = v0_ + zv_.col(i);
@@ -271,39 +286,58 @@ private:
         return false;
     }
 
+    // One step from t1 on: of h when Newton converges there (with the frozen matrix, else with a
+    // new one), else of h/2, h/4, ... down to h/2^kMaxHalvings; after shorter steps the step grows
+    // back to h once it is on the grid of the longer one again.
     void step() {
         // the new step starts where the last one ended
         t0_ = t1_;
         q0_.swap(q1_), v0_.swap(v1_), a0_.swap(a1_);
-        // inverse error weights; a velocity correction counts as the displacement it makes in a
-        // step (an overestimate for the stiff modes, whose amplitude it changes by Δv/ω ≪ hΔv)
-        scaleQ_ = (options_.atol + options_.rtol * q0_.array().abs()).inverse().matrix();
-        scaleV_ = (h_ / (options_.atol + options_.rtol * h_ * v0_.array().abs())).matrix();
-        if (refreshNeeded_) refreshJacobian();
-        combine(zvLast_, method_.predictor, zv_);
-        double slowest = 0.0;
-        bool converged = solveStages(slowest);
-        if (!converged && !jacobianFresh_) {
-            // the frozen matrix is too old: a new one at (t0, y0), and the step again
+        double h = 0.0;
+        for (;;) {
+            h = std::ldexp(h_, -level_);
+            // inverse error weights; a velocity correction counts as the displacement it makes in
+            // a step (an overestimate for the stiff modes, whose amplitude it changes by Δv/ω ≪ hΔv)
+            scaleQ_ = (options_.atol + options_.rtol * q0_.array().abs()).inverse().matrix();
+            scaleV_ = (h / (options_.atol + options_.rtol * h * v0_.array().abs())).matrix();
+            if (refreshNeeded_)
+                refreshJacobian(h);
+            else if (h != factoredStep_)
+                factor(h);
+            const Eigen::Matrix3d predictor = h == lastStep_ ? method_.predictor : method_.predictorFor(h / lastStep_);
+            combine(zvLast_, predictor, zv_);
+            double slowest = 0.0;
+            bool converged = solveStages(h, slowest);
+            if (!converged && !jacobianFresh_) {
+                // the frozen matrix is too old: a new one at (t0, y0), and the step again
+                ++stats_.rejectedSteps;
+                refreshJacobian(h);
+                combine(zvLast_, predictor, zv_);
+                converged = solveStages(h, slowest);
+            }
+            if (converged) {
+                jacobianFresh_ = false;
+                refreshNeeded_ = slowest > kRefreshRate;
+                break;
+            }
+            if (level_ == kMaxHalvings) fail(h);
+            ++level_;  // Newton fails even with a fresh matrix: a shorter step
             ++stats_.rejectedSteps;
-            refreshJacobian();
-            combine(zvLast_, method_.predictor, zv_);
-            converged = solveStages(slowest);
         }
-        if (!converged) fail();
-        jacobianFresh_ = false;
-        refreshNeeded_ = slowest > kRefreshRate;
 
-        ++stepsFromOrigin_;
-        t1_ = origin_ + static_cast<double>(stepsFromOrigin_) * h_;
+        // time on the grid of the shortest steps, so that shorter steps add up to h exactly
+        ticks_ += 1L << (kMaxHalvings - level_);
+        t1_ = origin_ + static_cast<double>(ticks_) * std::ldexp(h_, -kMaxHalvings);
+        if (level_ > 0 && ticks_ % (1L << (kMaxHalvings - level_ + 1)) == 0) --level_;
+        lastStep_ = h;
         // the collocation polynomial at the step's end
-        stagePositions();
+        stagePositions(h);
         q1_.noalias() = q0_ + zq_ * method_.end;
         v1_.noalias() = v0_ + zv_ * method_.end;
-        a1_.noalias() = zv_ * (method_.slope / h_);
+        a1_.noalias() = zv_ * (method_.slope / h);
         zvLast_.swap(zv_);
         ++stats_.steps;
-        stats_.lastStepSize = h_;
+        stats_.lastStepSize = h;
         if (stats_.steps > options_.maxSteps)
             throw StepperFailure(std::string(method_.name) + ": the step budget solver.max_steps = " +
                                      std::to_string(options_.maxSteps) + " is used up",
@@ -337,11 +371,11 @@ private:
         }
     }
 
-    [[noreturn]] void fail() const {
+    [[noreturn]] void fail(double h) const {
         std::ostringstream msg;
         msg << method_.name << ": the Newton iteration did not converge in step " << stats_.steps + 1
-            << " from t = " << t0_ << " s with dt = " << h_
-            << " s, even with a new Jacobian; a smaller solver.dt may help";
+            << " from t = " << t0_ << " s with dt = " << h_ << " s, even with a new Jacobian and steps down to "
+            << h << " s; a smaller solver.dt (or looser Newton tolerances solver.rtol, solver.atol) may help";
         throw StepperFailure(msg.str(), t0_);
     }
 
@@ -351,7 +385,9 @@ private:
     int dofs_;
     double h_ = 0.0;
     double origin_ = 0.0;  // the step grid is origin + k h
-    long stepsFromOrigin_ = 0;
+    long ticks_ = 0;       // steps from the origin in units of h / 2^kMaxHalvings
+    int level_ = 0;        // the current step is h / 2^level
+    double lastStep_ = 0.0, factoredStep_ = 0.0;
     double t0_ = 0.0, t1_ = 0.0;
     Eigen::VectorXd q0_, v0_, a0_, q1_, v1_, a1_;  // q, q̇, q̈ at both ends of the last step
     Eigen::VectorXd scaleQ_, scaleV_;              // inverse error weights of the corrections

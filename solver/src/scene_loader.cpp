@@ -445,11 +445,17 @@ Scene readScene(const Reader& r, const toml::table& root) {
         const Range unit{0.0, 1.0, true, true, ""};
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
         s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
-        // gauss6 and radau5 interpolate between their steps, which may span many output intervals
-        if (s.solver.method == "gauss6" || s.solver.method == "radau5")
+        // rk4, newmark and fixed-step dopri5 step at most one output interval; gauss6 and radau5
+        // interpolate between longer steps, and the adaptive methods do not use dt
+        const bool fixedStep = r.flag(*sol, "solver", "fixed_step", false);
+        const std::string& m = s.solver.method;
+        if (m == "rk4" || m == "newmark" || (m == "dopri5" && fixedStep)) {
+            const std::string within = "s (≤ time.output_dt: " + m +
+                                     " steps at most one output interval; gauss6 and radau5 take longer steps)";
+            s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, within.c_str()},
+                                     s.solver.dt);
+        } else
             s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.end, true, false, "s (≤ time.end)"}, s.solver.dt);
-        else
-            s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, "s (≤ time.output_dt)"}, s.solver.dt);
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
         s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", {-1.0 / 3.0, 0.0, false, false, "(HHT-α)"}, 0.0);
         s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);
@@ -464,7 +470,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
         if (s.solver.method == "modal" && s.model.variant == Variant::Exact)
             r.fail(sol->get("method"), "solver.method",
                    "\"modal\" projects on the modes of the small-deflection model and cannot integrate "
-                   "model.variant = \"exact\"; valid with it: newmark, cvode-bdf, arkode-dirk, rk4, dopri5");
+                   "model.variant = \"exact\"; valid with it: gauss6, radau5, newmark, cvode-bdf, arkode-dirk, rk4, dopri5");
     }
     s.model.base = readBase(r, r.table(root, "", "base", false));
     return s;
