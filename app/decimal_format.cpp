@@ -1,7 +1,8 @@
-// The digits come from one multiplication in double-double arithmetic: for |x| = a and
-// 10^k held exactly as hi + lo (0 ≤ k ≤ 27: 10^k = 5^k 2^k and 5^k < 2^63), y = a × 10^k is
-// formed with an error below 2⁻¹⁰⁰ relative, so rounding y to an integer gives the correctly
-// rounded decimal digits unless y is within 1e-6 of a half-integer. That case, and every
+// The digits come from one multiplication y = a × 10^k, |x| = a: rounding y to an integer gives
+// the correctly rounded decimal digits unless y is near a half-integer, within its rounding
+// error; then y is formed again in double-double arithmetic (10^k held exactly as hi + lo for
+// 0 ≤ k ≤ 27: 10^k = 5^k 2^k and 5^k < 2^63), with an error below 2⁻¹⁰⁰ relative, which decides
+// unless y is within 1e-6 of the half-integer. That case, and every
 // magnitude out of reach (|x| below ~1e-15 or at least 10^significant), go to std::to_chars,
 // which is exact. Either way the result is printf's.
 #include "decimal_format.hpp"
@@ -55,20 +56,34 @@ bool decimalDigits(double a, int significant, std::uint64_t& digits, int& expone
     std::memcpy(&bits, &a, sizeof bits);
     const int biased = static_cast<int>((bits >> 52) & 0x7ff);
     if (biased == 0) return false;  // subnormal
-    const int e2 = biased - 1022;   // a in [2^(e2−1), 2^e2): its decimal exponent is E or E + 1
-    int E = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));
+    // a in [2^(e2−1), 2^e2): its decimal exponent is about (e2 − 1) log10 2 (315653/2^20 is log10 2
+    // to 1e-7); the loop corrects it by one either way
+    const int e2 = biased - 1022;
+    int E = ((e2 - 1) * 315653) >> 20;
     const DoubleDouble* p = powersOfTen();
     const double low = p[significant - 1].hi, high = p[significant].hi;  // exact for significant ≤ 17
-    for (int attempt = 0; attempt < 2; ++attempt, ++E) {
+    for (int attempt = 0; attempt < 3; ++attempt) {
         const int k = significant - 1 - E;
         if (k < 0 || k > kMaxExactPower) return false;
-        double y = 0.0, error = 0.0;
-        exactProduct(a, p[k].hi, y, error);
-        error += a * p[k].lo;  // y + error = a 10^k to ~2⁻¹⁰⁰ relative
-        if (y >= high) continue;  // E was one too small
+        double y = a * p[k].hi, error = 0.0;
+        if (y >= high) {
+            ++E;
+            continue;
+        }
+        if (y < low) {
+            --E;
+            continue;
+        }
         const double whole = static_cast<double>(static_cast<std::int64_t>(y));  // y < 2^57: exact
-        const double fraction = (y - whole) + error;
-        if (std::fabs(fraction - 0.5) < 1e-6 || fraction < 0.0 || fraction >= 1.0) return false;
+        double fraction = y - whole;
+        // y carries a rounding error below 2⁻⁵² y (and 10^k's below 2⁻⁵³ for k > 22): far from a
+        // tie that decides nothing; near one the exact product does
+        if (std::fabs(fraction - 0.5) < 4e-16 * y + 1e-9) {
+            exactProduct(a, p[k].hi, y, error);
+            error += a * p[k].lo;  // y + error = a 10^k to ~2⁻¹⁰⁰ relative
+            fraction = (y - whole) + error;
+            if (std::fabs(fraction - 0.5) < 1e-6 || fraction < 0.0 || fraction >= 1.0) return false;
+        }
         digits = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
         exponent = E;
         if (static_cast<double>(digits) == high) digits = static_cast<std::uint64_t>(low), ++exponent;  // 9.9…95 → 10.0…
@@ -77,21 +92,35 @@ bool decimalDigits(double a, int significant, std::uint64_t& digits, int& expone
     return false;
 }
 
-// `count` decimal digits of value (< 10^count), two at a time
+// `count` decimal digits of value (< 10^count): eight at a time in 32-bit arithmetic, two per
+// table look-up
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+void writeEight(char* out, std::uint32_t v) {  // v < 10^8
+    const std::uint32_t high = v / 10000, low = v % 10000;
+    std::memcpy(out, kPairs + 2 * (high / 100), 2);
+    std::memcpy(out + 2, kPairs + 2 * (high % 100), 2);
+    std::memcpy(out + 4, kPairs + 2 * (low / 100), 2);
+    std::memcpy(out + 6, kPairs + 2 * (low % 100), 2);
+}
+
 char* writeDigits(char* out, std::uint64_t value, int count) {
-    static constexpr char kPairs[] =
-        "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-        "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-        "8081828384858687888990919293949596979899";
     int i = count;
-    while (i >= 2) {
-        const std::uint64_t pair = value % 100;
-        value /= 100;
-        i -= 2;
-        out[i] = kPairs[2 * pair];
-        out[i + 1] = kPairs[2 * pair + 1];
+    while (i >= 8) {
+        i -= 8;
+        writeEight(out + i, static_cast<std::uint32_t>(value % 100000000));
+        value /= 100000000;
     }
-    if (i == 1) out[0] = static_cast<char>('0' + value);
+    auto small = static_cast<std::uint32_t>(value);
+    while (i >= 2) {
+        i -= 2;
+        std::memcpy(out + i, kPairs + 2 * (small % 100), 2);
+        small /= 100;
+    }
+    if (i == 1) out[0] = static_cast<char>('0' + small);
     return out + count;
 }
 

@@ -124,10 +124,46 @@ CompiledBaseChain::CompiledBaseChain(const BaseChain& chain) {
         }
     }
     *constant = product(*constant, true, chain.lastToBase, true);
+    if (moving_.size() == 1) {
+        // T(θ) = C0 + cos θ Cc + sin θ Cs for a rotary joint, T(d) = C0 + d Cd for a sliding one
+        const MovingJoint& m = moving_[0];
+        const DhJoint& j = m.joint;
+        const double ca = m.cosAlpha, sa = m.sinAlpha;
+        Eigen::Matrix4d C0, C1 = Eigen::Matrix4d::Zero(), C2 = Eigen::Matrix4d::Zero();
+        if (j.type == DhJoint::Type::Rotary) {
+            C0 << 0, 0, 0, j.a, 0, 0, -sa, -sa * j.d, 0, 0, ca, ca * j.d, 0, 0, 0, 1;
+            C1(0, 0) = 1.0, C1(1, 1) = ca, C1(2, 1) = sa;     // the cos θ terms
+            C2(0, 1) = -1.0, C2(1, 0) = ca, C2(2, 0) = sa;    // the sin θ terms
+        } else {
+            C0 = dhMatrix(j, -j.d, ca, sa);  // d = 0
+            C1(1, 3) = -sa, C1(2, 3) = ca;
+        }
+        // before · C · after; the C1, C2 terms are derivatives' shapes (bottom row zero)
+        k0_ = product(product(before_, true, C0, true), true, m.after, true);
+        k1_ = product(product(before_, true, C1, false), false, m.after, true);
+        k2_ = product(product(before_, true, C2, false), false, m.after, true);
+        single_ = true;
+    }
 }
 
 BasePose CompiledBaseChain::evaluate(double t) const {
     BasePose p;
+    if (single_) {
+        const DhJoint& j = moving_[0].joint;
+        const JointValue psi = evaluateProfile(j.profile, t);
+        if (j.type == DhJoint::Type::Rotary) {
+            const double th = j.theta + psi.value, c = std::cos(th), s = std::sin(th);
+            const Eigen::Matrix4d dA = c * k2_ - s * k1_;  // ∂A0/∂θ; ∂²A0/∂θ² = K0 − A0
+            p.A0 = k0_ + c * k1_ + s * k2_;
+            p.A0dot = psi.velocity * dA;
+            p.A0ddot = psi.acceleration * dA - (psi.velocity * psi.velocity) * (c * k1_ + s * k2_);
+        } else {
+            p.A0 = k0_ + (j.d + psi.value) * k1_;
+            p.A0dot = psi.velocity * k1_;
+            p.A0ddot = psi.acceleration * k1_;
+        }
+        return p;
+    }
     p.A0 = before_;
     bool moving = false;  // Ṗ, P̈ not known to be zero
     for (const MovingJoint& m : moving_) {

@@ -446,7 +446,8 @@ Scene readScene(const Reader& r, const toml::table& root) {
         s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
         s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
         // rk4, newmark and fixed-step dopri5 step at most one output interval; gauss6 and radau5
-        // interpolate between longer steps, and the adaptive methods do not use dt
+        // interpolate between longer steps (even one longer than the run), and the adaptive
+        // methods do not use dt
         const bool fixedStep = r.flag(*sol, "solver", "fixed_step", false);
         const std::string& m = s.solver.method;
         if (m == "rk4" || m == "newmark" || (m == "dopri5" && fixedStep)) {
@@ -454,8 +455,9 @@ Scene readScene(const Reader& r, const toml::table& root) {
                                      " steps at most one output interval; gauss6 and radau5 take longer steps)";
             s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, within.c_str()},
                                      s.solver.dt);
-        } else
-            s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.end, true, false, "s (≤ time.end)"}, s.solver.dt);
+        } else {
+            s.solver.dt = r.optional(*sol, "solver", "dt", positive("s"), s.solver.dt);
+        }
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
         s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", {-1.0 / 3.0, 0.0, false, false, "(HHT-α)"}, 0.0);
         s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);

@@ -95,6 +95,10 @@ private:
     };
     Eigen::Matrix4d before_ = Eigen::Matrix4d::Identity();  ///< Constant product before the first moving joint.
     std::vector<MovingJoint> moving_;
+    /// One moving joint (WII): A0 = K0 + cos θ K1 + sin θ K2 (rotary) or K0 + d K1 (sliding),
+    /// the constant factors on both sides multiplied in; no products left at evaluation.
+    bool single_ = false;
+    Eigen::Matrix4d k0_, k1_, k2_;
 };
 
 /// Frames ⁰_iT of every joint i = 1..J followed by ⁰_rT, at time t [s]: for drawing the arm.
