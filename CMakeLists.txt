@@ -19,6 +19,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# one section per function and object, so that the static rfem executable can drop what it does
+# not use (app/CMakeLists.txt: --gc-sections); no effect on the code itself
+add_compile_options(-ffunction-sections -fdata-sections)
+
 add_library(rfem_warnings INTERFACE)
 target_compile_options(rfem_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 if(RFEM_WERROR)

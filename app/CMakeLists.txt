@@ -63,6 +63,7 @@ target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui
 add_executable(rfem main.cpp)
 target_link_libraries(rfem PRIVATE rfem_cli rfem_warnings)
 if(RFEM_STATIC_RUN AND NOT RFEM_SANITIZE)
-  target_link_options(rfem PRIVATE -static)
+  # without the unused sections the static image has ~17 fewer pages to fault in at start
+  target_link_options(rfem PRIVATE -static -Wl,--gc-sections)
 endif()
 add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half

@@ -20,7 +20,8 @@ double threadCpuSeconds() {
 Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState) {
     Sample s;
     s.t = t;
-    std::vector<double> q(static_cast<size_t>(model.dofs()));
+    thread_local std::vector<double> q;  // reused: not an allocation per sample
+    q.resize(static_cast<size_t>(model.dofs()));
     for (int i = 0; i < model.rfeCount(); ++i)
         for (int j = 0; j < 6; ++j) q[6 * i + j] = y[12 * i + j];
     s.tip = model.tipDisplacement(q.data());
