@@ -73,7 +73,7 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r) {
                 r.stats.steps, r.stats.rejectedSteps, r.stats.rhsEvaluations, r.stats.jacobianEvaluations,
                 r.stats.newtonIterations);
     if (r.stats.reparametrizations > 0)
-        std::printf("rotation  vectors of elements turned past π re-expressed %ld times (exact variant)\n",
+        std::printf("rotation  vectors of elements turned past 5π/4 re-expressed %ld times (exact variant)\n",
                     r.stats.reparametrizations);
     std::printf("cpu       %.4f s (%.0f× faster than real time)\n", r.stats.cpuSeconds,
                 r.stats.cpuSeconds > 0 ? simulated / r.stats.cpuSeconds : 0.0);

@@ -159,7 +159,7 @@ TEST_P(CliScene, RunWritesWellFormedTraces) {
     EXPECT_EQ(files(), std::vector<std::string>{"out.csv"});  // no temporary left behind
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, CliScene, ::testing::Values("deployment.toml", "spinup.toml", "uniform_spinup.toml"),
+INSTANTIATE_TEST_SUITE_P(Scenes, CliScene, ::testing::Values("deployment.toml", "spinup.toml", "uniform_spinup.toml", "roll_up.toml"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                              std::string name = param.param;
                              return name.substr(0, name.find('.'));

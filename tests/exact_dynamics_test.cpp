@@ -216,8 +216,9 @@ TEST(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
 
 // A cantilever of n = 9 held as an open regular polygon (80 % of a circle) by the tip moment
 // that closes 80 %, then loaded with the full 2πEJ1/L: it rolls up into the closed circle.
-// RFE 5 turns from 160° to 200° on the way, past the π where its rotation vector is re-expressed
-// and every method restarts; damped, the link settles with its tip on the clamp.
+// Started with unwrapped rotation vectors (RFE i turned by 32° i), RFEs 6 and 7 turn on past the
+// 225° where their rotation vectors are re-expressed and every method restarts; damped, the
+// link settles with its tip on the clamp.
 std::vector<double> openPolygonState(const Model& model, double fraction) {
     const LinkDivision& div = model.division();
     const int n = div.n;
@@ -228,7 +229,8 @@ std::vector<double> openPolygonState(const Model& model, double fraction) {
         const Eigen::Matrix3d R = Eigen::AngleAxisd(i * beta, Eigen::Vector3d::UnitX()).toRotationMatrix();
         const double half = i < n ? 0.5 * delta : 0.25 * delta;  // RFE n is half as long
         const Eigen::Vector3d centre = point + R * Eigen::Vector3d(0.0, 0.0, half);
-        const Eigen::Vector3d u = centre - Eigen::Vector3d(0.0, 0.0, div.elements[i].x3c), phi = vectorOfRotation(R);
+        const Eigen::Vector3d u = centre - Eigen::Vector3d(0.0, 0.0, div.elements[i].x3c);
+        const Eigen::Vector3d phi = i * beta * Eigen::Vector3d::UnitX();
         for (int j = 0; j < 3; ++j) {
             y[12 * (i - 1) + j] = u[j];
             y[12 * (i - 1) + 3 + j] = phi[j];
@@ -267,6 +269,17 @@ TEST(ExactDynamics, RollsUpIntoACircleThroughTheRotationVectorSwitch) {
                     gap / L, r.stats.steps);
         EXPECT_LT(gap, 1e-6 * L) << method;
     }
+}
+
+// The shipped demo: from straight, the step moment curls the link into the closed circle.
+TEST(ExactDynamics, RollUpSceneClosesTheCircle) {
+    const Scene scene = loadScene(test::scenePath("roll_up.toml"));
+    const RunResult r = integrate(Model(scene.model), scene.solver, scene.time);
+    ASSERT_EQ(r.status, RunStatus::Ok) << r.message;
+    const double L = 2.0;
+    const TipDisplacement& tip = r.samples.back().tip;
+    EXPECT_LT(std::hypot(tip.U2, tip.U3, tip.U + L), 1e-6 * L);
+    EXPECT_GE(r.stats.reparametrizations, 1);
 }
 
 // WII with the spin rate scaled: the difference between the exact and the paper's nonlinear

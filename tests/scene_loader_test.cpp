@@ -254,7 +254,7 @@ TEST(SceneFiles, UniformSpinupBeamIsRadialAndAxis2IsTheSpinAxis) {
 
 // Every shipped scene survives a round trip through sceneToToml.
 TEST(SceneRoundTrip, ShippedScenes) {
-    for (const char* name : {"deployment.toml", "spinup.toml", "uniform_spinup.toml"}) {
+    for (const char* name : {"deployment.toml", "spinup.toml", "uniform_spinup.toml", "roll_up.toml"}) {
         SCOPED_TRACE(name);
         expectRoundTrip(loadScene(test::scenePath(name)));
     }

@@ -193,7 +193,7 @@ bool Model::reparametrize(double* y) const {
         double* q = y + 12 * i;
         const Vec3 phi(q[3], q[4], q[5]);
         const double angle = phi.norm();
-        if (angle <= M_PI) continue;
+        if (angle <= 1.25 * M_PI) continue;
         const Vec3 shadow = phi * (1.0 - 2.0 * M_PI / angle);
         const Vec3 phidot = rightJacobianInverse(shadow) * (rightJacobian(phi) * Vec3(q[9], q[10], q[11]));
         for (int j = 0; j < 3; ++j) {

@@ -258,7 +258,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             } catch (const StepperFailure& f) {
                 result.status = RunStatus::Failed;
                 result.cause = FailureCause::SolverFailure;
-                result.message = options.method + ": an element turned by more than π, and its rotation vector was "
+                result.message = options.method + ": an element turned by more than 5π/4, and its rotation vector was "
                                  "re-expressed at t = " + std::to_string(tout) + " s, but " + f.what();
                 break;
             }

@@ -60,11 +60,21 @@ public:
     }
 
     void restartFrom(double t, const double* y) override {
+        addCounters(beforeRestart_, counters());  // SUNDIALS zeroes its counters on re-initialisation
         std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
         check(ARKStepReInit(memory_.get(), nullptr, &ArkodeDirkStepper::rhs, t, y_.get()), "ARKStepReInit");
     }
 
     RunStats stats() const override {
+        RunStats s = counters();
+        addCounters(s, beforeRestart_);
+        if (structured_) s.jacobianEvaluations += structured_->jacobianEvaluations();  // counts across restarts
+        return s;
+    }
+
+private:
+    // the counters of SUNDIALS since the last (re-)initialisation
+    RunStats counters() const {
         void* mem = memory_.get();
         long steps = 0, fe = 0, fi = 0, newton = 0, errFails = 0, convFails = 0;
         double last = 0.0;
@@ -78,13 +88,12 @@ public:
         s.steps = steps;
         s.rejectedSteps = errFails + convFails;
         s.rhsEvaluations = fe + fi;
-        s.jacobianEvaluations = structured_->jacobianEvaluations();
+        s.jacobianEvaluations = 0;
         s.newtonIterations = newton;
         s.lastStepSize = last;
         return s;
     }
 
-private:
     static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
         static_cast<ArkodeDirkStepper*>(self)->model_.stateDerivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
         return 0;
@@ -102,6 +111,7 @@ private:
     sundials::LinearSolver solver_;
     std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
+    RunStats beforeRestart_;
 };
 
 }  // namespace

@@ -70,11 +70,21 @@ public:
     }
 
     void restartFrom(double t, const double* y) override {
+        addCounters(beforeRestart_, counters());  // SUNDIALS zeroes its counters on re-initialisation
         std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
         check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
     }
 
     RunStats stats() const override {
+        RunStats s = counters();
+        addCounters(s, beforeRestart_);
+        if (structured_) s.jacobianEvaluations += structured_->jacobianEvaluations();  // counts across restarts
+        return s;
+    }
+
+private:
+    // the counters of SUNDIALS since the last (re-)initialisation
+    RunStats counters() const {
         void* mem = memory_.get();
         long steps = 0, rhs = 0, lsRhs = 0, jac = 0, newton = 0, errFails = 0, convFails = 0;
         double last = 0.0;
@@ -90,13 +100,12 @@ public:
         s.steps = steps;
         s.rejectedSteps = errFails + convFails;
         s.rhsEvaluations = rhs + lsRhs;
-        s.jacobianEvaluations = jac + (structured_ ? structured_->jacobianEvaluations() : 0);
+        s.jacobianEvaluations = jac;
         s.newtonIterations = newton;
         s.lastStepSize = last;
         return s;
     }
 
-private:
     static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
         auto* me = static_cast<CvodeBdfStepper*>(self);
         me->model_.stateDerivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
@@ -116,6 +125,7 @@ private:
     sundials::LinearSolver solver_;
     std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
+    RunStats beforeRestart_;
 };
 
 }  // namespace

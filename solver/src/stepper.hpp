@@ -17,6 +17,15 @@ struct StepperFailure : std::runtime_error {
     double t;
 };
 
+/// Adds the counters of `more` (steps, rejections, evaluations, iterations) to `total`.
+inline void addCounters(RunStats& total, const RunStats& more) {
+    total.steps += more.steps;
+    total.rejectedSteps += more.rejectedSteps;
+    total.rhsEvaluations += more.rhsEvaluations;
+    total.jacobianEvaluations += more.jacobianEvaluations;
+    total.newtonIterations += more.newtonIterations;
+}
+
 class Stepper {
 public:
     virtual ~Stepper() = default;

@@ -159,10 +159,11 @@ public:
     TipDisplacement tipDisplacement(const double* q) const;
     /// Kinetic and elastic energy at (t, y).
     Energies energies(double t, const double* y) const;
-    /// Exact variant: re-expresses every rotation vector with |φ| > π by the equivalent one of
-    /// |φ| < π (φ(1 − 2π/|φ|): the same rotation, with φ̇ giving the same angular velocity), so
-    /// that φ stays far from the singularity at |φ| = 2π. Returns whether any changed; other
-    /// variants never change y.
+    /// Exact variant: re-expresses every rotation vector with |φ| > 5π/4 by the equivalent one
+    /// of |φ| < 3π/4 (φ(1 − 2π/|φ|): the same rotation, with φ̇ giving the same angular
+    /// velocity), so that φ stays far from the singularity at |φ| = 2π; the margin beyond π keeps
+    /// an element resting near a half turn from switching back and forth. Returns whether any
+    /// changed; other variants never change y.
     bool reparametrize(double* y) const;
     /// Pose in {0} of RFE i (0..n) for coordinates q: the rotation of the rotation vector φ_i
     /// (exact in the exact variant; for the others it agrees with (5) to first order).
