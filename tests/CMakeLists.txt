@@ -47,7 +47,8 @@ add_dependencies(snapshot_cli_test rfem)
 endif()
 
 # The viewer's logic (app/view, no GL): hand-off between threads, camera, playback, editing.
-foreach(view_test solver_handoff_test orbit_camera_input_test profile_editor_test viewer_logic_test)
+foreach(view_test solver_handoff_test solver_handoff_stress_test orbit_camera_input_test profile_editor_test
+                  viewer_logic_test)
   rfem_test(${view_test})
   target_link_libraries(${view_test} PRIVATE rfem_view_logic)
 endforeach()

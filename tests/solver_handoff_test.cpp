@@ -62,6 +62,21 @@ TEST(SolverHandoff, CancelMidRunLosesNothingAlreadyComputed) {
         EXPECT_NEAR(view.samples[k]->t, 0.01 * static_cast<double>(k), 1e-9) << "no gap in the samples";
 }
 
+// "stop" pressed while the request is still queued: the worker takes it with the cancel flag
+// raised, so it stops at its first sample (the flag used to be cleared on take, losing the stop).
+TEST(SolverHandoff, CancelWhileQueuedIsNotLost) {
+    SolverHandoff handoff;  // no worker thread: this test plays the worker
+    handoff.submit(spinup({"time.end=0.3", "beam.n=3"}));
+    handoff.cancelRun();
+    SolveRequest request;
+    ASSERT_TRUE(handoff.takeRequest(request));
+    EXPECT_TRUE(handoff.cancelFlag()->load());
+
+    handoff.submit(spinup({"time.end=0.3", "beam.n=3"}));  // a new request is not cancelled
+    ASSERT_TRUE(handoff.takeRequest(request));
+    EXPECT_FALSE(handoff.cancelFlag()->load());
+}
+
 TEST(SolverHandoff, NewRequestSupersedesTheRunningOne) {
     SolverHandoff handoff;
     SolverWorker worker(handoff);

@@ -34,6 +34,7 @@ std::uint64_t SolverHandoff::submit(const Scene& scene) {
         std::lock_guard<std::mutex> lock(mutex_);
         generation = ++lastGeneration_;
         pending_ = SolveRequest{generation, scene};  // an unstarted older request is dropped
+        pendingCancelled_ = false;
         cancel_.store(true);                         // and a running one stops
     }
     wake_.notify_all();
@@ -66,6 +67,13 @@ std::size_t SolverHandoff::copyNewResults(ResultsView& view) {
     return view.samples.size() - before;
 }
 
+void SolverHandoff::cancelRun() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // takeRequest() clears the flag for each new run: a request still queued must keep it
+    pendingCancelled_ = pending_.has_value();
+    cancel_.store(true);
+}
+
 void SolverHandoff::requestQuit() {
     quit_.store(true);
     cancel_.store(true);
@@ -79,7 +87,8 @@ bool SolverHandoff::takeRequest(SolveRequest& out) {
     if (quit_.load()) return false;
     out = std::move(*pending_);
     pending_.reset();
-    cancel_.store(false);  // under the lock: a submit() after this point cancels the new run
+    cancel_.store(pendingCancelled_);  // under the lock: a submit() or cancelRun() after this
+    pendingCancelled_ = false;         // point cancels the new run
     run_ = PublishedRun{};
     run_.generation = out.generation;
     run_.phase = RunPhase::Queued;

@@ -84,16 +84,17 @@ public:
     /// published since the last call are appended (pointer copies, under one short lock).
     /// Returns the number of samples added.
     std::size_t copyNewResults(ResultsView& view);
-    /// Stops the running integration (the "stop" button); its samples so far stay published.
-    void cancelRun() { cancel_.store(true); }
+    /// Stops the running integration (the "stop" button), or the queued one as soon as it
+    /// starts; the samples published so far stay published.
+    void cancelRun();
     /// Asks the worker to stop: cancels the running integration and wakes a waiting worker.
     void requestQuit();
 
     // ---- worker thread -------------------------------------------------------------------
     /// Blocks until there is a request (true, moved into `out`) or quit was asked (false).
-    /// Clears the cancel flag for the new run.
+    /// Clears the cancel flag for the new run (unless cancelRun() came while it was queued).
     bool takeRequest(SolveRequest& out);
-    /// The flag integrate() polls; raised by submit() and requestQuit().
+    /// The flag integrate() polls; raised by submit(), cancelRun() and requestQuit().
     const std::atomic<bool>* cancelFlag() const { return &cancel_; }
     /// The run of `generation` has a model and begins integrating.
     void startRun(std::uint64_t generation, std::shared_ptr<const Model> model, const Scene& scene,
@@ -126,6 +127,7 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<SolveRequest> pending_;   // newest request not yet taken
+    bool pendingCancelled_ = false;         // cancelRun() came after pending_ was submitted
     std::uint64_t lastGeneration_ = 0;
     PublishedRun run_;
     std::atomic<bool> cancel_{false};
