@@ -417,6 +417,30 @@ kappa = 2e-8
     expectRoundTrip(s);
 }
 
+// A run shorter than the default output interval (0.01 s) without time.output_dt: the default
+// shrinks to the end, so the scene is valid as written back (found by the fuzzer: the default
+// 0.01 used to bypass the range (0, end] that an explicit value must obey).
+TEST(SceneRoundTrip, ShortRunWithoutOutputInterval) {
+    const Scene s = parseScene(R"(
+[time]
+end = 0.005
+[beam]
+n = 3
+[[beam.segments]]
+length = 1.0
+E = 7e10
+G = 2.6e10
+rho = 2700.0
+F = 1e-4
+J1 = 1e-8
+J2 = 1e-8
+kappa = 2e-8
+)", "short.toml");
+    EXPECT_EQ(s.time.outputInterval, 0.005);
+    EXPECT_LE(s.solver.dt, s.time.outputInterval);
+    expectRoundTrip(s);
+}
+
 // ---------------------------------------------------------------------------------------------
 // --set overrides.
 
@@ -692,6 +716,13 @@ const std::vector<BadCase>& badCases() {
         {"syntax: bad number in a nested table", "to = 0.3", "to = 0.3.1", {}, "base.joints[1].profile.to",
          "to = 0.3.1", "TOML syntax error"},
         {"syntax: bad table header", "[damping]", "[damping", {}, "damping", "[damping", "TOML syntax error"},
+        // toml++ 3.3 trips over these (a failed assertion; an "unreachable" switch default for
+        // non-ASCII characters outside strings) when compiled with sanitizers, as the fuzzer
+        // found; the build rfem links refuses them as syntax errors, which these cases hold to
+        {"syntax: [[[ header", "[[loads]]", "[[[loads]]]", {}, "", "[[[loads]]]", "TOML syntax error"},
+        {"syntax: non-ASCII key", "alpha = 0.0", "\u03b1 = 0.0", {}, "", "\u03b1 = 0.0", "TOML syntax error"},
+        {"syntax: non-ASCII after a value", "alpha = 0.0", "alpha = 0.0\u00e9", {}, "damping.alpha",
+         "alpha = 0.0\u00e9", "TOML syntax error"},
         // --set
         {"--set without =", "", "", {"beam.n"}, "beam.n", "", "key=value"},
         {"--set without key", "", "", {"=12"}, "=12", "", "key=value"},

@@ -391,7 +391,9 @@ Scene readScene(const Reader& r, const toml::table& root) {
     const toml::table& time = *r.table(root, "", "time", true);
     r.checkKeys(time, "time", {"end", "output_dt"});
     s.time.end = r.required(time, "time", "end", positive("s"));
-    s.time.outputInterval = r.optional(time, "time", "output_dt", {0.0, s.time.end, true, false, "s (≤ time.end)"}, 0.01);
+    // the default interval obeys the range it is read with: never beyond the end
+    s.time.outputInterval = r.optional(time, "time", "output_dt", {0.0, s.time.end, true, false, "s (≤ time.end)"},
+                                       std::min(0.01, s.time.end));
 
     const toml::table& beam = *r.table(root, "", "beam", true);
     r.checkKeys(beam, "beam", {"n", "segments"});
