@@ -27,14 +27,19 @@ rfem_test(dynamics_test)
 rfem_test(newton_system_test)
 rfem_test(integrators_test)
 rfem_test(scene_loader_test)
-rfem_test(cli_test)
+if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
+  rfem_test(cli_test)
+  add_dependencies(cli_test rfem)
+endif()
 
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
-# Rendering: run under OSMesa, so they pass with DISPLAY unset.
 rfem_test(nice_ticks_test)
 target_link_libraries(nice_ticks_test PRIVATE rfem_plot)
 rfem_test(manipulator_draw_list_test)
 target_link_libraries(manipulator_draw_list_test PRIVATE rfem_draw)
+endif()
+if(TARGET rfem_draw AND RFEM_TEST_GL)
+# Rendering: run under OSMesa, so they pass with DISPLAY unset.
 rfem_test(renderer_test)
 target_link_libraries(renderer_test PRIVATE rfem_renderer rfem_headless)
 rfem_test(snapshot_scene_test)
@@ -54,7 +59,7 @@ foreach(view_test solver_handoff_test solver_handoff_stress_test orbit_camera_in
 endforeach()
 
 # The viewer in a real window (needs xvfb-run; the test skips itself without it).
-if(TARGET rfem_view_ui)
+if(TARGET rfem_view_ui AND RFEM_TEST_GL)
   rfem_test(viewer_window_test TIMEOUT 600)
   target_link_libraries(viewer_window_test PRIVATE rfem_headless)
   add_dependencies(viewer_window_test rfem)
@@ -66,7 +71,9 @@ if(TARGET rfem_bench)
   target_link_libraries(bench_record_test PRIVATE rfem_bench)
   rfem_test(log_axis_test)
   target_link_libraries(log_axis_test PRIVATE rfem_plot)
-  rfem_test(bench_cli_test)
-  target_link_libraries(bench_cli_test PRIVATE rfem_headless)
-  add_dependencies(bench_cli_test rfem)
+  if(RFEM_TEST_GL AND RFEM_TEST_TIMED)  # it renders the charts and times CPU budgets
+    rfem_test(bench_cli_test)
+    target_link_libraries(bench_cli_test PRIVATE rfem_headless)
+    add_dependencies(bench_cli_test rfem)
+  endif()
 endif()
