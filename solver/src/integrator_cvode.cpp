@@ -70,16 +70,13 @@ public:
     }
 
     void restartFrom(double t, const double* y) override {
-        addCounters(beforeRestart_, counters());  // SUNDIALS zeroes its counters on re-initialisation
+        totals_.beforeRestart(counters());
         std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
         check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
     }
 
     RunStats stats() const override {
-        RunStats s = counters();
-        addCounters(s, beforeRestart_);
-        if (structured_) s.jacobianEvaluations += structured_->jacobianEvaluations();  // counts across restarts
-        return s;
+        return totals_.total(counters(), structured_ ? structured_->jacobianEvaluations() : 0);
     }
 
 private:
@@ -125,7 +122,7 @@ private:
     sundials::LinearSolver solver_;
     std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
-    RunStats beforeRestart_;
+    sundials::RunningTotals totals_;
 };
 
 }  // namespace

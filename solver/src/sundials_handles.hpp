@@ -24,6 +24,23 @@ using Vector = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
 using Matrix = std::unique_ptr<_generic_SUNMatrix, MatrixDeleter>;
 using LinearSolver = std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter>;
 
+/// SUNDIALS zeroes its counters when a solver is re-initialised (Stepper::restartFrom): this
+/// keeps the totals of the run across restarts.
+class RunningTotals {
+public:
+    /// Call with the counters since the last (re-)initialisation, just before re-initialising.
+    void beforeRestart(const RunStats& sinceStart) { addCounters(before_, sinceStart); }
+    /// The totals: `sinceStart` plus all before, plus Jacobians counted outside SUNDIALS.
+    RunStats total(RunStats sinceStart, long ownJacobians) const {
+        addCounters(sinceStart, before_);
+        sinceStart.jacobianEvaluations += ownJacobians;
+        return sinceStart;
+    }
+
+private:
+    RunStats before_;
+};
+
 /// Throws StepperFailure naming the method and the function when a SUNDIALS call fails.
 inline void check(int flag, const char* method, const char* function) {
     if (flag < 0) throw StepperFailure(std::string(method) + ": " + function + " returned " + std::to_string(flag), 0.0);
