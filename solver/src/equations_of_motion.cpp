@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "rfem/model.hpp"
+#include "rotation_vector.hpp"
 
 namespace rfem {
 namespace {
@@ -35,12 +36,6 @@ std::vector<double>& scratch(size_t size) {
     thread_local std::vector<double> buffer;
     if (buffer.size() < size) buffer.resize(size);
     return buffer;
-}
-
-Eigen::Matrix3d rotationFromVector(const Eigen::Vector3d& phi) {
-    const double angle = phi.norm();
-    if (angle < 1e-12) return Eigen::Matrix3d::Identity();
-    return Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix();
 }
 
 }  // namespace
@@ -329,7 +324,7 @@ Eigen::Matrix4d Model::elementPose(double t, int i, const double* q) const {
         const double* qi = q + 6 * (i - 1);
         // drawing only: the exact rotation of the rotation vector, so that magnified
         // deformations stay rigid boxes; it agrees with (5) to first order
-        local.topLeftCorner<3, 3>() = rotationFromVector(Eigen::Vector3d(qi[3], qi[4], qi[5]));
+        local.topLeftCorner<3, 3>() = rotationOfVector(Eigen::Vector3d(qi[3], qi[4], qi[5]));
         local.topRightCorner<3, 1>() = Eigen::Vector3d(qi[0], qi[1], qi[2]);
     }
     return shiftAlongAxis3(evaluateBase(def_.base, t).A0, el.x3c) * local;
