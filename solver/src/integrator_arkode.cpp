@@ -60,11 +60,18 @@ public:
     }
 
     void restartFrom(double t, const double* y) override {
+        totals_.beforeRestart(counters());
         std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
         check(ARKStepReInit(memory_.get(), nullptr, &ArkodeDirkStepper::rhs, t, y_.get()), "ARKStepReInit");
     }
 
     RunStats stats() const override {
+        return totals_.total(counters(), structured_ ? structured_->jacobianEvaluations() : 0);
+    }
+
+private:
+    // the counters of SUNDIALS since the last (re-)initialisation
+    RunStats counters() const {
         void* mem = memory_.get();
         long steps = 0, fe = 0, fi = 0, newton = 0, errFails = 0, convFails = 0;
         double last = 0.0;
@@ -78,13 +85,12 @@ public:
         s.steps = steps;
         s.rejectedSteps = errFails + convFails;
         s.rhsEvaluations = fe + fi;
-        s.jacobianEvaluations = structured_->jacobianEvaluations();
+        s.jacobianEvaluations = 0;
         s.newtonIterations = newton;
         s.lastStepSize = last;
         return s;
     }
 
-private:
     static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self) {
         static_cast<ArkodeDirkStepper*>(self)->model_.stateDerivative(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
         return 0;
@@ -102,6 +108,7 @@ private:
     sundials::LinearSolver solver_;
     std::unique_ptr<StructuredLinearSolver> structured_;
     std::string lastError_;
+    sundials::RunningTotals totals_;
 };
 
 }  // namespace
