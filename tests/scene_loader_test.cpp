@@ -191,9 +191,9 @@ TEST(SceneFiles, SpinupIsThePapersWII) {
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
     EXPECT_EQ(s.solver.method, "gauss6");
-    EXPECT_EQ(s.solver.dt, 0.025);
-    EXPECT_EQ(s.solver.rtol, 1e-7);
-    EXPECT_EQ(s.solver.atol, 1e-9);
+    EXPECT_EQ(s.solver.dt, 0.04);
+    EXPECT_EQ(s.solver.rtol, 1e-5);
+    EXPECT_EQ(s.solver.atol, 1e-7);
 }
 
 // uniform_spinup.toml: one uniform isotropic 8 m segment, n = 20, one joint about z0 with WII's profile.

@@ -36,8 +36,8 @@ constexpr int kMaxNewtonIterations = 8;
 constexpr double kDivergingRate = 0.9;  // contraction per iteration taken as divergence
 constexpr double kFirstRateLimit = 4.0; // the first correction, with a fresh matrix, may grow this much
 constexpr double kRestartRate = 0.5;    // slower than this within a step: new J, step again
-constexpr double kRefreshRate = 0.25;
-constexpr int kMaxHalvings = 5;         // steps down to h/32 where Newton fails at h    // a step contracting slower refreshes J for the next
+constexpr double kRefreshRate = 0.25;   // a step contracting slower refreshes J for the next
+constexpr int kMaxHalvings = 5;         // steps down to h/32 where Newton fails at h
 
 // A three-stage collocation method: its nodes c and matrix A, the transformation of A⁻¹ and the
 // predictor of the next stages.
