@@ -65,13 +65,15 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
     std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
                 model.rfeCount(), model.dofs(), model.division().length);
     std::printf("method    %s", r.method.c_str());
+    // the step taken; before the first, the one asked for
+    const double dt = r.stats.steps > 0 ? r.stats.lastStepSize : scene.solver.dt;
     if (r.method == "rk4" || (r.method == "dopri5" && scene.solver.fixedStep))
-        std::printf(", dt = %.6g s\n", r.stats.lastStepSize);
+        std::printf(", dt = %.6g s\n", dt);
     else if (r.method == "newmark")
-        std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", r.stats.lastStepSize, scene.solver.hhtAlpha,
+        std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", dt, scene.solver.hhtAlpha,
                     scene.solver.rtol);
     else if (r.method == "gauss6" || r.method == "radau5")
-        std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", r.stats.lastStepSize, scene.solver.rtol,
+        std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", dt, scene.solver.rtol,
                     scene.solver.atol);
     else if (r.method == "modal")
         std::printf(", %d modes, rtol = %.3g, atol = %.3g\n", scene.solver.modes, scene.solver.rtol, scene.solver.atol);
@@ -79,6 +81,9 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
         std::printf(", rtol = %.3g, atol = %.3g, jacobian %s\n", scene.solver.rtol, scene.solver.atol,
                     scene.model.variant == Variant::Exact ? "by difference quotients (exact variant)"
                                                           : scene.solver.jacobian.c_str());
+    if (r.stabilityLimit > 0.0)
+        std::printf("stability ω_max = %.6g rad/s: %s is stable for dt < %.6g s\n", r.omegaMax, r.method.c_str(),
+                    r.stabilityLimit);
     std::printf("status    %s, t = %.6g of %.6g s\n", statusName(r.status).c_str(), simulated, scene.time.end);
     std::printf("steps     %ld accepted, %ld rejected; %ld RHS, %ld Jacobian evaluations, %ld Newton iterations\n",
                 r.stats.steps, r.stats.rejectedSteps, r.stats.rhsEvaluations, r.stats.jacobianEvaluations,

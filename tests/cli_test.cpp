@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "rfem/integrators.hpp"
+#include "rfem/model.hpp"
+#include "rfem/scene.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -251,6 +254,35 @@ TEST_F(Cli, QuietPrintsNothing) {
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_TRUE(files().empty());
+}
+
+// An explicit run prints the stability limit it was checked against: that of the solver's own
+// estimate of ω_max, and 2√2/ω_max for RK4.
+TEST_F(Cli, ExplicitRunPrintsItsStabilityLimit) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") +
+                       " --set solver.method=rk4 --set solver.dt=3e-4 --set time.end=0.1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string key = "stability ω_max = ";
+    const size_t at = r.out.find(key);
+    ASSERT_NE(at, std::string::npos) << r.out;
+    double omega = 0.0, limit = 0.0;
+    ASSERT_EQ(std::sscanf(r.out.c_str() + at + key.size(), "%lf rad/s: rk4 is stable for dt < %lf s", &omega, &limit), 2)
+        << r.out.substr(at);
+    const rfem::Model model(rfem::loadScene(rfem::test::scenePath("spinup.toml")).model);
+    EXPECT_NEAR(omega, rfem::estimateOmegaMax(model), 1e-5 * omega);
+    EXPECT_NEAR(limit, 2.0 * std::sqrt(2.0) / omega, 1e-5 * limit);
+}
+
+// The spin-up's dt is one for gauss6; switching to newmark alone exceeds newmark's range, and
+// the error says what to give (file, key, range and a dt that suits newmark).
+TEST_F(Cli, MethodWithoutADtOfItsOwnNamesTheRemedy) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + " --set solver.method=newmark");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("spinup.toml:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("solver.dt"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(0, 0.01]"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("5e-4, with --set solver.dt="), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.csv")));
 }
 
 // The linear variant of WII diverges (no centrifugal stiffening): exit 3, "diverged" with an

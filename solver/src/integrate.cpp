@@ -38,11 +38,6 @@ bool finiteState(const std::vector<double>& y) {
 
 bool fixedStepExplicit(const SolverOptions& o) { return o.method == "rk4" || (o.method == "dopri5" && o.fixedStep); }
 
-// Stability limit on undamped modes (imaginary axis) of the fixed-step explicit methods.
-double explicitStabilityLimit(const SolverOptions& o, double omegaMax) {
-    return o.method == "rk4" ? rk4StabilityLimit(omegaMax) : 3.3 / omegaMax;
-}
-
 // The largest real part among the eigenvalues of ∂ẏ/∂y at (t, y), with its imaginary part;
 // dense, so only for models small enough to decompose quickly.
 bool largestGrowthRate(const Model& model, double t, const std::vector<double>& y, std::complex<double>& out) {
@@ -133,6 +128,11 @@ std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "ga
 
 double rk4StabilityLimit(double omegaMax) { return 2.0 * std::sqrt(2.0) / omegaMax; }
 
+// DOPRI5's stability region reaches the imaginary axis to about 3.3
+double explicitStabilityLimit(const SolverOptions& o, double omegaMax) {
+    return o.method == "rk4" ? rk4StabilityLimit(omegaMax) : 3.3 / omegaMax;
+}
+
 double estimateOmegaMax(const Model& model) {
     const int nd = model.dofs();
     if (nd == 0) return 0.0;
@@ -189,6 +189,8 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     if (options.checkStability && fixedStepExplicit(options) && model.stateSize() > 0) {
         const double omega = estimateOmegaMax(model), dtLimit = explicitStabilityLimit(options, omega);
         const double dt = grid.outputInterval / std::max(1.0, std::ceil(grid.outputInterval / options.dt - 1e-9));
+        result.omegaMax = omega;
+        result.stabilityLimit = dtLimit;
         if (dt > dtLimit) {
             std::ostringstream msg;
             msg << options.method << " with dt = " << dt << " s would be unstable: the stability limit is " << dtLimit

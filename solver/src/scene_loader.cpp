@@ -450,11 +450,14 @@ Scene readScene(const Reader& r, const toml::table& root) {
         // rk4, newmark and fixed-step dopri5 step at most one output interval; gauss6 and radau5
         // interpolate between longer steps (even one longer than the run), and the adaptive
         // methods do not use dt
-        const bool fixedStep = r.flag(*sol, "solver", "fixed_step", false);
+        s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);
         const std::string& m = s.solver.method;
-        if (m == "rk4" || m == "newmark" || (m == "dopri5" && fixedStep)) {
-            const std::string within = "s (≤ time.output_dt: " + m +
-                                     " steps at most one output interval; gauss6 and radau5 take longer steps)";
+        if (m == "rk4" || m == "newmark" || (m == "dopri5" && s.solver.fixedStep)) {
+            // a scene written for gauss6 has a dt too long for these: say what to give instead
+            const std::string within =
+                "s (≤ time.output_dt: " + m + " steps at most one output interval; give it a dt of its own, e.g. " +
+                (m == "newmark" ? std::string("5e-4") : std::string("below the stability limit 2√2/ω_max that `rfem run` prints")) +
+                ", with --set solver.dt=...; gauss6 and radau5 take longer steps)";
             s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, within.c_str()},
                                      s.solver.dt);
         } else {
@@ -462,7 +465,6 @@ Scene readScene(const Reader& r, const toml::table& root) {
         }
         s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
         s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", {-1.0 / 3.0, 0.0, false, false, "(HHT-α)"}, 0.0);
-        s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);
         s.solver.checkStability = r.flag(*sol, "solver", "check_stability", true);
         const long defModes = s.solver.modes;
         s.solver.modes = static_cast<int>(r.integer(*sol, "solver", "modes", 1, 6L * 200, &defModes));

@@ -85,6 +85,10 @@ struct RunResult {
     std::string method;
     RunStats stats;
     std::vector<Sample> samples;
+    /// For a fixed-step explicit method with solver.check_stability: the highest natural
+    /// frequency ω_max [rad/s] of the link and the method's largest stable step [s] on it
+    /// (0 if not checked).
+    double omegaMax = 0.0, stabilityLimit = 0.0;
 };
 
 /// Called with each new sample, in time order, on the integrating thread. The sample is valid
@@ -115,5 +119,9 @@ double estimateOmegaMax(const Model& model);
 
 /// Largest stable step of classical RK4 on undamped modes up to ω_max: 2√2 / ω_max [s].
 double rk4StabilityLimit(double omegaMax);
+
+/// Largest stable step of the fixed-step explicit methods on undamped modes up to ω_max [s]:
+/// rk4's 2√2/ω_max, dopri5's (with solver.fixed_step) 3.3/ω_max.
+double explicitStabilityLimit(const SolverOptions& options, double omegaMax);
 
 }  // namespace rfem
