@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
+#include "view/method_step.hpp"
 #include "view/model_checks.hpp"
 #include "view/playback.hpp"
 #include "view/solver_worker.hpp"
@@ -80,6 +81,48 @@ TEST(ModelChecks, FiguresOfThePaperLink) {
     EXPECT_LT(f.omegaFirst, 20.0) << "a slender 8 m aluminium link bends slowly";
     EXPECT_DOUBLE_EQ(f.rk4Limit, rk4StabilityLimit(f.omegaMax));
     EXPECT_NEAR(f.peakJointRate, 6.0, 1e-6);
+}
+
+// Switching methods in the panel on the spin-up (written for gauss6's 40 ms steps): each method
+// gets a dt that the solver accepts and that runs, and a valid dt is kept.
+TEST(MethodStep, EachMethodGetsAStepItCanRun) {
+    Scene scene = loadScene(test::scenePath("spinup.toml"), {"time.end=0.3"});
+    const Model model(scene.model);
+    const ModelFigures f = computeModelFigures(model, scene);
+    const double interval = scene.time.outputInterval;
+    std::string previous = scene.solver.method;
+    for (const std::string method : {"newmark", "rk4", "gauss6", "rk4", "radau5", "newmark", "dopri5", "gauss6"}) {
+        scene.solver.method = method;
+        scene.solver.dt = stepForMethod(scene, previous, f);
+        previous = method;
+        if (method == "rk4") {
+            EXPECT_LT(scene.solver.dt, rk4StabilityLimit(f.omegaMax));
+            EXPECT_GT(scene.solver.dt, 0.5 * rk4StabilityLimit(f.omegaMax)) << "not needlessly short";
+        } else if (method == "newmark") {
+            EXPECT_LE(scene.solver.dt, interval);
+        } else if (method == "gauss6" || method == "radau5") {
+            EXPECT_NEAR(scene.solver.dt, 2.0 * M_PI / f.omegaFirst / kCollocationStepsPerPeriod, 1e-12);
+            EXPECT_GT(scene.solver.dt, interval) << "their long step";
+        }
+        const RunResult r = integrate(model, scene.solver, scene.time);
+        EXPECT_EQ(r.status, RunStatus::Ok) << method << " dt = " << scene.solver.dt << ": " << r.message;
+    }
+}
+
+TEST(MethodStep, AValidStepIsKept) {
+    Scene scene = loadScene(test::scenePath("spinup.toml"), {"solver.method=newmark", "solver.dt=2e-4"});
+    const ModelFigures f = computeModelFigures(Model(scene.model), scene);
+    scene.solver.method = "rk4";
+    EXPECT_EQ(stepForMethod(scene, "newmark", f), 2e-4);  // below rk4's limit of 3.8e-4 s
+    scene.solver.dt = 1e-3;
+    EXPECT_NEAR(stepForMethod(scene, "newmark", f), kExplicitStepFraction * rk4StabilityLimit(f.omegaMax), 1e-15);
+    scene.solver.method = "newmark";
+    EXPECT_EQ(stepForMethod(scene, "rk4", f), 1e-3);
+    scene.solver.method = "radau5";
+    scene.solver.dt = 0.07;
+    EXPECT_EQ(stepForMethod(scene, "gauss6", f), 0.07);
+    scene.solver.method = "cvode-bdf";
+    EXPECT_EQ(stepForMethod(scene, "radau5", f), 0.07) << "unused by adaptive methods: left as it is";
 }
 
 TEST(ModelChecks, LowestFrequencyMatchesADenseEigenSolve) {

@@ -8,6 +8,7 @@ add_library(rfem_view_logic STATIC
   playback.cpp
   profile_editing.cpp
   model_checks.cpp
+  method_step.cpp
   viewer_state.cpp
 )
 target_include_directories(rfem_view_logic PUBLIC ${PROJECT_SOURCE_DIR}/app)

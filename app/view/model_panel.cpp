@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "view/method_step.hpp"
 #include "view/model_checks.hpp"
 
 namespace rfem::view {
@@ -50,7 +51,9 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
     std::string methodItems;
     for (const std::string& m : methods) methodItems += m + '\0';
     if (ImGui::Combo("method", &method, methodItems.c_str()) && method < static_cast<int>(methods.size())) {
+        const std::string previous = scene.solver.method;
         scene.solver.method = methods[method];
+        scene.solver.dt = stepForMethod(scene, previous, results.figures);
         changed = true;
     }
     if (scene.solver.method == "gauss6" || scene.solver.method == "radau5") {  // steps spanning outputs
