@@ -94,7 +94,7 @@ void runSpinup(benchmark::State& state, const std::vector<std::string>& override
     }
 }
 BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
+BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.method=cvode-bdf", "solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf5_rtol1e-6, {"solver.method=cvode-bdf", "solver.rtol=1e-6", "solver.atol=1e-8"})
     ->Unit(benchmark::kMillisecond);
@@ -108,6 +108,8 @@ BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=
 // the scene as it is (its default method), for the paper's model and the exact one
 BENCHMARK_CAPTURE(runSpinup, scene_nonlinear, {"model.variant=nonlinear"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, newmark_exact, {"model.variant=exact", "solver.method=newmark", "solver.dt=5e-4"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_exact, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
     ->Unit(benchmark::kMillisecond);
 
 // One simplified-Newton solve of the three-stage collocation methods at n RFEs: the real
