@@ -6,36 +6,15 @@
 #include <Eigen/Eigenvalues>
 
 #include "rfem/integrators.hpp"
+#include "free_link_modes.hpp"
 #include "test_support.hpp"
 
 namespace rfem {
 namespace {
 
-// The paper's link, clamped to a base at rest, static-linear: M q̈ + K q = 0.
-Model freeLink(int n) {
-    ModelDefinition def;
-    def.segments = test::paperSegments();
-    def.n = n;
-    def.variant = Variant::StaticLinear;
-    return Model(def);
-}
-
-struct Mode {
-    double omega;
-    Eigen::VectorXd shape;  // q (6n), scaled to a 1 mm largest displacement
-};
-
-// Mode k (0 = lowest, −1 = highest) of (M, K).
-Mode modeOf(const Model& model, int k) {
-    const Eigen::MatrixXd K = test::stiffnessMatrix(model);
-    const Eigen::VectorXd invSqrtM = test::massDiagonal(model).cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixXd A = invSqrtM.asDiagonal() * K * invSqrtM.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
-    const int index = k >= 0 ? k : static_cast<int>(A.rows()) + k;
-    Eigen::VectorXd shape = invSqrtM.asDiagonal() * es.eigenvectors().col(index);
-    shape *= 1e-3 / shape.cwiseAbs().maxCoeff();
-    return {std::sqrt(es.eigenvalues()[index]), shape};
-}
+using test::freeLink;
+using test::Mode;
+using test::modeOf;
 
 // Max error of q over the run against the exact q(t) = shape cos(ω t), relative to 1 mm.
 double modalError(const Model& model, const Mode& mode, SolverOptions options, double end) {

@@ -59,47 +59,57 @@ Eigen::Matrix4d product(const Eigen::Matrix4d& X, bool xRigid, const Eigen::Matr
     return P;
 }
 
-// Product T1·T2⋯Tj·ʲ_rT with its first and second time derivatives, built left to right:
-// P' = P T, Ṗ' = Ṗ T + P Ṫ, P̈' = P̈ T + 2 Ṗ Ṫ + P T̈. Every right-hand side evaluates it, so
-// products known to be zero are skipped (before the first moving joint Ṗ = P̈ = 0; a joint at
-// rest has Ṫ = T̈ = 0) and the rest use the rigid structure (product above).
+// One factor more of the product T1·T2⋯Tj·ʲ_rT with its first and second time derivatives,
+// built left to right: P' = P T, Ṗ' = Ṗ T + P Ṫ, P̈' = P̈ T + 2 Ṗ Ṫ + P T̈. Every right-hand
+// side evaluates it, so products known to be zero are skipped (`first`: P = I so far;
+// `moving` false: Ṗ = P̈ = 0 so far; a joint at rest has Ṫ = T̈ = 0) and the rest use the rigid
+// structure (product above).
+void appendJoint(BasePose& p, bool first, bool& moving, const DhJoint& joint, double ca, double sa, double t) {
+    const JointValue psi = evaluateProfile(joint.profile, t);
+    if (psi.velocity == 0.0 && psi.acceleration == 0.0) {  // at rest now
+        const Eigen::Matrix4d T = dhMatrix(joint, psi.value, ca, sa);
+        if (moving) {
+            p.A0dot = product(p.A0dot, false, T, true);
+            p.A0ddot = product(p.A0ddot, false, T, true);
+        }
+        p.A0 = first ? T : product(p.A0, true, T, true);
+        return;
+    }
+    const DhTransform dh = dhTransform(joint, psi.value, ca, sa);
+    const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
+    const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
+    if (moving) {
+        p.A0ddot = product(p.A0ddot, false, dh.T, true) + 2.0 * product(p.A0dot, false, Tdot, false) +
+                   product(p.A0, true, Tddot, false);
+        p.A0dot = product(p.A0dot, false, dh.T, true) + product(p.A0, true, Tdot, false);
+    } else {
+        p.A0ddot = first ? Tddot : product(p.A0, true, Tddot, false);
+        p.A0dot = first ? Tdot : product(p.A0, true, Tdot, false);
+    }
+    p.A0 = first ? dh.T : product(p.A0, true, dh.T, true);
+    moving = true;
+}
+
+// The product times a constant pose C: P' = P C, Ṗ' = Ṗ C, P̈' = P̈ C.
+void appendConstant(BasePose& p, bool moving, const Eigen::Matrix4d& C) {
+    p.A0 = product(p.A0, true, C, true);
+    if (moving) {
+        p.A0dot = product(p.A0dot, false, C, true);
+        p.A0ddot = product(p.A0ddot, false, C, true);
+    }
+}
+
+// The whole product T1·T2⋯Tj·ʲ_rT, each frame ⁰_iT and then ⁰_rT passed to visitFrame.
 template <class Visit>
 BasePose chainProduct(const BaseChain& chain, double t, Visit&& visitFrame) {
     BasePose p;
-    bool first = true;    // P = I so far
-    bool moving = false;  // Ṗ, P̈ not known to be zero
+    bool first = true, moving = false;
     for (const DhJoint& joint : chain.joints) {
-        const JointValue psi = evaluateProfile(joint.profile, t);
-        if (psi.velocity == 0.0 && psi.acceleration == 0.0) {
-            const Eigen::Matrix4d T = dhMatrix(joint, psi.value, std::cos(joint.alpha), std::sin(joint.alpha));
-            if (moving) {
-                p.A0dot = product(p.A0dot, false, T, true);
-                p.A0ddot = product(p.A0ddot, false, T, true);
-            }
-            p.A0 = first ? T : product(p.A0, true, T, true);
-        } else {
-            const DhTransform dh = dhTransform(joint, psi.value, std::cos(joint.alpha), std::sin(joint.alpha));
-            const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
-            const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
-            if (moving) {
-                p.A0ddot = product(p.A0ddot, false, dh.T, true) + 2.0 * product(p.A0dot, false, Tdot, false) +
-                           product(p.A0, true, Tddot, false);
-                p.A0dot = product(p.A0dot, false, dh.T, true) + product(p.A0, true, Tdot, false);
-            } else {
-                p.A0ddot = first ? Tddot : product(p.A0, true, Tddot, false);
-                p.A0dot = first ? Tdot : product(p.A0, true, Tdot, false);
-            }
-            p.A0 = first ? dh.T : product(p.A0, true, dh.T, true);
-            moving = true;
-        }
+        appendJoint(p, first, moving, joint, std::cos(joint.alpha), std::sin(joint.alpha), t);
         first = false;
         visitFrame(p.A0);
     }
-    p.A0 = product(p.A0, true, chain.lastToBase, true);
-    if (moving) {
-        p.A0dot = product(p.A0dot, false, chain.lastToBase, true);
-        p.A0ddot = product(p.A0ddot, false, chain.lastToBase, true);
-    }
+    appendConstant(p, moving, chain.lastToBase);
     visitFrame(p.A0);
     return p;
 }
@@ -167,34 +177,8 @@ BasePose CompiledBaseChain::evaluate(double t) const {
     p.A0 = before_;
     bool moving = false;  // Ṗ, P̈ not known to be zero
     for (const MovingJoint& m : moving_) {
-        const JointValue psi = evaluateProfile(m.joint.profile, t);
-        if (psi.velocity == 0.0 && psi.acceleration == 0.0) {  // at rest now
-            const Eigen::Matrix4d T = dhMatrix(m.joint, psi.value, m.cosAlpha, m.sinAlpha);
-            if (moving) {
-                p.A0dot = product(p.A0dot, false, T, true);
-                p.A0ddot = product(p.A0ddot, false, T, true);
-            }
-            p.A0 = product(p.A0, true, T, true);
-        } else {
-            const DhTransform dh = dhTransform(m.joint, psi.value, m.cosAlpha, m.sinAlpha);
-            const Eigen::Matrix4d Tdot = dh.dT * psi.velocity;
-            const Eigen::Matrix4d Tddot = dh.ddT * (psi.velocity * psi.velocity) + dh.dT * psi.acceleration;
-            if (moving) {
-                p.A0ddot = product(p.A0ddot, false, dh.T, true) + 2.0 * product(p.A0dot, false, Tdot, false) +
-                           product(p.A0, true, Tddot, false);
-                p.A0dot = product(p.A0dot, false, dh.T, true) + product(p.A0, true, Tdot, false);
-            } else {
-                p.A0ddot = product(p.A0, true, Tddot, false);
-                p.A0dot = product(p.A0, true, Tdot, false);
-            }
-            p.A0 = product(p.A0, true, dh.T, true);
-            moving = true;
-        }
-        p.A0 = product(p.A0, true, m.after, true);
-        if (moving) {
-            p.A0dot = product(p.A0dot, false, m.after, true);
-            p.A0ddot = product(p.A0ddot, false, m.after, true);
-        }
+        appendJoint(p, false, moving, m.joint, m.cosAlpha, m.sinAlpha, t);
+        appendConstant(p, moving, m.after);
     }
     return p;
 }
