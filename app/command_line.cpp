@@ -65,4 +65,14 @@ CommandLine::CommandLine() {
     benchCmd->add_flag("-q,--quiet", bench.quiet, "No progress lines");
 }
 
+bool CommandLine::parse(int argc, char** argv, int& status) {
+    try {
+        app.parse(argc, argv);
+        return true;
+    } catch (const CLI::ParseError& e) {
+        status = app.exit(e) == 0 ? 0 : 1;
+        return false;
+    }
+}
+
 }  // namespace rfem::app

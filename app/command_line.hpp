@@ -17,6 +17,10 @@ struct CommandLine {
     CommandLine(const CommandLine&) = delete;
     CommandLine& operator=(const CommandLine&) = delete;
 
+    /// Parses argv; false when the process should end at once with `status` (--help: 0,
+    /// a usage error, printed: 1).
+    bool parse(int argc, char** argv, int& status);
+
     CLI::App app{"rfem: flexible manipulator links by the Rigid Finite Element Method"};
     RunCommandOptions run;
     SnapshotCommandOptions snapshot;

@@ -5,11 +5,8 @@
 
 int main(int argc, char** argv) {
     rfem::app::CommandLine cli;
-    try {
-        cli.app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return cli.app.exit(e) == 0 ? 0 : 1;
-    }
+    int status = 0;
+    if (!cli.parse(argc, argv, status)) return status;
     if (*cli.runCmd) return rfem::app::runCommand(cli.run);
     if (*cli.snapshotCmd) return rfem::app::snapshotCommand(cli.snapshot);
     if (*cli.viewCmd) return rfem::app::viewCommand(cli.view);

@@ -41,11 +41,8 @@ int runInGraphicsExecutable(const char* command, char** argv) {
 
 int main(int argc, char** argv) {
     rfem::app::CommandLine cli;
-    try {
-        cli.app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return cli.app.exit(e) == 0 ? 0 : 1;
-    }
+    int status = 0;
+    if (!cli.parse(argc, argv, status)) return status;
     if (*cli.runCmd) return rfem::app::runCommand(cli.run);
     for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd})
         if (*drawing) return runInGraphicsExecutable(drawing->get_name().c_str(), argv);
