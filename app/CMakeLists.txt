@@ -48,9 +48,9 @@ target_link_libraries(rfem_view_ui
   PRIVATE rfem_draw rfem_warnings)
 
 # The command line of both executables, and `rfem run`.
-add_library(rfem_cli STATIC command_line.cpp run_command.cpp)
+add_library(rfem_cli STATIC command_line.cpp run_command.cpp modal_truncation.cpp)
 target_include_directories(rfem_cli PUBLIC .)
-target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw PRIVATE rfem_warnings)
+target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw rfem_bench PRIVATE rfem_warnings)
 
 # Two executables: rfem, without GL, runs `rfem run` and execs rfem-graphics for the subcommands
 # that draw (snapshot, view, bench). So a run never loads the GL libraries (OSMesa pulls in LLVM),

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "modal_truncation.hpp"
 #include "rfem/scene.hpp"
 #include "trace_csv.hpp"
 
@@ -21,18 +22,36 @@ struct Peak {
     }
 };
 
-// The peaks of the tip traces and the last time, gathered as the samples come.
+// The peaks of the tip traces and the last time, gathered as the samples come; the traces
+// themselves only if asked (`keep`: a modal run, compared with the full model afterwards).
 struct TraceSummary {
     Peak u2, u3, th, u;
     double simulated = 0.0;
+    bool keep = false;
+    bench::TipSeries traces;
     void add(const Sample& s) {
         u2.update(s.tip.U2, s.t);
         u3.update(s.tip.U3, s.t);
         th.update(s.tip.theta, s.t);
         u.update(s.tip.U, s.t);
         simulated = s.t;
+        if (keep) traces.t.push_back(s.t), traces.tip.push_back(s.tip);
     }
 };
+
+void printTruncation(const ModalTruncation& m, int modes) {
+    if (!m.measured) {
+        std::printf("truncation not measured: %s\n", m.why.c_str());
+        return;
+    }
+    const auto& a = m.difference.maxAbs;
+    const auto& rel = m.difference.maxRel;
+    std::printf("truncation to %d modes: max |modal − full| U2 %.3e m, U3 %.3e m, θ %.3e rad, U %.3e m\n", modes, a[0],
+                a[1], a[2], a[3]);
+    std::printf("          (of the peaks: %.2e, %.2e, %.2e, %.2e; the full model by dopri5 at the same "
+                "tolerances, %.3f s CPU)\n",
+                rel[0], rel[1], rel[2], rel[3], m.fullCpuSeconds);
+}
 
 // A one-line bar on stderr, redrawn at most every 1% of the run.
 class ProgressBar {
@@ -113,6 +132,8 @@ int runCommand(const RunCommandOptions& options) {
     // the samples go straight to the summary and the CSV, and are not kept
     RunResult result;
     TraceSummary traces;
+    const bool modal = scene.solver.method == "modal";
+    traces.keep = modal && !options.quiet;
     try {
         std::unique_ptr<TraceCsvWriter> csv;
         if (!options.outputPath.empty()) csv = std::make_unique<TraceCsvWriter>(options.outputPath);
@@ -131,6 +152,8 @@ int runCommand(const RunCommandOptions& options) {
         return 2;
     }
     if (!options.quiet) printSummary(scene, model, result, traces);
+    if (traces.keep && result.status == RunStatus::Ok)
+        printTruncation(measureModalTruncation(model, scene, traces.traces), scene.solver.modes);
     if (result.status != RunStatus::Ok) {
         std::cerr << "rfem run: " << statusName(result.status) << ": " << result.message << "\n";
         return 3;

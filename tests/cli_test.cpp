@@ -285,6 +285,42 @@ TEST_F(Cli, MethodWithoutADtOfItsOwnNamesTheRemedy) {
     EXPECT_FALSE(fs::exists(path("out.csv")));
 }
 
+// A modal run reports its truncation error: the tip traces against the full model's by the
+// same DOPRI5 at the same tolerances. Keeping all 6n modes leaves only the integrators'
+// differences (≤ 1e-6 m); keeping 24 of 36 loses the axial and shear modes' share (mm). The
+// printed U2 figure is that of the two runs made here through the library.
+TEST_F(Cli, ModalRunReportsItsTruncationError) {
+    auto truncationU2 = [&](int modes) {
+        const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") +
+                           " --set solver.method=modal --set solver.rtol=1e-8 --set time.end=6 --set solver.modes=" +
+                           std::to_string(modes));
+        EXPECT_EQ(r.status, 0) << r.err;
+        const std::string key = "truncation to " + std::to_string(modes) + " modes: max |modal − full| U2 ";
+        const size_t at = r.out.find(key);
+        double u2 = -1.0;
+        EXPECT_NE(at, std::string::npos) << r.out;
+        if (at != std::string::npos) {
+            EXPECT_EQ(std::sscanf(r.out.c_str() + at + key.size(), "%lf m", &u2), 1);
+        }
+        return u2;
+    };
+    const double all = truncationU2(36), some = truncationU2(24);
+    EXPECT_GE(all, 0.0);
+    EXPECT_LT(all, 1e-6);
+    EXPECT_GT(some, 1e-3);
+
+    const rfem::Scene modal = rfem::loadScene(rfem::test::scenePath("spinup.toml"),
+                                              {"solver.method=modal", "solver.rtol=1e-8", "time.end=6", "solver.modes=24"});
+    rfem::Scene full = modal;
+    full.solver.method = "dopri5";
+    const rfem::Model model(modal.model);
+    const rfem::RunResult a = rfem::integrate(model, modal.solver, modal.time), b = rfem::integrate(model, full.solver, full.time);
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    double maxU2 = 0.0;
+    for (size_t k = 0; k < a.samples.size(); ++k) maxU2 = std::max(maxU2, std::abs(a.samples[k].tip.U2 - b.samples[k].tip.U2));
+    EXPECT_NEAR(some, maxU2, 1e-3 * maxU2);
+}
+
 // The linear variant of WII diverges (no centrifugal stiffening): exit 3, "diverged" with an
 // explanation on stderr, and the traces up to the divergence with a final `# status:` line.
 TEST_F(Cli, LinearSpinupDivergesWithPartialTraces) {

@@ -3,7 +3,8 @@
 // equations η̈ = Φᵀ M q̈(t, Φη, Φη̇) keep every term of (38) — B, C, F and Ω evaluated on the
 // reconstructed q — and are integrated by DOPRI5 with solver.rtol/atol. Dropping the modes
 // above ω_m removes the stiffness, so steps are limited by accuracy, not by ω_max; what it
-// costs is the truncation error, which `rfem bench` measures against the full model.
+// costs is the truncation error, which `rfem run` reports and `rfem bench` charts against the
+// full model.
 #include <Eigen/Eigenvalues>
 #include <sstream>
 
