@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "rfem/scene.hpp"
+#include "toml_guard.hpp"
 
 namespace rfem {
 
@@ -547,7 +548,7 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
                               std::string::npos &&
                           text != "true" && text != "false" && text != "inf" && text != "nan";
     toml::table holder;
-    if (bareWord) {
+    if (bareWord || findUnsafeNonAscii(text)) {  // not TOML, or not for toml++ 3.3 (toml_guard.hpp)
         holder.insert("v", text);
     } else {
         try {
@@ -645,6 +646,9 @@ std::string keyPathAtLine(const std::string& text, int line) {
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& sourceName, const std::vector<std::string>& overrides) {
+    if (const auto unsafe = findUnsafeNonAscii(text))  // before toml++ 3.3 trips over it (toml_guard.hpp)
+        throw SceneError(sourceName, unsafe->line, unsafe->column, keyPathAtLine(text, unsafe->line),
+                         "TOML syntax error: " + unsafe->message);
     toml::table root;
     try {
         root = toml::parse(text, sourceName);
