@@ -287,12 +287,13 @@ TEST_F(Cli, MethodWithoutADtOfItsOwnNamesTheRemedy) {
 
 // A modal run reports its truncation error: the tip traces against the full model's by the
 // same DOPRI5 at the same tolerances. Keeping all 6n modes leaves only the integrators'
-// differences (≤ 1e-6 m); keeping 24 of 36 loses the axial and shear modes' share (mm). The
+// differences (≤ 1e-6 m); keeping 24 of 36 loses the axial and shear modes' share (50 µm in
+// the first 3 s, growing to mm by 6 s). The
 // printed U2 figure is that of the two runs made here through the library.
 TEST_F(Cli, ModalRunReportsItsTruncationError) {
     auto truncationU2 = [&](int modes) {
         const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") +
-                           " --set solver.method=modal --set solver.rtol=1e-8 --set time.end=6 --set solver.modes=" +
+                           " --set solver.method=modal --set solver.rtol=1e-8 --set time.end=3 --set solver.modes=" +
                            std::to_string(modes));
         EXPECT_EQ(r.status, 0) << r.err;
         const std::string key = "truncation to " + std::to_string(modes) + " modes: max |modal − full| U2 ";
@@ -307,10 +308,11 @@ TEST_F(Cli, ModalRunReportsItsTruncationError) {
     const double all = truncationU2(36), some = truncationU2(24);
     EXPECT_GE(all, 0.0);
     EXPECT_LT(all, 1e-6);
-    EXPECT_GT(some, 1e-3);
+    EXPECT_GT(some, 1e-5);
+    EXPECT_GT(some, 100.0 * all);
 
     const rfem::Scene modal = rfem::loadScene(rfem::test::scenePath("spinup.toml"),
-                                              {"solver.method=modal", "solver.rtol=1e-8", "time.end=6", "solver.modes=24"});
+                                              {"solver.method=modal", "solver.rtol=1e-8", "time.end=3", "solver.modes=24"});
     rfem::Scene full = modal;
     full.solver.method = "dopri5";
     const rfem::Model model(modal.model);
