@@ -20,7 +20,7 @@ add_library(rfem_solver STATIC
   src/integrator_modal.cpp
   src/integrate.cpp
   src/scene_loader.cpp
-  src/toml_guard.cpp
+  src/toml_shield.cpp
   src/scene_writer.cpp
 )
 target_include_directories(rfem_solver PUBLIC include PRIVATE src)

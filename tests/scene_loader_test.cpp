@@ -721,8 +721,8 @@ const std::vector<BadCase>& badCases() {
          "to = 0.3.1", "TOML syntax error"},
         {"syntax: bad table header", "[damping]", "[damping", {}, "damping", "[damping", "TOML syntax error"},
         // toml++ 3.3 trips over these (a failed assertion; an "unreachable" switch default for
-        // non-ASCII characters outside strings), as the fuzzer found: they are syntax errors,
-        // the non-ASCII ones found before toml++ sees them (toml_guard.hpp)
+        // non-ASCII characters outside strings), as the fuzzer found: they are syntax errors
+        // (assertions off; the non-ASCII characters shielded, toml_shield.hpp)
         {"syntax: [[[ header", "[[loads]]", "[[[loads]]]", {}, "", "[[[loads]]]", "TOML syntax error"},
         {"syntax: non-ASCII key", "alpha = 0.0", "\u03b1 = 0.0", {}, "", "\u03b1 = 0.0", "TOML syntax error"},
         {"syntax: non-ASCII after a value", "alpha = 0.0", "alpha = 0.0\u00e9", {}, "damping.alpha",

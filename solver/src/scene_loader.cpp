@@ -1,5 +1,9 @@
 // Scene files: TOML → Scene, with every key validated (README.md, "Scene format").
 #include <Eigen/Dense>
+// toml++ (compiled in here, header-only) checks its parser's preconditions by assertions that
+// release builds drop; the parser handles a failed one as the syntax error it is, but 3.3's
+// fail on headers such as "[[[a]]]", so they are dropped in every build.
+#define TOML_ASSERT(expr) static_cast<void>(0)
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -13,7 +17,7 @@
 #include <sstream>
 
 #include "rfem/scene.hpp"
-#include "toml_guard.hpp"
+#include "toml_shield.hpp"
 
 namespace rfem {
 
@@ -23,6 +27,46 @@ SceneError::SceneError(std::string file, int line, int column, std::string key, 
       file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
 
 namespace {
+
+// The strings and keys of a tree parsed from shielded text, with their original characters.
+void restoreShielded(toml::node& node, const TomlShield& shield) {
+    if (toml::table* t = node.as_table()) {
+        bool renamed = false;
+        for (auto&& [k, v] : *t) {
+            restoreShielded(v, shield);
+            renamed = renamed || shield.restore(k.str()) != k.str();
+        }
+        if (!renamed) return;
+        // keys are constant in a table: the entries move out under their restored keys and
+        // back, so that the table keeps its own source position
+        toml::table restored;
+        for (auto&& [k, v] : *t) {
+            const toml::key key(shield.restore(k.str()), toml::source_region(k.source()));
+            v.visit([&](auto&& concrete) { restored.insert(key, std::move(concrete)); });
+        }
+        t->clear();
+        for (auto&& [k, v] : restored) v.visit([&](auto&& concrete) { t->insert(k, std::move(concrete)); });
+    } else if (toml::array* a = node.as_array()) {
+        for (toml::node& e : *a) restoreShielded(e, shield);
+    } else if (toml::value<std::string>* s = node.as_string()) {
+        s->get() = shield.restore(s->get());
+    }
+}
+
+// toml::parse of `text`, kept from the code points toml++ 3.3 mishandles (toml_shield.hpp).
+// Throws toml::parse_error, its description with the original characters.
+toml::table parseToml(const std::string& text, const std::string& sourceName) {
+    const TomlShield shield(text);
+    if (!shield.replacedAny()) return toml::parse(text, sourceName);
+    toml::table root;
+    try {
+        root = toml::parse(shield.text(), sourceName);
+    } catch (const toml::parse_error& e) {
+        throw toml::parse_error(shield.restore(e.description()).c_str(), e.source());
+    }
+    restoreShielded(root, shield);
+    return root;
+}
 
 size_t editDistance(const std::string& a, const std::string& b) {
     std::vector<size_t> row(b.size() + 1);
@@ -548,11 +592,11 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
                               std::string::npos &&
                           text != "true" && text != "false" && text != "inf" && text != "nan";
     toml::table holder;
-    if (bareWord || findUnsafeNonAscii(text)) {  // not TOML, or not for toml++ 3.3 (toml_guard.hpp)
+    if (bareWord) {
         holder.insert("v", text);
     } else {
         try {
-            holder = toml::parse("v = " + text);
+            holder = parseToml("v = " + text, "--set");
         } catch (const toml::parse_error&) {
             holder = toml::table{};
             holder.insert("v", text);  // not TOML: take it as a string
@@ -646,12 +690,9 @@ std::string keyPathAtLine(const std::string& text, int line) {
 }  // namespace
 
 Scene parseScene(const std::string& text, const std::string& sourceName, const std::vector<std::string>& overrides) {
-    if (const auto unsafe = findUnsafeNonAscii(text))  // before toml++ 3.3 trips over it (toml_guard.hpp)
-        throw SceneError(sourceName, unsafe->line, unsafe->column, keyPathAtLine(text, unsafe->line),
-                         "TOML syntax error: " + unsafe->message);
     toml::table root;
     try {
-        root = toml::parse(text, sourceName);
+        root = parseToml(text, sourceName);
     } catch (const toml::parse_error& e) {
         const int line = static_cast<int>(e.source().begin.line);
         throw SceneError(sourceName, line, static_cast<int>(e.source().begin.column), keyPathAtLine(text, line),
