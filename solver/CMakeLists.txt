@@ -13,6 +13,7 @@ add_library(rfem_solver STATIC
   src/integrator_dopri5.cpp
   src/integrator_newmark.cpp
   src/integrator_collocation.cpp
+  src/real_complex_eigen.cpp
   src/integrator_cvode.cpp
   src/newton_system.cpp
   src/structured_linear_solver.cpp

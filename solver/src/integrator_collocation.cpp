@@ -20,13 +20,14 @@
 // at the ends are the method's (O(h^p)); q̈ is the collocation polynomial's slope there, O(h³)
 // but weighted by h² in the interpolant, so the outputs are within O(h⁵) of the nodes' accuracy
 // at no cost (for radau5 it is exactly f(y1), its last node being the step's end).
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <complex>
 #include <sstream>
 #include <vector>
 
 #include "newton_system.hpp"
+#include "real_complex_eigen.hpp"
 #include "stepper.hpp"
 
 namespace rfem {
@@ -73,20 +74,9 @@ struct CollocationMethod {
         Ainv = A.inverse();
         // A⁻¹ w = (α + iβ) w, w = a + ib, gives A⁻¹a = αa − βb and A⁻¹b = βa + αb: with
         // T = [v, a, b] (v the real eigenvector), A⁻¹T = TΛ as in the header comment
-        const Eigen::EigenSolver<Eigen::Matrix3d> es(Ainv);
-        int real = 0, upper = 0;
-        for (int k = 0; k < 3; ++k) {
-            if (std::abs(es.eigenvalues()[k].imag()) < 1e-12)
-                real = k;
-            else if (es.eigenvalues()[k].imag() > 0.0)
-                upper = k;
-        }
-        gamma = es.eigenvalues()[real].real();
-        alpha = es.eigenvalues()[upper].real();
-        beta = es.eigenvalues()[upper].imag();
-        T.col(0) = es.eigenvectors().col(real).real();
-        T.col(1) = es.eigenvectors().col(upper).real();
-        T.col(2) = es.eigenvectors().col(upper).imag();
+        const RealComplexEigen e = realComplexEigen(Ainv);  // ok for both methods' A
+        gamma = e.gamma, alpha = e.alpha, beta = e.beta;
+        T = e.T;
         Tinv = T.inverse();
         lambda << gamma, 0.0, 0.0, 0.0, alpha, beta, 0.0, -beta, alpha;
         // the derivative of u at s = 1 by the product rule over the factors s/c_j and (s − c_k)/(c_j − c_k)
