@@ -45,7 +45,10 @@ void restoreShielded(toml::node& node, const TomlShield& shield) {
             v.visit([&](auto&& concrete) { restored.insert(key, std::move(concrete)); });
         }
         t->clear();
-        for (auto&& [k, v] : restored) v.visit([&](auto&& concrete) { t->insert(k, std::move(concrete)); });
+        for (auto&& entry : restored) {
+            const toml::key& key = entry.first;  // a named variable: lambdas cannot capture bindings in C++17
+            entry.second.visit([&](auto&& concrete) { t->insert(key, std::move(concrete)); });
+        }
     } else if (toml::array* a = node.as_array()) {
         for (toml::node& e : *a) restoreShielded(e, shield);
     } else if (toml::value<std::string>* s = node.as_string()) {
