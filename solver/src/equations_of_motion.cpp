@@ -12,16 +12,6 @@ namespace {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-struct VariantSpelling {
-    Variant variant;
-    const char* name;
-};
-constexpr VariantSpelling kVariants[] = {
-    {Variant::StaticLinear, "static-linear"}, {Variant::StaticNonlinear, "static-nonlinear"},
-    {Variant::Linear, "linear"},              {Variant::Nonlinear, "nonlinear"},
-    {Variant::Rigid, "rigid"},                {Variant::Exact, "exact"},
-};
-
 // Pose of the undeformed frame {i'} of an RFE: A0 · translation(0, 0, x3c), and likewise for
 // the derivatives (the translation is constant).
 Eigen::Matrix4d shiftAlongAxis3(const Eigen::Matrix4d& A, double x3c) {
@@ -39,21 +29,6 @@ std::vector<double>& scratch(size_t size) {
 }
 
 }  // namespace
-
-std::string variantName(Variant v) {
-    for (const auto& s : kVariants)
-        if (s.variant == v) return s.name;
-    return "?";
-}
-
-bool parseVariant(const std::string& name, Variant& out) {
-    for (const auto& s : kVariants)
-        if (name == s.name) {
-            out = s.variant;
-            return true;
-        }
-    return false;
-}
 
 Model::Model(const ModelDefinition& definition) : def_(definition), base_(definition.base) {
     if (def_.variant == Variant::Rigid) def_.n = 0;

@@ -124,7 +124,6 @@ std::string causeName(FailureCause c) {
     return "?";
 }
 
-std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "gauss6", "radau5", "cvode-bdf", "arkode-dirk", "modal"}; }
 
 double rk4StabilityLimit(double omegaMax) { return 2.0 * std::sqrt(2.0) / omegaMax; }
 
