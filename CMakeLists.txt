@@ -8,11 +8,20 @@ option(RFEM_BUILD_APP "Build the rfem executable" ON)
 option(RFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RFEM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(RFEM_WERROR "Treat warnings as errors" OFF)
+option(RFEM_BUILD_GRAPHICS "Build rfem-graphics (view, snapshot, bench) and the GL libraries; OFF: rfem runs 'run' only (sanitizer test builds)" ON)
 option(RFEM_TEST_GL "Build the tests that render with Mesa (OSMesa, the viewer under Xvfb)" ON)
+if(NOT RFEM_BUILD_GRAPHICS)
+  set(RFEM_TEST_GL OFF CACHE BOOL "No GL tests without the graphics" FORCE)
+endif()
 option(RFEM_TEST_TIMED "Build the tests that time runs against CPU budgets (rfem bench)" ON)
 set(RFEM_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address;undefined' or 'thread'")
 set(RFEM_SANITIZE_SKIP "" CACHE STRING "Checks of RFEM_SANITIZE left out (-fno-sanitize=), e.g. 'alignment;null'")
 option(RFEM_FUZZ "Build the libFuzzer target of the scene loader (clang only; preset 'fuzz')" OFF)
+# The viewer's threaded hand-off once more under ThreadSanitizer, in the same build tree: its
+# logic and tests instrumented, linked to the uninstrumented solver (TSan checks the accesses of
+# instrumented code; the solver shares nothing between threads), so no separate TSan build of
+# the whole solver is needed (preset "tsan" still makes one).
+option(RFEM_TSAN_TESTS "Build the hand-off tests also under ThreadSanitizer (not with RFEM_SANITIZE)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

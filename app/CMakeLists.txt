@@ -10,12 +10,6 @@ add_library(rfem_app_io STATIC atomic_file.cpp decimal_format.cpp trace_csv.cpp)
 target_include_directories(rfem_app_io PUBLIC .)
 target_link_libraries(rfem_app_io PUBLIC rfem_solver PRIVATE rfem_warnings)
 
-# Offscreen pictures (OSMesa): the 3D view and the ImGui tip-trace panel.
-add_library(rfem_offscreen STATIC offscreen_images.cpp)
-target_include_directories(rfem_offscreen PUBLIC .)
-target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plot rfem_imgui_opengl3
-                                     PRIVATE rfem_warnings)
-
 find_package(Threads REQUIRED)
 # rfem bench: sweep plan, records and CSV, budgeted worker pool, study pieces, summary (no GL),
 # and its charts (offscreen).
@@ -23,6 +17,33 @@ add_library(rfem_bench STATIC bench/bench_plan.cpp bench/bench_record.cpp bench/
                               bench/bench_study.cpp bench/bench_report.cpp)
 target_include_directories(rfem_bench PUBLIC .)
 target_link_libraries(rfem_bench PUBLIC rfem_solver PRIVATE rfem_warnings Threads::Threads)
+# The command line of both executables, and `rfem run`.
+add_library(rfem_cli STATIC command_line.cpp run_command.cpp modal_truncation.cpp)
+target_include_directories(rfem_cli PUBLIC .)
+target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw rfem_bench PRIVATE rfem_warnings)
+
+# rfem, without GL, runs `rfem run` and execs rfem-graphics (below) for the subcommands that
+# draw (snapshot, view, bench). So a run never loads the GL libraries (OSMesa pulls in LLVM),
+# whose ~400 000 relocations alone cost ~60 ms of CPU; and rfem can be linked statically, which
+# saves the dynamic loader's ~3 ms more. A spin-up run is then ~8 ms of CPU in all.
+option(RFEM_STATIC_RUN "Link the rfem executable statically (fastest start)" ON)
+add_executable(rfem main.cpp)
+target_link_libraries(rfem PRIVATE rfem_cli rfem_warnings)
+if(RFEM_STATIC_RUN AND NOT RFEM_SANITIZE)
+  # without the unused sections the static image has ~17 fewer pages to fault in at start
+  target_link_options(rfem PRIVATE -static -Wl,--gc-sections)
+endif()
+
+if(NOT RFEM_BUILD_GRAPHICS)
+  return()  # rfem alone: `rfem run` (the sanitizer builds test it so)
+endif()
+
+# Offscreen pictures (OSMesa): the 3D view and the ImGui tip-trace panel.
+add_library(rfem_offscreen STATIC offscreen_images.cpp)
+target_include_directories(rfem_offscreen PUBLIC .)
+target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plot rfem_imgui_opengl3
+                                     PRIVATE rfem_warnings)
+
 add_library(rfem_bench_charts STATIC bench/bench_charts.cpp)
 target_link_libraries(rfem_bench_charts PUBLIC rfem_bench rfem_offscreen PRIVATE rfem_warnings)
 
@@ -47,23 +68,7 @@ target_link_libraries(rfem_view_ui
   PUBLIC rfem_view_logic rfem_renderer rfem_plot rfem_app_io rfem_imgui_opengl3 rfem_imgui_glfw
   PRIVATE rfem_draw rfem_warnings)
 
-# The command line of both executables, and `rfem run`.
-add_library(rfem_cli STATIC command_line.cpp run_command.cpp modal_truncation.cpp)
-target_include_directories(rfem_cli PUBLIC .)
-target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw rfem_bench PRIVATE rfem_warnings)
-
-# Two executables: rfem, without GL, runs `rfem run` and execs rfem-graphics for the subcommands
-# that draw (snapshot, view, bench). So a run never loads the GL libraries (OSMesa pulls in LLVM),
-# whose ~400 000 relocations alone cost ~60 ms of CPU; and rfem can be linked statically, which
-# saves the dynamic loader's ~3 ms more. A spin-up run is then ~10 ms of CPU in all.
-option(RFEM_STATIC_RUN "Link the rfem executable statically (fastest start)" ON)
+# rfem-graphics: the subcommands that draw, with the GL libraries.
 add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
 target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_warnings)
-
-add_executable(rfem main.cpp)
-target_link_libraries(rfem PRIVATE rfem_cli rfem_warnings)
-if(RFEM_STATIC_RUN AND NOT RFEM_SANITIZE)
-  # without the unused sections the static image has ~17 fewer pages to fault in at start
-  target_link_options(rfem PRIVATE -static -Wl,--gc-sections)
-endif()
 add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half

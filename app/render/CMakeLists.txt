@@ -7,6 +7,16 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET GLOBAL imgui)
 rfem_require_package(IMGUI libimgui-dev)
+
+# --- rfem_draw: no GL
+add_library(rfem_draw STATIC camera.cpp camera_framing.cpp manipulator_draw_list.cpp)
+target_include_directories(rfem_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rfem_draw PUBLIC rfem_solver Eigen3::Eigen PRIVATE rfem_warnings)
+
+if(NOT RFEM_BUILD_GRAPHICS)
+  return()  # the GL libraries below only for rfem-graphics and its tests
+endif()
+
 pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
 rfem_require_package(OSMESA libosmesa6-dev)
 find_program(RFEM_GLAD glad)
@@ -25,11 +35,6 @@ add_library(rfem_gl STATIC ${_glad_dir}/src/gl.c gl_loader.cpp)
 target_include_directories(rfem_gl PUBLIC ${_glad_dir}/include ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rfem_gl PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(rfem_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-# --- rfem_draw: no GL
-add_library(rfem_draw STATIC camera.cpp camera_framing.cpp manipulator_draw_list.cpp)
-target_include_directories(rfem_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rfem_draw PUBLIC rfem_solver Eigen3::Eigen PRIVATE rfem_warnings)
 
 # --- shaders: shaders/*.vert|*.frag baked into the binary at build time, so that the
 #     executable never looks for them in the current directory
