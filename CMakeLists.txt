@@ -17,8 +17,8 @@ option(RFEM_TEST_TIMED "Build the tests that time runs against CPU budgets (rfem
 set(RFEM_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, 'address;undefined' or 'thread'")
 set(RFEM_SANITIZE_SKIP "" CACHE STRING "Checks of RFEM_SANITIZE left out (-fno-sanitize=), e.g. 'alignment;null'")
 option(RFEM_FUZZ "Build the libFuzzer target of the scene loader (clang only; preset 'fuzz')" OFF)
-# The viewer's threaded hand-off once more under ThreadSanitizer, in the same build tree: its
-# logic and tests instrumented, linked to the uninstrumented solver (TSan checks the accesses of
+# The viewer's threaded hand-off once more under ThreadSanitizer, in the same build tree: it
+# and its tests instrumented, linked to the uninstrumented solver (TSan checks the accesses of
 # instrumented code; the solver shares nothing between threads), so no separate TSan build of
 # the whole solver is needed (preset "tsan" still makes one).
 option(RFEM_TSAN_TESTS "Build the hand-off tests also under ThreadSanitizer (not with RFEM_SANITIZE)" ON)

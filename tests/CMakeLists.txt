@@ -69,10 +69,10 @@ endforeach()
 
 # The hand-off tests once more under ThreadSanitizer (ctest -R ThreadSanitizer): a race or a
 # lock-order inversion in the viewer's threads fails them.
-if(TARGET rfem_view_logic_tsan)
+if(TARGET rfem_view_handoff_tsan)
   foreach(view_test solver_handoff_test solver_handoff_stress_test)
     add_executable(${view_test}_tsan ${view_test}.cpp)
-    target_link_libraries(${view_test}_tsan PRIVATE rfem_view_logic_tsan rfem_warnings GTest::gtest_main)
+    target_link_libraries(${view_test}_tsan PRIVATE rfem_view_handoff_tsan rfem_warnings GTest::gtest_main)
     target_include_directories(${view_test}_tsan PRIVATE ${PROJECT_SOURCE_DIR}/solver/src .)
     target_compile_definitions(${view_test}_tsan PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
     gtest_discover_tests(${view_test}_tsan TEST_PREFIX "ThreadSanitizer." DISCOVERY_TIMEOUT 60
