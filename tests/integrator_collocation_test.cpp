@@ -16,25 +16,8 @@ namespace {
 
 using test::freeLink;
 using test::Mode;
+using test::modalError;
 using test::modeOf;
-
-// Max error of q over the run against the exact q(t) = shape cos(ω t), relative to 1 mm,
-// sampled every `outputInterval`.
-double modalError(const Model& model, const Mode& mode, const SolverOptions& options, double end,
-                  double outputInterval) {
-    RunControl control;
-    control.keepStates = true;
-    const Eigen::VectorXd y0 = test::stateOf(mode.shape, Eigen::VectorXd::Zero(mode.shape.size()));
-    control.initialState.assign(y0.data(), y0.data() + y0.size());
-    const RunResult r = integrate(model, options, {end, outputInterval}, control);
-    EXPECT_EQ(r.status, RunStatus::Ok) << r.message;
-    double err = 0.0;
-    for (const Sample& s : r.samples)
-        for (int i = 0; i < model.rfeCount(); ++i)
-            for (int j = 0; j < 6; ++j)
-                err = std::max(err, std::abs(s.y[12 * i + j] - mode.shape[6 * i + j] * std::cos(mode.omega * s.t)));
-    return err / 1e-3;
-}
 
 SolverOptions collocation(const char* method, double dt) {
     SolverOptions o;

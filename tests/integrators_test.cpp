@@ -16,21 +16,10 @@ using test::freeLink;
 using test::Mode;
 using test::modeOf;
 
-// Max error of q over the run against the exact q(t) = shape cos(ω t), relative to 1 mm.
-double modalError(const Model& model, const Mode& mode, SolverOptions options, double end) {
-    RunControl control;
-    control.keepStates = true;
-    const Eigen::VectorXd y0 = test::stateOf(mode.shape, Eigen::VectorXd::Zero(mode.shape.size()));
-    control.initialState.assign(y0.data(), y0.data() + y0.size());
-    // samples off the extremes of cos (a phase error there shows only squared)
-    const RunResult r = integrate(model, options, {end, end / 27.3}, control);
-    EXPECT_EQ(r.status, RunStatus::Ok) << r.message;
-    double err = 0.0;
-    for (const Sample& s : r.samples)
-        for (int i = 0; i < model.rfeCount(); ++i)
-            for (int j = 0; j < 6; ++j)
-                err = std::max(err, std::abs(s.y[12 * i + j] - mode.shape[6 * i + j] * std::cos(mode.omega * s.t)));
-    return err / 1e-3;
+// Max error of q against the exact solution, sampled off the extremes of cos (a phase error
+// there shows only squared).
+double modalError(const Model& model, const Mode& mode, const SolverOptions& options, double end) {
+    return test::modalError(model, mode, options, end, end / 27.3);
 }
 
 struct OrderCase {
