@@ -212,9 +212,9 @@ TEST_F(Cli, BadKeyLeavesExistingOutputUntouched) {
 // An error inside a scene file exits 2 and names file, line and key on stderr.
 TEST_F(Cli, BadSceneFileNamesFileLineAndKey) {
     std::string text = readFile(rfem::test::scenePath("spinup.toml"));
-    const size_t at = text.find("\ndt = 0.04") + 1;  // the [solver] table's dt
+    const size_t at = text.find("\ndt = 0.05") + 1;  // the [solver] table's dt
     ASSERT_NE(at, std::string::npos + 1);
-    text.replace(at, 9, "dt = 0.04\njacobian = \"numerical\"");
+    text.replace(at, 9, "dt = 0.05\njacobian = \"numerical\"");
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n')) + 1;
     writeFile(path("bad.toml"), text);
     const Process r = rfem("run " + quotedPath("bad.toml") + " -o " + quotedPath("out.csv"));

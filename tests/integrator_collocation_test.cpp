@@ -89,8 +89,9 @@ TEST(CollocationEnergy, GaussConservesRadauDissipates) {
 }
 
 // The whole WII spin-up (30 s) against RK4 at 0.1 ms (which agrees with DOPRI5 at rtol 1e-11
-// to 1e-13 m): the scene's own setting, that of the speed target, reaches 1e-5 m on U2, U3, U
-// and 1e-5 rad on θ; dt = 25 ms with tighter Newton tolerances is ten times better than that.
+// to 1e-13 m): the scene's own setting, that of the speed target (dt 50 ms), reaches 1e-6 m on
+// U2, U3, U (the target is 1e-5 m) and 2e-5 rad on θ; dt = 40 ms 1e-5 rad; dt = 25 ms with tighter
+// Newton tolerances is ten times better than that.
 TEST(CollocationSpinUp, ReachesTheTargetAccuracyOverTheWholeManeuver) {
     const Scene refScene = loadScene(test::scenePath("spinup.toml"), {"solver.method=rk4", "solver.dt=1e-4"});
     const Model model(refScene.model);
@@ -100,7 +101,8 @@ TEST(CollocationSpinUp, ReachesTheTargetAccuracyOverTheWholeManeuver) {
         std::vector<std::string> overrides;
         double displacement, twist;  // [m], [rad]
     };
-    for (const Case& c : {Case{{}, 1e-5, 1e-5},
+    for (const Case& c : {Case{{}, 1e-6, 2e-5},
+                          Case{{"solver.method=gauss6", "solver.dt=0.04", "solver.rtol=1e-5", "solver.atol=1e-7"}, 1e-6, 1e-5},
                           Case{{"solver.method=gauss6", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"}, 1e-6, 1e-6},
                           Case{{"solver.method=radau5", "solver.dt=0.04", "solver.rtol=1e-5", "solver.atol=1e-7"}, 1e-5, 2e-5}}) {
         const Scene scene = loadScene(test::scenePath("spinup.toml"), c.overrides);

@@ -191,7 +191,7 @@ TEST(SceneFiles, SpinupIsThePapersWII) {
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
     EXPECT_EQ(s.solver.method, "gauss6");
-    EXPECT_EQ(s.solver.dt, 0.04);
+    EXPECT_EQ(s.solver.dt, 0.05);
     EXPECT_EQ(s.solver.rtol, 1e-5);
     EXPECT_EQ(s.solver.atol, 1e-7);
 }
