@@ -118,7 +118,7 @@ std::vector<std::string> modelWarnings(const Scene& scene, const ModelFigures& f
     }
     if (scene.model.variant == Variant::Exact && scene.solver.method == "modal") {
         warnings.push_back("modal projects on the modes of the small-deflection model and cannot integrate the exact "
-                           "variant: choose gauss6, radau5, newmark, cvode-bdf, arkode-dirk, rk4 or dopri5");
+                           "variant: choose one of " + methodNamesOtherThan("modal"));
     }
     if (scene.solver.method == "rk4" && f.rk4Limit > 0.0 && scene.solver.dt > f.rk4Limit) {
         w << "rk4: dt = " << scene.solver.dt << " s is above the stability limit " << f.rk4Limit

@@ -29,7 +29,7 @@ public:
         if (m_ < 1) throw StepperFailure("modal: solver.modes must be ≥ 1", 0.0);
         if (model.variant() == Variant::Exact)
             throw StepperFailure("modal: the modes are those of the small-deflection model; the exact variant needs "
-                                 "another method (newmark, cvode-bdf, arkode-dirk, rk4, dopri5)", 0.0);
+                                 "another method (" + methodNamesOtherThan("modal") + ")", 0.0);
         buildBasis();
         // initial modal coordinates by mass-weighted projection: η = Φᵀ M q
         std::vector<double> z0(2 * static_cast<size_t>(m_));

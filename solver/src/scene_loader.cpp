@@ -524,7 +524,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
         if (s.solver.method == "modal" && s.model.variant == Variant::Exact)
             r.fail(sol->get("method"), "solver.method",
                    "\"modal\" projects on the modes of the small-deflection model and cannot integrate "
-                   "model.variant = \"exact\"; valid with it: gauss6, radau5, newmark, cvode-bdf, arkode-dirk, rk4, dopri5");
+                   "model.variant = \"exact\"; valid with it: " + methodNamesOtherThan("modal"));
     }
     s.model.base = readBase(r, r.table(root, "", "base", false));
     return s;

@@ -35,4 +35,11 @@ bool parseVariant(const std::string& name, Variant& out) {
 
 std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "gauss6", "radau5", "cvode-bdf", "arkode-dirk", "modal"}; }
 
+std::string methodNamesOtherThan(const std::string& excluded) {
+    std::string out;
+    for (const std::string& m : methodNames())
+        if (m != excluded) out += (out.empty() ? "" : ", ") + m;
+    return out;
+}
+
 }  // namespace rfem

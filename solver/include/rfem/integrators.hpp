@@ -113,6 +113,9 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
 /// Names of the available methods.
 std::vector<std::string> methodNames();
 
+/// The names of methodNames() but `excluded`, joined by ", " (for messages that offer them).
+std::string methodNamesOtherThan(const std::string& excluded);
+
 /// Estimate of the highest natural frequency ω_max [rad/s] of the undamped link: the largest
 /// eigenvalue of M⁻¹K by power iteration (accurate to about 1e-6 relative).
 double estimateOmegaMax(const Model& model);
