@@ -86,12 +86,12 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
     std::printf("method    %s", r.method.c_str());
     // the step taken; before the first, the one asked for
     const double dt = r.stats.steps > 0 ? r.stats.lastStepSize : scene.solver.dt;
-    if (r.method == "rk4" || (r.method == "dopri5" && scene.solver.fixedStep))
+    if (fixedStepExplicit(scene.solver))
         std::printf(", dt = %.6g s\n", dt);
     else if (r.method == "newmark")
         std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", dt, scene.solver.hhtAlpha,
                     scene.solver.rtol);
-    else if (r.method == "gauss6" || r.method == "radau5")
+    else if (stepsSpanOutputs(r.method))
         std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", dt, scene.solver.rtol,
                     scene.solver.atol);
     else if (r.method == "modal")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "rfem/integrators.hpp"
 #include "view/method_step.hpp"
 #include "view/model_checks.hpp"
 
@@ -56,12 +57,11 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
         scene.solver.dt = stepForMethod(scene, previous, results.figures);
         changed = true;
     }
-    if (scene.solver.method == "gauss6" || scene.solver.method == "radau5") {  // steps spanning outputs
+    if (stepsSpanOutputs(scene.solver.method)) {
         changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.end);
         changed |= inputDouble("Newton rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);
         changed |= inputDouble("Newton atol", scene.solver.atol, "%.3g", 1e-16, 0.5);
-    } else if (scene.solver.method == "rk4" || scene.solver.method == "newmark" ||
-               (scene.solver.method == "dopri5" && scene.solver.fixedStep)) {  // fixed-step methods
+    } else if (stepsWithinOutputInterval(scene.solver)) {
         changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.outputInterval);
     } else {
         changed |= inputDouble("rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);

@@ -36,8 +36,6 @@ bool finiteState(const std::vector<double>& y) {
     return true;
 }
 
-bool fixedStepExplicit(const SolverOptions& o) { return o.method == "rk4" || (o.method == "dopri5" && o.fixedStep); }
-
 // The largest real part among the eigenvalues of ∂ẏ/∂y at (t, y), with its imaginary part;
 // dense, so only for models small enough to decompose quickly.
 bool largestGrowthRate(const Model& model, double t, const std::vector<double>& y, std::complex<double>& out) {

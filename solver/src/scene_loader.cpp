@@ -500,7 +500,7 @@ Scene readScene(const Reader& r, const toml::table& root) {
         // methods do not use dt
         s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);
         const std::string& m = s.solver.method;
-        if (m == "rk4" || m == "newmark" || (m == "dopri5" && s.solver.fixedStep)) {
+        if (stepsWithinOutputInterval(s.solver)) {
             // a scene written for gauss6 has a dt too long for these: say what to give instead
             const std::string within =
                 "s (≤ time.output_dt: " + m + " steps at most one output interval; give it a dt of its own, e.g. " +

@@ -1,5 +1,6 @@
-// The names scene files use for variants and methods (model.hpp, integrators.hpp), apart from
-// the model and the integrators, so that the scene library stands alone (solver/CMakeLists.txt).
+// The names scene files use for variants and methods, and how each method uses dt (model.hpp,
+// integrators.hpp), apart from the model and the integrators, so that the scene library stands
+// alone (solver/CMakeLists.txt).
 #include "rfem/integrators.hpp"
 #include "rfem/model.hpp"
 
@@ -34,6 +35,12 @@ bool parseVariant(const std::string& name, Variant& out) {
 }
 
 std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "gauss6", "radau5", "cvode-bdf", "arkode-dirk", "modal"}; }
+
+bool fixedStepExplicit(const SolverOptions& o) { return o.method == "rk4" || (o.method == "dopri5" && o.fixedStep); }
+
+bool stepsWithinOutputInterval(const SolverOptions& o) { return fixedStepExplicit(o) || o.method == "newmark"; }
+
+bool stepsSpanOutputs(const std::string& method) { return method == "gauss6" || method == "radau5"; }
 
 std::string methodNamesOtherThan(const std::string& excluded) {
     std::string out;

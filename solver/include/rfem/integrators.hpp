@@ -116,6 +116,13 @@ std::vector<std::string> methodNames();
 /// The names of methodNames() but `excluded`, joined by ", " (for messages that offer them).
 std::string methodNamesOtherThan(const std::string& excluded);
 
+/// How a method uses solver.dt. The fixed-step explicit ones (rk4, dopri5 with fixed_step) are
+/// bound by a stability limit; they and newmark step at most one output interval; gauss6 and
+/// radau5 take fixed steps that may span many outputs (interpolated); the rest ignore dt.
+bool fixedStepExplicit(const SolverOptions& options);
+bool stepsWithinOutputInterval(const SolverOptions& options);
+bool stepsSpanOutputs(const std::string& method);
+
 /// Estimate of the highest natural frequency ω_max [rad/s] of the undamped link: the largest
 /// eigenvalue of M⁻¹K by power iteration (accurate to about 1e-6 relative).
 double estimateOmegaMax(const Model& model);
