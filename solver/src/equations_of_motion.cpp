@@ -5,6 +5,7 @@
 
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
+#include "scratch_buffer.hpp"
 
 namespace rfem {
 namespace {
@@ -18,14 +19,6 @@ Eigen::Matrix4d shiftAlongAxis3(const Eigen::Matrix4d& A, double x3c) {
     Eigen::Matrix4d out = A;
     out.col(3) += A.col(2) * x3c;
     return out;
-}
-
-// Scratch space per thread, so that a const Model can be shared by threads without allocating
-// in the right-hand side.
-std::vector<double>& scratch(size_t size) {
-    thread_local std::vector<double> buffer;
-    if (buffer.size() < size) buffer.resize(size);
-    return buffer;
 }
 
 }  // namespace
@@ -181,7 +174,8 @@ void Model::stateDerivative(double t, const double* y, double* ydot) const {
     const int n = div_.n, nd = dofs();
     if (n == 0) return;
     if (def_.variant == Variant::Exact) return exactStateDerivative(t, y, ydot);
-    std::vector<double>& work = scratch(4 * static_cast<size_t>(nd));
+    // per thread, so that a const Model can be shared by threads without allocating here
+    std::vector<double>& work = scratchBuffer(ScratchSlot::RightHandSide, 4 * static_cast<size_t>(nd));
     double *q = work.data(), *v = q + nd, *g = v + nd, *tmp = g + nd;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < 6; ++j) {

@@ -9,6 +9,7 @@
 #include "exact_sde.hpp"
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
+#include "scratch_buffer.hpp"
 
 namespace rfem {
 namespace {
@@ -82,13 +83,6 @@ void sdeLoads(const LinkDivision& div, bool withDampers, ChainState& s) {
     }
 }
 
-std::vector<double>& scratchVector(int slot, size_t size) {
-    thread_local std::vector<double> buffers[3];
-    std::vector<double>& b = buffers[slot];
-    if (b.size() < size) b.resize(size);
-    return b;
-}
-
 }  // namespace
 
 void Model::exactStateDerivative(double t, const double* y, double* ydot) const {
@@ -142,9 +136,9 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
 void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) const {
     const int n = div_.n;
     const size_t N = static_cast<size_t>(stateSize());
-    std::vector<double>& f0 = scratchVector(0, N);
-    std::vector<double>& f1 = scratchVector(1, N);
-    std::vector<double>& yp = scratchVector(2, N);
+    std::vector<double>& f0 = scratchBuffer(ScratchSlot::JacobianBase, N);
+    std::vector<double>& f1 = scratchBuffer(ScratchSlot::JacobianPerturbed, N);
+    std::vector<double>& yp = scratchBuffer(ScratchSlot::JacobianState, N);
     exactStateDerivative(t, y, f0.data());
     const double root = std::sqrt(std::numeric_limits<double>::epsilon());
     // RFEs of one colour (i mod 3) are perturbed together: each ẏ_m depends only on
@@ -170,7 +164,7 @@ void Model::exactElasticForces(const double* q, double* out) const {
     // ∂V/∂q: the spring wrench with the torque mapped to φ by δ = J(φ) δφ
     const int n = div_.n;
     ChainState& s = chainState(n);
-    std::vector<double>& y = scratchVector(2, static_cast<size_t>(stateSize()));
+    std::vector<double>& y = scratchBuffer(ScratchSlot::ExactElasticState, static_cast<size_t>(stateSize()));
     std::fill(y.begin(), y.begin() + stateSize(), 0.0);
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < 6; ++j) y[12 * i + j] = q[6 * i + j];

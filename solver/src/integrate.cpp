@@ -6,6 +6,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "scratch_buffer.hpp"
 #include "stepper.hpp"
 
 namespace rfem {
@@ -20,8 +21,7 @@ double threadCpuSeconds() {
 Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState) {
     Sample s;
     s.t = t;
-    thread_local std::vector<double> q;  // reused: not an allocation per sample
-    q.resize(static_cast<size_t>(model.dofs()));
+    std::vector<double>& q = scratchBuffer(ScratchSlot::SampleCoordinates, static_cast<size_t>(model.dofs()));
     for (int i = 0; i < model.rfeCount(); ++i)
         for (int j = 0; j < 6; ++j) q[6 * i + j] = y[12 * i + j];
     s.tip = model.tipDisplacement(q.data());
