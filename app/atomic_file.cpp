@@ -25,7 +25,7 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 void AtomicFileWriter::fail(const std::string& why) {
-    ::close(fd_);
+    if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
     std::remove(temporary_.c_str());
     throw std::runtime_error("cannot write " + path_ + ": " + why);
@@ -54,17 +54,10 @@ void AtomicFileWriter::write(const char* data, std::size_t size) {
 void AtomicFileWriter::commit() {
     if (fd_ < 0) throw std::runtime_error("cannot write " + path_ + ": already committed");
     flush();
-    if (::close(fd_) != 0) {
-        fd_ = -1;
-        std::remove(temporary_.c_str());
-        throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-    }
+    const int closed = ::close(fd_);
     fd_ = -1;
-    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(temporary_.c_str());
-        throw std::runtime_error("cannot write " + path_ + ": " + why);
-    }
+    if (closed != 0) fail(std::strerror(errno));
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) fail(std::strerror(errno));
 }
 
 void writeFileAtomically(const std::string& path, const std::string& contents) {
