@@ -144,11 +144,8 @@ char* formatScientific(char* out, double x, int significant) {
     const double a = std::fabs(x);
     std::uint64_t digits = 0;
     int exponent = 0;
-    if (a == 0.0) {
-        digits = 0, exponent = 0;
-    } else if (!decimalDigits(a, significant, digits, exponent)) {
+    if (a != 0.0 && !decimalDigits(a, significant, digits, exponent))  // zero: digits and exponent 0
         return fallback(out, x, std::chars_format::scientific, significant - 1);
-    }
     // the digits go one place right, then the first moves back before the point
     writeDigits(p + 1, digits, significant);
     p[0] = p[1];
