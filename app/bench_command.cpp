@@ -15,6 +15,7 @@
 #include "bench/bench_reference.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/bench_study.hpp"
+#include "rfem/analysis.hpp"
 #include "rfem/scene.hpp"
 
 namespace rfem::app {
@@ -106,7 +107,7 @@ int benchCommand(const BenchCommandOptions& options) {
     for (int n : ns) {
         ModelDefinition definition = scene.model;
         definition.n = n;
-        const double limit = rk4StabilityLimit(estimateOmegaMax(Model(definition)));
+        const double limit = rk4StabilityLimit(highestFrequency(Model(definition)));
         if (!options.quiet)
             std::printf("n = %d: omega_max = %.6g rad/s, RK4 stability limit 2*sqrt(2)/omega_max = %.4g s\n", n,
                         2.0 * std::sqrt(2.0) / limit, limit);

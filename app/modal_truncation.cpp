@@ -6,7 +6,7 @@ namespace rfem::app {
 
 ModalTruncation measureModalTruncation(const Model& model, const Scene& scene, const bench::TipSeries& modal) {
     SolverOptions full = scene.solver;
-    full.method = "dopri5";  // the modal method's own integrator, on every DOF
+    full.method = Method::Dopri5;  // the modal method's own integrator, on every DOF
     full.fixedStep = false;
     const RunResult r = integrate(model, full, scene.time);
     ModalTruncation out;

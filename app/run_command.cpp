@@ -83,25 +83,25 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
     std::printf("scene     %s\n", scene.title.c_str());
     std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
                 model.rfeCount(), model.dofs(), model.division().length);
-    std::printf("method    %s", r.method.c_str());
+    std::printf("method    %s", methodName(r.method).c_str());
     // the step taken; before the first, the one asked for
     const double dt = r.stats.steps > 0 ? r.stats.lastStepSize : scene.solver.dt;
     if (fixedStepExplicit(scene.solver))
         std::printf(", dt = %.6g s\n", dt);
-    else if (r.method == "newmark")
+    else if (r.method == Method::Newmark)
         std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", dt, scene.solver.hhtAlpha,
                     scene.solver.rtol);
     else if (stepsSpanOutputs(r.method))
         std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", dt, scene.solver.rtol,
                     scene.solver.atol);
-    else if (r.method == "modal")
+    else if (r.method == Method::Modal)
         std::printf(", %d modes, rtol = %.3g, atol = %.3g\n", scene.solver.modes, scene.solver.rtol, scene.solver.atol);
     else
         std::printf(", rtol = %.3g, atol = %.3g, jacobian %s\n", scene.solver.rtol, scene.solver.atol,
                     scene.model.variant == Variant::Exact ? "by difference quotients (exact variant)"
-                                                          : scene.solver.jacobian.c_str());
+                                                          : jacobianName(scene.solver.jacobian).c_str());
     if (r.stabilityLimit > 0.0)
-        std::printf("stability ω_max = %.6g rad/s: %s is stable for dt < %.6g s\n", r.omegaMax, r.method.c_str(),
+        std::printf("stability ω_max = %.6g rad/s: %s is stable for dt < %.6g s\n", r.omegaMax, methodName(r.method).c_str(),
                     r.stabilityLimit);
     std::printf("status    %s, t = %.6g of %.6g s\n", statusName(r.status).c_str(), simulated, scene.time.end);
     std::printf("steps     %ld accepted, %ld rejected; %ld RHS, %ld Jacobian evaluations, %ld Newton iterations\n",
@@ -132,7 +132,7 @@ int runCommand(const RunCommandOptions& options) {
     // the samples go straight to the summary and the CSV, and are not kept
     RunResult result;
     TraceSummary traces;
-    const bool modal = scene.solver.method == "modal";
+    const bool modal = scene.solver.method == Method::Modal;
     traces.keep = modal && !options.quiet;
     try {
         std::unique_ptr<TraceCsvWriter> csv;

@@ -5,6 +5,8 @@ add_library(rfem_scene STATIC
   src/toml_shield.cpp
   src/scene_writer.cpp
   src/scene_names.cpp
+  src/method_registry.cpp
+  src/validation.cpp
   src/joint_profile.cpp
 )
 target_include_directories(rfem_scene PUBLIC include PRIVATE src)
@@ -34,6 +36,8 @@ add_library(rfem_solver STATIC
   src/structured_linear_solver.cpp
   src/integrator_arkode.cpp
   src/integrator_modal.cpp
+  src/analysis.cpp
+  src/simulation.cpp
   src/integrate.cpp
 )
 target_include_directories(rfem_solver PUBLIC include PRIVATE src)

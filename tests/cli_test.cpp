@@ -17,6 +17,7 @@
 
 #include "rfem/integrators.hpp"
 #include "rfem/model.hpp"
+#include "rfem/analysis.hpp"
 #include "rfem/scene.hpp"
 #include "test_support.hpp"
 
@@ -269,7 +270,7 @@ TEST_F(Cli, ExplicitRunPrintsItsStabilityLimit) {
     ASSERT_EQ(std::sscanf(r.out.c_str() + at + key.size(), "%lf rad/s: rk4 is stable for dt < %lf s", &omega, &limit), 2)
         << r.out.substr(at);
     const rfem::Model model(rfem::loadScene(rfem::test::scenePath("spinup.toml")).model);
-    EXPECT_NEAR(omega, rfem::estimateOmegaMax(model), 1e-5 * omega);
+    EXPECT_NEAR(omega, rfem::highestFrequency(model), 1e-5 * omega);
     EXPECT_NEAR(limit, 2.0 * std::sqrt(2.0) / omega, 1e-5 * limit);
 }
 
@@ -314,7 +315,7 @@ TEST_F(Cli, ModalRunReportsItsTruncationError) {
     const rfem::Scene modal = rfem::loadScene(rfem::test::scenePath("spinup.toml"),
                                               {"solver.method=modal", "solver.rtol=1e-8", "time.end=3", "solver.modes=24"});
     rfem::Scene full = modal;
-    full.solver.method = "dopri5";
+    full.solver.method = rfem::Method::Dopri5;
     const rfem::Model model(modal.model);
     const rfem::RunResult a = rfem::integrate(model, modal.solver, modal.time), b = rfem::integrate(model, full.solver, full.time);
     ASSERT_EQ(a.samples.size(), b.samples.size());

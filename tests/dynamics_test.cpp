@@ -31,9 +31,9 @@ TEST_P(ManeuverTest, Rk4AndBdfAgree) {
     const Scene scene = loadScene(test::scenePath(GetParam()));
     const Model model(scene.model);
     SolverOptions rk4 = scene.solver, bdf = scene.solver;
-    rk4.method = "rk4";
+    rk4.method = Method::Rk4;
     rk4.dt = 1e-4;
-    bdf.method = "cvode-bdf";
+    bdf.method = Method::CvodeBdf;
     bdf.rtol = 1e-9;
     bdf.atol = 1e-12;
     const RunResult a = integrate(model, rk4, scene.time), b = integrate(model, bdf, scene.time);
@@ -86,7 +86,7 @@ TEST(Dynamics, StaticLinearConservesEnergy) {
     // (ω dt)⁶): halving dt must shrink the drift by far more than 2, so it is numerical
     auto drift = [&](double dt, double* maxKinetic) {
         SolverOptions rk4;
-        rk4.method = "rk4";
+        rk4.method = Method::Rk4;
         rk4.dt = dt;
         const RunResult r = integrate(model, rk4, {2.0, 0.01}, control);
         EXPECT_EQ(r.status, RunStatus::Ok) << r.message;

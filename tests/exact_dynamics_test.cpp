@@ -130,8 +130,8 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
     def.n = 4;
     def.variant = Variant::Exact;
     const Model model(def);
-    const Eigen::VectorXd invSqrtM = test::massDiagonal(model).cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixXd K = test::stiffnessMatrix(model);
+    const Eigen::VectorXd invSqrtM = test::massVector(model).cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd K = test::probedStiffness(model);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(invSqrtM.asDiagonal() * K * invSqrtM.asDiagonal());
     Eigen::VectorXd velocity = Eigen::VectorXd::Zero(model.dofs());
     for (int k = 0; k < 2; ++k) {
@@ -145,7 +145,7 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
     control.initialState.assign(y0.data(), y0.data() + y0.size());
     const double omega1 = std::sqrt(modes.eigenvalues()[0]), periods = 100.0, end = periods * 2.0 * M_PI / omega1;
     SolverOptions options;
-    options.method = "dopri5";
+    options.method = Method::Dopri5;
     options.rtol = 1e-8;
     options.atol = 1e-8;
     const RunResult r = integrate(model, options, {end, end / 2000.0}, control);
@@ -159,7 +159,7 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
     }
     std::printf("energy drift over %.0f periods: %.2e (elastic share up to %.2f, tip deflection up to %.2f L; "
                 "%ld steps, ω_1 %.0f rad/s, ω_max %.0f rad/s)\n",
-                periods, drift, maxElastic, maxDeflection, r.stats.steps, omega1, estimateOmegaMax(model));
+                periods, drift, maxElastic, maxDeflection, r.stats.steps, omega1, highestFrequency(model));
     EXPECT_LT(drift, 100.0 * options.rtol);  // measured 3e-8
     EXPECT_GT(maxElastic, 0.5);     // the energy does slosh between T and V
     EXPECT_GT(maxDeflection, 0.2);  // far beyond the small-angle range
@@ -171,7 +171,7 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
 TEST(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
     Scene scene = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\"", "time.end=12.0",
                                                              "time.output_dt=0.002"});
-    scene.solver.method = "rk4";
+    scene.solver.method = Method::Rk4;
     scene.solver.dt = 2e-4;
     const Model model(scene.model);
     RunControl control;
@@ -254,7 +254,7 @@ TEST(ExactDynamics, RollsUpIntoACircleThroughTheRotationVectorSwitch) {
     control.initialState = openPolygonState(model, 0.8);
     for (const char* method : {"cvode-bdf", "newmark"}) {
         SolverOptions options;
-        options.method = method;
+        options.method = test::methodNamed(method);
         options.dt = 1e-4;
         options.rtol = 1e-8;
         options.atol = 1e-10;
@@ -295,7 +295,7 @@ SpinUpDifference spinUpDifference(double rate) {
     int k = 0;
     for (const char* variant : {"model.variant=\"nonlinear\"", "model.variant=\"exact\""}) {
         Scene scene = loadScene(test::scenePath("spinup.toml"), {r, variant});
-        scene.solver.method = "rk4";
+        scene.solver.method = Method::Rk4;
         scene.solver.dt = 2e-4;
         runs[k] = integrate(Model(scene.model), scene.solver, scene.time);
         EXPECT_EQ(runs[k].status, RunStatus::Ok) << runs[k].message;

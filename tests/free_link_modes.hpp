@@ -30,8 +30,8 @@ struct Mode {
 
 // Mode k (0 = lowest, −1 = highest) of (M, K).
 inline Mode modeOf(const Model& model, int k) {
-    const Eigen::MatrixXd K = stiffnessMatrix(model);
-    const Eigen::VectorXd invSqrtM = massDiagonal(model).cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd K = probedStiffness(model);
+    const Eigen::VectorXd invSqrtM = massVector(model).cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd A = invSqrtM.asDiagonal() * K * invSqrtM.asDiagonal();
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
     const int index = k >= 0 ? k : static_cast<int>(A.rows()) + k;

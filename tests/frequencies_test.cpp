@@ -14,8 +14,8 @@ constexpr double kLambdaL[] = {1.875104068711961, 4.694091132974175, 7.854757438
 // Frequencies [rad/s] of the DOFs `dofs` of every RFE (e.g. {0, 4}: x1 and φ2, bending
 // along axis 1), ascending.
 Eigen::VectorXd frequencies(const Model& model, std::initializer_list<int> dofs) {
-    const Eigen::MatrixXd K = test::stiffnessMatrix(model);
-    const Eigen::VectorXd M = test::massDiagonal(model);
+    const Eigen::MatrixXd K = test::probedStiffness(model);
+    const Eigen::VectorXd M = test::massVector(model);
     std::vector<int> idx;
     for (int i = 0; i < model.rfeCount(); ++i)
         for (int d : dofs) idx.push_back(6 * i + d);

@@ -21,7 +21,7 @@ using test::modeOf;
 
 SolverOptions collocation(const char* method, double dt) {
     SolverOptions o;
-    o.method = method;
+    o.method = test::methodNamed(method);
     o.dt = dt;
     o.rtol = 1e-13;  // Newton converged far below the truncation error
     o.atol = 1e-16;
@@ -115,7 +115,7 @@ TEST(CollocationSpinUp, ReachesTheTargetAccuracyOverTheWholeManeuver) {
             displacement = std::max({displacement, std::abs(a.U2 - b.U2), std::abs(a.U3 - b.U3), std::abs(a.U - b.U)});
             twist = std::max(twist, std::abs(a.theta - b.theta));
         }
-        std::printf("%s dt = %g: max tip error %.3e m, twist %.3e rad, %ld steps, %ld RHS\n", scene.solver.method.c_str(),
+        std::printf("%s dt = %g: max tip error %.3e m, twist %.3e rad, %ld steps, %ld RHS\n", methodName(scene.solver.method).c_str(),
                     scene.solver.dt, displacement, twist, r.stats.steps, r.stats.rhsEvaluations);
         EXPECT_LT(displacement, c.displacement) << scene.solver.method;
         EXPECT_LT(twist, c.twist) << scene.solver.method;

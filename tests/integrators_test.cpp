@@ -40,7 +40,7 @@ TEST_P(OrderTest, ObservedOrderMatchesTheory) {
     std::vector<double> errors;
     for (double wh : {0.4, 0.2, 0.1}) {
         SolverOptions o;
-        o.method = c.method;
+        o.method = test::methodNamed(c.method);
         o.fixedStep = true;
         o.hhtAlpha = c.hhtAlpha;
         o.rtol = 1e-13;  // Newton converged far below the truncation error
@@ -65,7 +65,7 @@ TEST(OrderTest, BdfErrorFollowsTolerance) {
     const Model model = freeLink(4);
     const Mode mode = modeOf(model, 0);
     SolverOptions o;
-    o.method = "cvode-bdf";
+    o.method = Method::CvodeBdf;
     o.rtol = 1e-7, o.atol = 1e-12;
     const double loose = modalError(model, mode, o, 3.0);
     o.rtol = 1e-9, o.atol = 1e-14;
@@ -94,12 +94,12 @@ TEST(Energy, NewmarkConservesAtAnyStepAndHhtDissipates) {
     const Model& model = link.model;
     const std::vector<double>& y0 = link.y0;
     SolverOptions o;
-    o.method = "newmark";
+    o.method = Method::Newmark;
     o.rtol = 1e-12, o.atol = 1e-15;
     for (double dt : {1e-2, 1e-3, 1e-4}) {
         o.dt = dt;
         const double drift = energyDrift(model, y0, o, 2.0);
-        std::printf("newmark dt = %g s (ω_max dt = %.3g): energy drift %.2e\n", dt, estimateOmegaMax(model) * dt, drift);
+        std::printf("newmark dt = %g s (ω_max dt = %.3g): energy drift %.2e\n", dt, highestFrequency(model) * dt, drift);
         EXPECT_LT(drift, 1e-9) << "dt " << dt;
     }
     o.hhtAlpha = -0.1;
@@ -107,12 +107,12 @@ TEST(Energy, NewmarkConservesAtAnyStepAndHhtDissipates) {
     const double hht = energyDrift(model, y0, o, 2.0);
     EXPECT_GT(hht, 1e-4);  // high modes are damped out
     SolverOptions rk4;
-    rk4.method = "rk4";
+    rk4.method = Method::Rk4;
     rk4.dt = 2e-4;
     SolverOptions bdf;
     bdf.rtol = 1e-8, bdf.atol = 1e-12;
     SolverOptions dp;
-    dp.method = "dopri5";
+    dp.method = Method::Dopri5;
     dp.rtol = 1e-8, dp.atol = 1e-12;
     const double rk4Drift = energyDrift(model, y0, rk4, 2.0), dpDrift = energyDrift(model, y0, dp, 2.0),
                  bdfDrift = energyDrift(model, y0, bdf, 2.0);
@@ -126,14 +126,14 @@ TEST(Energy, NewmarkConservesAtAnyStepAndHhtDissipates) {
 TEST(Stability, Rk4LimitIsEnforcedAndDiagnosed) {
     const Model model = freeLink(6);
     const Mode top = modeOf(model, -1);
-    const double limit = rk4StabilityLimit(estimateOmegaMax(model));
-    EXPECT_NEAR(estimateOmegaMax(model), top.omega, 1e-6 * top.omega);
+    const double limit = rk4StabilityLimit(highestFrequency(model));
+    EXPECT_NEAR(highestFrequency(model), top.omega, 1e-6 * top.omega);
     RunControl control;
     const Eigen::VectorXd y0 = test::stateOf(top.shape, Eigen::VectorXd::Zero(top.shape.size()));
     control.initialState.assign(y0.data(), y0.data() + y0.size());
     const TimeGrid grid{0.5, 0.005};
     SolverOptions o;
-    o.method = "rk4";
+    o.method = Method::Rk4;
     o.dt = 0.98 * limit;
     EXPECT_EQ(integrate(model, o, grid, control).status, RunStatus::Ok);
     o.dt = 1.02 * limit;
@@ -208,7 +208,7 @@ TEST(Modal, AllModesReproduceTheFullModelAndKeptModesAreExact) {
     const Scene full = loadScene(test::scenePath("spinup.toml"),
                                  {"time.end=3.0", "solver.method=\"dopri5\"", "solver.rtol=1e-10", "solver.atol=1e-12"});
     Scene modal = full;
-    modal.solver.method = "modal";
+    modal.solver.method = Method::Modal;
     modal.solver.modes = 36;
     const Model model(full.model);
     const RunResult a = integrate(model, full.solver, full.time), b = integrate(model, modal.solver, modal.time);
@@ -223,7 +223,7 @@ TEST(Modal, AllModesReproduceTheFullModelAndKeptModesAreExact) {
     const Model link = freeLink(6);
     const Mode lowest = modeOf(link, 0);
     SolverOptions o;
-    o.method = "modal";
+    o.method = Method::Modal;
     o.modes = 3;
     o.rtol = 1e-11, o.atol = 1e-14;
     EXPECT_LT(modalError(link, lowest, o, 3.0), 1e-7);

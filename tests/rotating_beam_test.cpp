@@ -39,7 +39,7 @@ Eigen::VectorXd residual(const Model& model, const Eigen::VectorXd& q) {
     const Eigen::VectorXd y = test::stateOf(q, Eigen::VectorXd::Zero(q.size()));
     Eigen::VectorXd yd(y.size());
     model.stateDerivative(0.0, y.data(), yd.data());
-    const Eigen::VectorXd M = test::massDiagonal(model);
+    const Eigen::VectorXd M = test::massVector(model);
     Eigen::VectorXd r(q.size());
     for (int i = 0; i < q.size() / 6; ++i) r.segment<6>(6 * i) = -M.segment<6>(6 * i).cwiseProduct(yd.segment<6>(12 * i + 6));
     return r;

@@ -166,7 +166,7 @@ TEST(SceneFiles, DeploymentIsThePapersWI) {
     }
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "gauss6");
+    EXPECT_EQ(s.solver.method, Method::Gauss6);
     EXPECT_EQ(s.solver.dt, 0.02);
     EXPECT_EQ(s.solver.rtol, 1e-7);
     EXPECT_EQ(s.solver.atol, 1e-9);
@@ -190,7 +190,7 @@ TEST(SceneFiles, SpinupIsThePapersWII) {
     EXPECT_EQ(j[2].profile.initial, 0.0);
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "gauss6");
+    EXPECT_EQ(s.solver.method, Method::Gauss6);
     EXPECT_EQ(s.solver.dt, 0.05);
     EXPECT_EQ(s.solver.rtol, 1e-5);
     EXPECT_EQ(s.solver.atol, 1e-7);
@@ -208,7 +208,7 @@ TEST(SceneFiles, UniformSpinupIsKanesUniformBeam) {
     EXPECT_EQ(s.model.variant, Variant::Nonlinear);
     EXPECT_EQ(s.time.end, 30.0);
     EXPECT_EQ(s.time.outputInterval, 0.01);
-    EXPECT_EQ(s.solver.method, "gauss6");
+    EXPECT_EQ(s.solver.method, Method::Gauss6);
     EXPECT_EQ(s.solver.dt, 0.02);
     EXPECT_EQ(s.solver.rtol, 1e-7);
     EXPECT_EQ(s.solver.atol, 1e-9);
@@ -386,7 +386,7 @@ TEST(SceneRoundTrip, SceneBuiltInCode) {
     s.model.gravity = Eigen::Vector3d(0.0, 0.0, -9.80665);
     s.model.loads.push_back({7.5, Eigen::Vector3d(1e20, -1e-20, 3.0), Eigen::Vector3d(0.0, 2.0, 0.0)});
     s.model.rayleigh = {1.0 / 7.0, 2.0};
-    s.solver.method = "cvode-bdf";
+    s.solver.method = Method::CvodeBdf;
     s.solver.dt = 1.0 / 300.0;
     s.solver.maxSteps = 42;
     DhJoint j;
@@ -473,7 +473,7 @@ TEST(SceneOverrides, AddKeysAndTables) {
     EXPECT_EQ(s.time.end, 2.0);
     EXPECT_EQ(s.model.rayleigh.beta, 1e-4);
     EXPECT_EQ(s.model.gravity, (Eigen::Vector3d() << 0.0, 0.0, -9.81).finished());
-    EXPECT_EQ(s.solver.method, "rk4");
+    EXPECT_EQ(s.solver.method, Method::Rk4);
 }
 
 // Blanks around the key of an override are ignored.

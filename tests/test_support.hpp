@@ -4,12 +4,21 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <string>
 
+#include "rfem/analysis.hpp"
 #include "rfem/model.hpp"
 #include "rfem/scene.hpp"
 
 namespace rfem::test {
+
+/// The method of a scene spelling ("rk4"); throws for an unknown one.
+inline Method methodNamed(const std::string& name) {
+    Method m;
+    if (!parseMethod(name, m)) throw std::invalid_argument("no method '" + name + "'");
+    return m;
+}
 
 inline std::string scenePath(const std::string& name) { return std::string(RFEM_SCENES_DIR) + "/" + name; }
 
@@ -85,7 +94,7 @@ inline double relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) 
 }
 
 /// Diagonal of M (6n).
-inline Eigen::VectorXd massDiagonal(const Model& model) {
+inline Eigen::VectorXd massVector(const Model& model) {
     Eigen::VectorXd M(model.dofs());
     for (int i = 0; i < model.rfeCount(); ++i) {
         const RigidElement& el = model.division().elements[i + 1];
@@ -107,7 +116,7 @@ inline Linearisation linearise(const Model& model, double t, const Eigen::Vector
     model.stateJacobian(t, y.data(), bj);
     const int n = model.rfeCount();
     Linearisation lin;
-    lin.M = massDiagonal(model);
+    lin.M = massVector(model);
     lin.stateMatrix = Eigen::MatrixXd::Zero(12 * n, 12 * n);
     for (int i = 0; i < n; ++i) {
         lin.stateMatrix.block<12, 12>(12 * i, 12 * i) = bj.diag[i];
@@ -129,7 +138,7 @@ inline Linearisation linearise(const Model& model, double t, const Eigen::Vector
 
 /// K (6n × 6n), column by column from the elastic forces of unit displacements (Ω vanishes
 /// to rounding at unit scale 1e-30 and is scaled out).
-inline Eigen::MatrixXd stiffnessMatrix(const Model& model) {
+inline Eigen::MatrixXd probedStiffness(const Model& model) {
     const int nd = model.dofs();
     Eigen::MatrixXd K(nd, nd);
     Eigen::VectorXd unit = Eigen::VectorXd::Zero(nd), col(nd);
@@ -145,7 +154,7 @@ inline Eigen::MatrixXd stiffnessMatrix(const Model& model) {
 
 /// Static solution of the static-linear variant: K q = Q(t).
 inline Eigen::VectorXd staticDeflection(const Model& model, double t = 0.0) {
-    const Eigen::MatrixXd K = stiffnessMatrix(model);
+    const Eigen::MatrixXd K = probedStiffness(model);
     Eigen::VectorXd Q(model.dofs());
     model.externalLoads(t, Q.data());
     // K spans many decades (axial springs against bending of thin sections): refine the

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
-#include "view/method_step.hpp"
 #include "view/model_checks.hpp"
 #include "view/playback.hpp"
 #include "view/solver_worker.hpp"
@@ -83,6 +82,12 @@ TEST(ModelChecks, FiguresOfThePaperLink) {
     EXPECT_NEAR(f.peakJointRate, 6.0, 1e-6);
 }
 
+// The step the model panel proposes when the method changes from `previous` (rfem::proposeStep
+// with the panel's figures).
+double stepForMethod(const Scene& scene, const std::string& previous, const ModelFigures& f) {
+    return proposeStep(scene.solver, test::methodNamed(previous), scene.time, {f.omegaFirst, f.omegaMax});
+}
+
 // Switching methods in the panel on the spin-up (written for gauss6's 40 ms steps): each method
 // gets a dt that the solver accepts and that runs, and a valid dt is kept.
 TEST(MethodStep, EachMethodGetsAStepItCanRun) {
@@ -90,9 +95,9 @@ TEST(MethodStep, EachMethodGetsAStepItCanRun) {
     const Model model(scene.model);
     const ModelFigures f = computeModelFigures(model, scene);
     const double interval = scene.time.outputInterval;
-    std::string previous = scene.solver.method;
+    std::string previous = methodName(scene.solver.method);
     for (const std::string method : {"newmark", "rk4", "gauss6", "rk4", "radau5", "newmark", "dopri5", "gauss6"}) {
-        scene.solver.method = method;
+        scene.solver.method = test::methodNamed(method);
         scene.solver.dt = stepForMethod(scene, previous, f);
         previous = method;
         if (method == "rk4") {
@@ -112,16 +117,16 @@ TEST(MethodStep, EachMethodGetsAStepItCanRun) {
 TEST(MethodStep, AValidStepIsKept) {
     Scene scene = loadScene(test::scenePath("spinup.toml"), {"solver.method=newmark", "solver.dt=2e-4"});
     const ModelFigures f = computeModelFigures(Model(scene.model), scene);
-    scene.solver.method = "rk4";
+    scene.solver.method = Method::Rk4;
     EXPECT_EQ(stepForMethod(scene, "newmark", f), 2e-4);  // below rk4's limit of 3.8e-4 s
     scene.solver.dt = 1e-3;
     EXPECT_NEAR(stepForMethod(scene, "newmark", f), kExplicitStepFraction * rk4StabilityLimit(f.omegaMax), 1e-15);
-    scene.solver.method = "newmark";
+    scene.solver.method = Method::Newmark;
     EXPECT_EQ(stepForMethod(scene, "rk4", f), 1e-3);
-    scene.solver.method = "radau5";
+    scene.solver.method = Method::Radau5;
     scene.solver.dt = 0.07;
     EXPECT_EQ(stepForMethod(scene, "gauss6", f), 0.07);
-    scene.solver.method = "cvode-bdf";
+    scene.solver.method = Method::CvodeBdf;
     EXPECT_EQ(stepForMethod(scene, "radau5", f), 0.07) << "unused by adaptive methods: left as it is";
 }
 
@@ -146,7 +151,7 @@ TEST(ModelChecks, LowestFrequencyMatchesADenseEigenSolve) {
     const Eigen::VectorXd s = m.cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd A = s.asDiagonal() * (0.5 * (K + K.transpose())) * s.asDiagonal();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
-    EXPECT_NEAR(estimateOmegaFirst(model), std::sqrt(eig.eigenvalues()[0]), 1e-4 * std::sqrt(eig.eigenvalues()[0]));
+    EXPECT_NEAR(lowestFrequency(model), std::sqrt(eig.eigenvalues()[0]), 1e-4 * std::sqrt(eig.eigenvalues()[0]));
 }
 
 TEST(ModelChecks, WarningsForTheLinearVariantAndLargeRotations) {
@@ -159,7 +164,7 @@ TEST(ModelChecks, WarningsForTheLinearVariantAndLargeRotations) {
     EXPECT_NE(modelWarnings(scene, f, 0.01)[0].find("linear variant"), std::string::npos);
     EXPECT_EQ(modelWarnings(scene, f, 0.3).size(), 2u);
     scene.model.variant = Variant::Nonlinear;
-    scene.solver.method = "rk4";
+    scene.solver.method = Method::Rk4;
     scene.solver.dt = 10.0 * f.rk4Limit;
     ASSERT_EQ(modelWarnings(scene, f, 0.0).size(), 1u);
     EXPECT_NE(modelWarnings(scene, f, 0.0)[0].find("stability limit"), std::string::npos);
@@ -176,7 +181,7 @@ TEST(ModelChecks, LargeRotationsPointSmallAngleVariantsToTheExactOne) {
     EXPECT_TRUE(modelWarnings(scene, f, kSmallAngleLimit).empty()) << "at the limit itself";
     scene.model.variant = Variant::Exact;
     EXPECT_TRUE(modelWarnings(scene, f, 0.35).empty()) << "the exact variant has no small-angle range";
-    scene.solver.method = "modal";
+    scene.solver.method = Method::Modal;
     ASSERT_EQ(modelWarnings(scene, f, 0.0).size(), 1u);
     EXPECT_NE(modelWarnings(scene, f, 0.0)[0].find("cannot integrate"), std::string::npos);
 }

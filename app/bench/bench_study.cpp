@@ -18,7 +18,8 @@ BenchStatus statusOf(RunStatus s) {
         case RunStatus::Ok: return BenchStatus::Ok;
         case RunStatus::Diverged: return BenchStatus::Unstable;
         case RunStatus::Cancelled: return BenchStatus::Timeout;
-        case RunStatus::Failed: break;
+        case RunStatus::Failed:
+        case RunStatus::Invalid: break;
     }
     return BenchStatus::Failed;
 }

@@ -1,8 +1,8 @@
 # The viewer's logic without GL or ImGui: the solver hand-off and worker, camera input, playback,
 # profile edits and model checks. Built whenever the tests are, also with RFEM_BUILD_APP=OFF,
 # so that sanitizer builds (e.g. -DRFEM_SANITIZE=thread) can test the threads alone.
-# Pure pieces (no threads): model figures and warnings, profile edits, the dt proposal, camera input.
-add_library(rfem_view_figures STATIC model_checks.cpp profile_editing.cpp method_step.cpp orbit_camera_input.cpp)
+# Pure pieces (no threads): model figures and warnings, profile edits, camera input.
+add_library(rfem_view_figures STATIC model_checks.cpp profile_editing.cpp orbit_camera_input.cpp)
 target_include_directories(rfem_view_figures PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(rfem_view_figures PUBLIC rfem_solver PRIVATE rfem_warnings)
 

@@ -13,18 +13,14 @@ namespace rfem::view {
 
 struct ModelFigures {
     int dofs = 0;                 ///< 6n generalised coordinates.
-    double omegaMax = 0.0;        ///< Highest natural frequency [rad/s] (rfem::estimateOmegaMax).
+    double omegaMax = 0.0;        ///< Highest natural frequency [rad/s] (rfem::highestFrequency).
     double rk4Limit = 0.0;        ///< Largest stable RK4 step 2√2/ω_max [s] (0 for a rigid link).
-    double omegaFirst = 0.0;      ///< Lowest natural frequency of the clamped, resting link [rad/s].
+    double omegaFirst = 0.0;      ///< Lowest natural frequency of the clamped, resting link [rad/s] (rfem::lowestFrequency).
     double peakJointRate = 0.0;   ///< Largest |ψ̇| of the rotary joints over the run [rad/s].
 };
 
 /// Figures of a compiled model for its scene. Costs a few sparse solves: call on change only.
 ModelFigures computeModelFigures(const Model& model, const Scene& scene);
-
-/// Lowest natural frequency of the link (undamped, non-rotating) by inverse iteration on the
-/// banded stiffness, probed from Model::elasticForces [rad/s]. 0 for a rigid link.
-double estimateOmegaFirst(const Model& model);
 
 /// Largest |φ| of any RFE over the samples (bending and twist rotations) [rad].
 double peakRotation(const std::vector<SharedSample>& samples);

@@ -5,69 +5,109 @@
 #include <algorithm>
 #include <string>
 
-#include "rfem/integrators.hpp"
-#include "view/method_step.hpp"
+#include "rfem/analysis.hpp"
+#include "rfem/validation.hpp"
 #include "view/model_checks.hpp"
 
 namespace rfem::view {
 namespace {
 
-const Variant kVariants[] = {Variant::StaticLinear, Variant::StaticNonlinear, Variant::Linear, Variant::Nonlinear,
-                             Variant::Rigid, Variant::Exact};
+/// The viewer keeps every sample of a run: a longer end time is refused here (a resource
+/// limit of the viewer, not a range of the scene).
+constexpr double kViewerMaxEndTime = 1e5;
+
+/// The problem validate() finds with `key` in `scene`, or "".
+std::string problemWith(const Scene& scene, const std::string& key) {
+    for (const ValidationProblem& p : validate(scene.model, scene.solver, scene.time))
+        if (p.key == key) return p.key + ": " + p.message;
+    return "";
+}
 
 /// A number field that reports a change only when the edit is complete (Enter or focus
-/// lost), so that typing "1e-6" does not start a run per keystroke.
-bool inputDouble(const char* label, double& value, const char* format, double lo, double hi) {
+/// lost), so that typing "1e-6" does not start a run per keystroke, and only when validate()
+/// accepts it (the ranges of the scene files); a refused edit is kept in `refused`.
+bool inputDouble(Scene& scene, const char* label, const char* key, double& value, const char* format,
+                 std::string& refused) {
     double edited = value;
     if (!ImGui::InputDouble(label, &edited, 0.0, 0.0, format, ImGuiInputTextFlags_EnterReturnsTrue)) return false;
-    edited = std::clamp(edited, lo, hi);
     if (edited == value) return false;
+    const double previous = value;
     value = edited;
-    return true;
+    refused = problemWith(scene, key);
+    if (refused.empty()) return true;
+    value = previous;
+    return false;
 }
 
 }  // namespace
 
 bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotationRad) {
+    static std::string refused;  // the last edit validate() refused, shown until the next edit
     bool changed = false;
     int n = scene.model.n;
-    if (ImGui::InputInt("n (RFEs)", &n, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) && std::clamp(n, 0, 5000) != scene.model.n) {
-        n = std::clamp(n, 0, 5000);
+    if (ImGui::InputInt("n (RFEs)", &n, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) && n != scene.model.n) {
+        const int previous = scene.model.n;
         scene.model.n = n;
-        if (n == 0) scene.model.variant = Variant::Rigid;
-        changed = true;
+        refused = problemWith(scene, "beam.n");
+        if (!refused.empty()) {
+            scene.model.n = previous;
+        } else {
+            if (n == 0) scene.model.variant = Variant::Rigid;
+            changed = true;
+        }
     }
 
-    int variant = static_cast<int>(std::find(std::begin(kVariants), std::end(kVariants), scene.model.variant) -
-                                   std::begin(kVariants));
+    const std::vector<VariantInfo>& variants = variantRegistry();
+    int variant = static_cast<int>(std::find_if(variants.begin(), variants.end(),
+                                                [&](const VariantInfo& v) { return v.variant == scene.model.variant; }) -
+                                   variants.begin());
     std::string variantItems;
-    for (Variant v : kVariants) variantItems += variantName(v) + '\0';
-    if (ImGui::Combo("variant", &variant, variantItems.c_str())) {
-        scene.model.variant = kVariants[variant];
+    for (const VariantInfo& v : variants) variantItems += std::string(v.name) + '\0';
+    if (ImGui::Combo("variant", &variant, variantItems.c_str()) && variant < static_cast<int>(variants.size())) {
+        scene.model.variant = variants[static_cast<size_t>(variant)].variant;
         changed = true;
     }
 
-    const std::vector<std::string> methods = methodNames();
-    int method = static_cast<int>(std::find(methods.begin(), methods.end(), scene.solver.method) - methods.begin());
+    const std::vector<MethodInfo>& methods = methodRegistry();
+    int method = static_cast<int>(std::find_if(methods.begin(), methods.end(),
+                                               [&](const MethodInfo& m) { return m.method == scene.solver.method; }) -
+                                  methods.begin());
     std::string methodItems;
-    for (const std::string& m : methods) methodItems += m + '\0';
+    for (const MethodInfo& m : methods) methodItems += std::string(m.name) + '\0';
     if (ImGui::Combo("method", &method, methodItems.c_str()) && method < static_cast<int>(methods.size())) {
-        const std::string previous = scene.solver.method;
-        scene.solver.method = methods[method];
-        scene.solver.dt = stepForMethod(scene, previous, results.figures);
+        const Method previous = scene.solver.method;
+        scene.solver.method = methods[static_cast<size_t>(method)].method;
+        const ModelFigures& f = results.figures;
+        scene.solver.dt = proposeStep(scene.solver, previous, scene.time, {f.omegaFirst, f.omegaMax});
         changed = true;
     }
     if (stepsSpanOutputs(scene.solver.method)) {
-        changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.end);
-        changed |= inputDouble("Newton rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);
-        changed |= inputDouble("Newton atol", scene.solver.atol, "%.3g", 1e-16, 0.5);
+        changed |= inputDouble(scene, "dt [s]", "solver.dt", scene.solver.dt, "%.3g", refused);
+        changed |= inputDouble(scene, "Newton rtol", "solver.rtol", scene.solver.rtol, "%.3g", refused);
+        changed |= inputDouble(scene, "Newton atol", "solver.atol", scene.solver.atol, "%.3g", refused);
     } else if (stepsWithinOutputInterval(scene.solver)) {
-        changed |= inputDouble("dt [s]", scene.solver.dt, "%.3g", 1e-9, scene.time.outputInterval);
+        changed |= inputDouble(scene, "dt [s]", "solver.dt", scene.solver.dt, "%.3g", refused);
     } else {
-        changed |= inputDouble("rtol", scene.solver.rtol, "%.3g", 1e-14, 0.5);
-        changed |= inputDouble("atol", scene.solver.atol, "%.3g", 1e-16, 0.5);
+        changed |= inputDouble(scene, "rtol", "solver.rtol", scene.solver.rtol, "%.3g", refused);
+        changed |= inputDouble(scene, "atol", "solver.atol", scene.solver.atol, "%.3g", refused);
     }
-    changed |= inputDouble("end time [s]", scene.time.end, "%.4g", scene.time.outputInterval, 1e5);
+    const double endBefore = scene.time.end;
+    if (inputDouble(scene, "end time [s]", "time.end", scene.time.end, "%.4g", refused)) {
+        if (scene.time.end > kViewerMaxEndTime) {
+            refused = "time.end: the viewer keeps every sample: at most " + std::to_string(kViewerMaxEndTime) + " s here";
+            scene.time.end = endBefore;
+        } else if (const std::string p = problemWith(scene, "time.output_dt"); !p.empty()) {
+            refused = p;  // the output interval must stay within the run
+            scene.time.end = endBefore;
+        } else {
+            changed = true;
+        }
+    }
+    if (!refused.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("not taken: %s", refused.c_str());
+        ImGui::PopStyleColor();
+    }
 
     ImGui::Separator();
     const ModelFigures& f = results.figures;

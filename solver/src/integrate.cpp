@@ -6,8 +6,10 @@
 #include <ctime>
 #include <sstream>
 
+#include "rfem/analysis.hpp"
+#include "rfem/simulation.hpp"
+#include "rfem/validation.hpp"
 #include "scratch_buffer.hpp"
-#include "stepper.hpp"
 
 namespace rfem {
 namespace {
@@ -62,7 +64,7 @@ bool largestGrowthRate(const Model& model, double t, const std::vector<double>& 
 void diagnoseDivergence(const Model& model, const SolverOptions& options, const Sample& bad, const Sample& lastGood,
                         const std::vector<double>& lastGoodState, double limit, const RunStats& stats, RunResult& result) {
     std::ostringstream msg;
-    msg << "the solution diverged (" << options.method << ") at t = " << bad.t << " s, step " << stats.steps
+    msg << "the solution diverged (" << methodName(options.method) << ") at t = " << bad.t << " s, step " << stats.steps
         << ", last step size " << stats.lastStepSize << " s: ";
     if (!std::isfinite(bad.tip.U2 + bad.tip.U3 + bad.tip.theta + bad.tip.U))
         msg << "the state is no longer finite. ";
@@ -72,9 +74,9 @@ void diagnoseDivergence(const Model& model, const SolverOptions& options, const 
     msg << "Last good output: t = " << lastGood.t << " s. ";
     result.cause = FailureCause::Unknown;
     if (fixedStepExplicit(options)) {
-        const double omega = estimateOmegaMax(model), dtLimit = explicitStabilityLimit(options, omega);
+        const double omega = highestFrequency(model), dtLimit = explicitStabilityLimit(options, omega);
         if (stats.lastStepSize > dtLimit) {
-            msg << "Cause: numerical instability: the step " << stats.lastStepSize << " s is above the " << options.method
+            msg << "Cause: numerical instability: the step " << stats.lastStepSize << " s is above the " << methodName(options.method)
                 << " stability limit " << dtLimit << " s (ω_max = " << omega
                 << " rad/s); use solver.dt below it or an implicit method.";
             result.cause = FailureCause::ExplicitStepTooLarge;
@@ -107,6 +109,7 @@ std::string statusName(RunStatus s) {
         case RunStatus::Diverged: return "diverged";
         case RunStatus::Failed: return "failed";
         case RunStatus::Cancelled: return "cancelled";
+        case RunStatus::Invalid: return "invalid";
     }
     return "?";
 }
@@ -123,44 +126,6 @@ std::string causeName(FailureCause c) {
 }
 
 
-double rk4StabilityLimit(double omegaMax) { return 2.0 * std::sqrt(2.0) / omegaMax; }
-
-// DOPRI5's stability region reaches the imaginary axis to about 3.3
-double explicitStabilityLimit(const SolverOptions& o, double omegaMax) {
-    return o.method == "rk4" ? rk4StabilityLimit(omegaMax) : 3.3 / omegaMax;
-}
-
-double estimateOmegaMax(const Model& model) {
-    const int nd = model.dofs();
-    if (nd == 0) return 0.0;
-    const LinkDivision& div = model.division();
-    // power iteration on the symmetric M^{-1/2} K M^{-1/2}, K applied matrix-free
-    Eigen::VectorXd invSqrtM(nd);
-    for (int i = 0; i < model.rfeCount(); ++i) {
-        const RigidElement& el = div.elements[i + 1];
-        invSqrtM.segment<6>(6 * i) = massDiagonal(el).cwiseSqrt().cwiseInverse();
-    }
-    Eigen::VectorXd x = Eigen::VectorXd::Ones(nd), Kx(nd), q(nd);
-    for (int k = 0; k < nd; ++k) x[k] = 1.0 + 0.37 * std::sin(1.3 * k);  // no symmetry
-    x.normalize();
-    double lambda = 0.0;
-    // the elastic forces of the linear part only: Ω vanishes at q → 0 scale, so use a tiny q
-    const double scale = 1e-12;
-    for (int it = 0; it < 500; ++it) {
-        q = scale * invSqrtM.cwiseProduct(x);
-        model.elasticForces(q.data(), Kx.data());
-        Kx = invSqrtM.cwiseProduct(Kx) / scale;
-        const double next = x.dot(Kx);
-        x = Kx.normalized();
-        if (it > 20 && std::abs(next - lambda) < 1e-10 * std::abs(next)) {
-            lambda = next;
-            break;
-        }
-        lambda = next;
-    }
-    return std::sqrt(std::max(lambda, 0.0));
-}
-
 RunResult integrate(const Model& model, const SolverOptions& options, const TimeGrid& grid,
                     const RunControl& control) {
     const bool keepStates = control.keepStates;
@@ -169,29 +134,31 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     RunResult result;
     result.method = options.method;
     const double cpuStart = threadCpuSeconds();
+    const std::vector<ValidationProblem> problems = validate(model.definition(), options, grid);
+    if (!problems.empty()) {
+        result.status = RunStatus::Invalid;
+        result.message = describeProblems(problems);
+        return result;
+    }
     // the exact variant may curl up: its tip can be up to 2L from its undeformed place
     const double defaultLimit = (model.variant() == Variant::Exact ? 3.0 : 1.0) * model.division().length;
     const double limit = options.divergenceLimit > 0.0 ? options.divergenceLimit : defaultLimit;
-    std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
-    if (!control.initialState.empty()) {
-        if (control.initialState.size() != y.size()) {
-            result.status = RunStatus::Failed;
-            result.message = "initial state has " + std::to_string(control.initialState.size()) +
-                             " values; the model has " + std::to_string(y.size()) + " states";
-            return result;
-        }
-        y = control.initialState;
+    if (!control.initialState.empty() && control.initialState.size() != static_cast<size_t>(model.stateSize())) {
+        result.status = RunStatus::Failed;
+        result.message = "initial state has " + std::to_string(control.initialState.size()) +
+                         " values; the model has " + std::to_string(model.stateSize()) + " states";
+        return result;
     }
 
     if (options.checkStability && fixedStepExplicit(options) && model.stateSize() > 0) {
-        const double omega = estimateOmegaMax(model), dtLimit = explicitStabilityLimit(options, omega);
+        const double omega = highestFrequency(model), dtLimit = explicitStabilityLimit(options, omega);
         const double dt = grid.outputInterval / std::max(1.0, std::ceil(grid.outputInterval / options.dt - 1e-9));
         result.omegaMax = omega;
         result.stabilityLimit = dtLimit;
         if (dt > dtLimit) {
             std::ostringstream msg;
-            msg << options.method << " with dt = " << dt << " s would be unstable: the stability limit is " << dtLimit
-                << " s (" << (options.method == "rk4" ? "2√2" : "3.3") << "/ω_max, ω_max = " << omega
+            msg << methodName(options.method) << " with dt = " << dt << " s would be unstable: the stability limit is " << dtLimit
+                << " s (" << methodInfo(options.method).stabilityFormula << "/ω_max, ω_max = " << omega
                 << " rad/s). Remedy: solver.dt below " << dtLimit << " s, or an implicit method (newmark, cvode-bdf).";
             result.status = RunStatus::Failed;
             result.cause = FailureCause::ExplicitStepTooLarge;
@@ -200,35 +167,21 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         }
     }
 
-    std::unique_ptr<Stepper> stepper;
+    std::unique_ptr<Simulation> simulation;
     try {
-        if (model.stateSize() > 0) {
-            if (options.method == "rk4")
-                stepper = makeRk4Stepper(model, options, grid.outputInterval);
-            else if (options.method == "dopri5")
-                stepper = makeDopri5Stepper(model, options, grid.outputInterval, y.data());
-            else if (options.method == "newmark")
-                stepper = makeNewmarkStepper(model, options, grid.outputInterval, y.data());
-            else if (options.method == "gauss6" || options.method == "radau5")
-                stepper = makeCollocationStepper(model, options, grid.outputInterval, y.data());
-            else if (options.method == "modal")
-                stepper = makeModalStepper(model, options, grid.outputInterval, y.data());
-            else if (options.method == "arkode-dirk")
-                stepper = makeArkodeDirkStepper(model, options, y.data());
-            else if (options.method == "cvode-bdf")
-                stepper = makeCvodeBdfStepper(model, options, y.data());
-            else
-                throw StepperFailure("unknown method '" + options.method + "'", 0.0);
-        }
-    } catch (const StepperFailure& f) {
+        simulation = std::make_unique<Simulation>(model, options, grid.outputInterval, 0.0, control.initialState);
+    } catch (const IntegrationError& f) {
         result.status = RunStatus::Failed;
         result.cause = FailureCause::SolverFailure;
         result.message = f.what();
         return result;
     }
+    const bool stepping = model.stateSize() > 0;
+    const std::vector<double>& y = simulation->state();
 
     std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
     long reparametrizations = 0;
+    // validate() bounds the ratio, so the count fits
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
     // the last accepted sample: the back of result.samples, or `latest` when they are not kept
     const bool keep = control.keepSamples;
@@ -246,40 +199,36 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             break;
         }
         const double tout = std::min(grid.end, static_cast<double>(k) * grid.outputInterval);
-        if (stepper) {
-            try {
-                stepper->advanceTo(tout, y.data());
-            } catch (const StepperFailure& f) {
-                result.status = RunStatus::Failed;
-                result.cause = FailureCause::SolverFailure;
-                std::ostringstream msg;
-                msg << f.what() << " (t = " << f.t << " s after " << stepper->stats().steps
-                    << " steps; last good output t = " << last().t << " s)";
-                if (model.variant() == Variant::Linear)
-                    msg << ". Suspected cause: the linear variant is physically unstable under this base motion.";
-                result.message = msg.str();
-                break;
-            }
+        try {
+            simulation->advanceTo(tout);
+        } catch (const IntegrationError& f) {
+            result.status = RunStatus::Failed;
+            result.cause = FailureCause::SolverFailure;
+            std::ostringstream msg;
+            msg << f.what() << " (t = " << f.time() << " s after " << simulation->stats().steps
+                << " steps; last good output t = " << last().t << " s)";
+            if (model.variant() == Variant::Linear)
+                msg << ". Suspected cause: the linear variant is physically unstable under this base motion.";
+            result.message = msg.str();
+            break;
         }
-        if (stepper && model.reparametrize(y.data())) {
+        if (stepping) {
             try {
-                stepper->restartFrom(tout, y.data());
-            } catch (const StepperFailure& f) {
+                if (simulation->reparametrize()) ++reparametrizations;
+            } catch (const IntegrationError& f) {
                 result.status = RunStatus::Failed;
                 result.cause = FailureCause::SolverFailure;
-                result.message = options.method + ": an element turned by more than 5π/4, and its rotation vector was "
-                                 "re-expressed at t = " + std::to_string(tout) + " s, but " + f.what();
+                result.message = methodName(options.method) + ": an element turned by more than 5π/4, and its rotation "
+                                 "vector was re-expressed at t = " + std::to_string(tout) + " s, but " + f.what();
                 break;
             }
-            ++reparametrizations;
         }
         const bool finite = finiteState(y);
         Sample s = makeSample(model, tout, y, keepStates);
         const double tipDisplacement = std::hypot(s.tip.U2, s.tip.U3, s.tip.U);
         if (!finite || !(tipDisplacement <= limit)) {
-            const RunStats st = stepper ? stepper->stats() : RunStats{};
             result.status = RunStatus::Diverged;
-            diagnoseDivergence(model, options, s, last(), lastGood, limit, st, result);
+            diagnoseDivergence(model, options, s, last(), lastGood, limit, simulation->stats(), result);
             break;
         }
         lastGood = y;
@@ -289,7 +238,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             latest = std::move(s);
         if (onSample) onSample(last());
     }
-    if (stepper) result.stats = stepper->stats();
+    result.stats = simulation->stats();
     result.stats.reparametrizations = reparametrizations;
     result.stats.cpuSeconds = threadCpuSeconds() - cpuStart;
     return result;

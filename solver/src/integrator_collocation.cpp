@@ -398,7 +398,7 @@ private:
 
 std::unique_ptr<Stepper> makeCollocationStepper(const Model& model, const SolverOptions& options,
                                                 double outputInterval, const double* y0) {
-    const CollocationMethod& method = options.method == "radau5" ? radauIIA() : gaussLegendre();
+    const CollocationMethod& method = options.method == Method::Radau5 ? radauIIA() : gaussLegendre();
     return std::make_unique<CollocationStepper>(method, model, options, outputInterval, y0);
 }
 

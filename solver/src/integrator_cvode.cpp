@@ -44,7 +44,7 @@ public:
         check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
         check(CVodeSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "CVodeSetMaxNumSteps");
         check(CVodeSetMaxOrd(mem, options.maxOrder), "CVodeSetMaxOrd");
-        if (options.jacobian == "analytic") {
+        if (options.jacobian == JacobianKind::Analytic) {
             IntegratorProbe probe;
             probe.gamma = [mem](double& g) { return CVodeGetCurrentGamma(mem, &g); };
             probe.time = [mem](double& t) { return CVodeGetCurrentTime(mem, &t); };

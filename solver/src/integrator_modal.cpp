@@ -5,15 +5,16 @@
 // above ω_m removes the stiffness, so steps are limited by accuracy, not by ω_max; what it
 // costs is the truncation error, which `rfem run` reports and `rfem bench` charts against the
 // full model.
-#include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 #include <sstream>
 
+#include "rfem/analysis.hpp"
 #include "stepper.hpp"
 
 namespace rfem {
 namespace {
 
-constexpr int kMaxModalDofs = 1200;  // dense eigen-decomposition: n ≤ 200
+constexpr int kMaxModalDofs = 6 * kMaxDenseModesRfes;
 
 class ModalStepper final : public Stepper {
 public:
@@ -29,15 +30,9 @@ public:
         if (m_ < 1) throw StepperFailure("modal: solver.modes must be ≥ 1", 0.0);
         if (model.variant() == Variant::Exact)
             throw StepperFailure("modal: the modes are those of the small-deflection model; the exact variant needs "
-                                 "another method (" + methodNamesOtherThan("modal") + ")", 0.0);
+                                 "another method (" + methodNamesOtherThan(Method::Modal) + ")", 0.0);
         buildBasis();
-        // initial modal coordinates by mass-weighted projection: η = Φᵀ M q
-        std::vector<double> z0(2 * static_cast<size_t>(m_));
-        Eigen::VectorXd q(dofs_), v(dofs_);
-        for (int i = 0; i < dofs_ / 6; ++i)
-            for (int j = 0; j < 6; ++j) q[6 * i + j] = y0[12 * i + j], v[6 * i + j] = y0[12 * i + 6 + j];
-        Eigen::Map<Eigen::VectorXd>(z0.data(), m_) = phiTM_ * q;
-        Eigen::Map<Eigen::VectorXd>(z0.data() + m_, m_) = phiTM_ * v;
+        const std::vector<double> z0 = project(y0);
         y_.resize(2 * static_cast<size_t>(dofs_));
         ydot_.resize(y_.size());
         inner_ = makeDopri5Stepper([this](double t, const double* z, double* zdot) { reducedRhs(t, z, zdot); },
@@ -52,27 +47,27 @@ public:
 
     RunStats stats() const override { return inner_->stats(); }
 
+    void restartFrom(double t, const double* y) override {
+        z_ = project(y);
+        inner_->restartFrom(t, z_.data());
+    }
+
 private:
+    // modal coordinates of a state by mass-weighted projection: η = Φᵀ M q, η̇ = Φᵀ M q̇
+    std::vector<double> project(const double* y) const {
+        std::vector<double> z(2 * static_cast<size_t>(m_));
+        Eigen::VectorXd q(dofs_), v(dofs_);
+        for (int i = 0; i < dofs_ / 6; ++i)
+            for (int j = 0; j < 6; ++j) q[6 * i + j] = y[12 * i + j], v[6 * i + j] = y[12 * i + 6 + j];
+        Eigen::Map<Eigen::VectorXd>(z.data(), m_) = phiTM_ * q;
+        Eigen::Map<Eigen::VectorXd>(z.data() + m_, m_) = phiTM_ * v;
+        return z;
+    }
+
     void buildBasis() {
-        // K column by column from the elastic forces of tiny unit displacements (Ω scales out)
-        Eigen::MatrixXd K(dofs_, dofs_);
-        Eigen::VectorXd unit = Eigen::VectorXd::Zero(dofs_), col(dofs_);
-        const double scale = 1e-30;
-        for (int c = 0; c < dofs_; ++c) {
-            unit.setZero();
-            unit[c] = scale;
-            model_.elasticForces(unit.data(), col.data());
-            K.col(c) = col / scale;
-        }
-        Eigen::VectorXd M(dofs_);
-        for (int i = 0; i < dofs_ / 6; ++i) {
-            M.segment<6>(6 * i) = massDiagonal(model_.division().elements[i + 1]);
-        }
-        const Eigen::VectorXd invSqrtM = M.cwiseSqrt().cwiseInverse();
-        const Eigen::MatrixXd A = invSqrtM.asDiagonal() * (0.5 * (K + K.transpose())) * invSqrtM.asDiagonal();
-        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
-        phi_ = invSqrtM.asDiagonal() * es.eigenvectors().leftCols(m_);  // ΦᵀMΦ = I
-        phiTM_ = phi_.transpose() * M.asDiagonal();
+        const NaturalModes modes = naturalModes(model_, m_);
+        phi_ = modes.shapes;  // ΦᵀMΦ = I
+        phiTM_ = phi_.transpose() * massDiagonal(model_).asDiagonal();
     }
 
     void reconstruct(const double* z, double* y) const {

@@ -29,7 +29,8 @@ public:
     }
 
     RunStats stats() const override { return stats_; }
-    void restartFrom(double, const double*) override {}  // keeps no memory: y comes with each call
+    // keeps no memory but the time: y comes with each call
+    void restartFrom(double t, const double*) override { t_ = t; }
 
 private:
     void step(double h, double* y) {

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "rfem/scene.hpp"
+#include "rfem/validation.hpp"
 #include "toml_shield.hpp"
 
 namespace rfem {
@@ -128,31 +129,18 @@ std::string printed(const toml::node& node) {
     return s;
 }
 
-// A range a number must lie in, with its unit, for messages such as "must be > 0 Pa".
-struct Range {
-    double lo = -INFINITY, hi = INFINITY;
-    bool loOpen = false, hiOpen = false;
-    const char* unit = "";
-
-    bool contains(double v) const {
-        return std::isfinite(v) && (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
-    }
-    std::string describe() const {
-        std::string u = *unit ? std::string(" ") + unit : "";
-        if (std::isinf(lo) && std::isinf(hi)) return "a finite number" + u;
-        if (std::isinf(hi)) return std::string("a finite number ") + (loOpen ? "> " : "≥ ") + formatNumber(lo) + u;
-        if (std::isinf(lo)) return std::string("a finite number ") + (hiOpen ? "< " : "≤ ") + formatNumber(hi) + u;
-        return std::string("a number in ") + (loOpen ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
-               (hiOpen ? ")" : "]") + u;
-    }
-};
-Range positive(const char* unit) { return {0.0, INFINITY, true, false, unit}; }
-Range nonNegative(const char* unit) { return {0.0, INFINITY, false, false, unit}; }
-Range any(const char* unit) { return {-INFINITY, INFINITY, false, false, unit}; }
+// Splits "beam.segments[0].E" into ["beam", "segments", "[0]", "E"] (defined below).
+std::string splitPath(const std::string& path, std::vector<std::string>& parts);
 
 class Reader {
 public:
-    Reader(std::string file, const std::set<std::string>& overridden) : file_(std::move(file)), overridden_(overridden) {}
+    // `scene` is the scene being read: some ranges depend on what was read before (validation.hpp)
+    Reader(std::string file, const std::set<std::string>& overridden, const Scene& scene)
+        : file_(std::move(file)), overridden_(overridden), scene_(scene) {}
+
+    ValueRange range(const std::string& key) const {
+        return parameterRange(key, scene_.model, scene_.solver, scene_.time);
+    }
 
     [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& message) const {
         failAt(node, node, key, message);
@@ -182,6 +170,27 @@ public:
         }
         const std::string shown = value ? " = " + printed(*value) : "";
         throw SceneError(where, line, column, key, (shown.empty() ? "" : "value" + shown + ": ") + message);
+    }
+
+    // A problem found by validate(): at the node of its key, or of the nearest parent that the
+    // file has (a key left at its default has no node of its own).
+    [[noreturn]] void failProblem(const toml::table& root, const ValidationProblem& problem) const {
+        std::vector<std::string> parts;
+        splitPath(problem.key, parts);
+        const toml::node* node = &root;
+        const toml::node* value = nullptr;
+        for (size_t i = 0; i < parts.size(); ++i) {
+            const toml::node* next = nullptr;
+            if (parts[i].front() == '[') {
+                if (const toml::array* a = node->as_array()) next = a->get(std::stoul(parts[i].substr(1)));
+            } else if (const toml::table* t = node->as_table()) {
+                next = t->get(parts[i]);
+            }
+            if (!next) break;
+            node = next;
+            if (i + 1 == parts.size()) value = next;
+        }
+        failAt(value, node, problem.key, problem.message);
     }
 
     // Unknown keys are errors, with the nearest known key as a suggestion.
@@ -216,10 +225,10 @@ public:
         return n->as_table();
     }
 
-    double number(const toml::table& t, const std::string& path, const char* key, const Range& range,
-                  const double* fallback) const {
+    double number(const toml::table& t, const std::string& path, const char* key, const double* fallback) const {
         const toml::node* n = t.get(key);
         const std::string full = join(path, key);
+        const ValueRange range = this->range(full);
         if (!n) {
             if (!fallback) failMissing(t, full, "missing required key; expected " + range.describe());
             return *fallback;
@@ -229,25 +238,25 @@ public:
         if (!range.contains(v)) fail(n, full, "must be " + range.describe());
         return v;
     }
-    double required(const toml::table& t, const std::string& path, const char* key, const Range& r) const {
-        return number(t, path, key, r, nullptr);
+    double required(const toml::table& t, const std::string& path, const char* key) const {
+        return number(t, path, key, nullptr);
     }
-    double optional(const toml::table& t, const std::string& path, const char* key, const Range& r, double def) const {
-        return number(t, path, key, r, &def);
+    double optional(const toml::table& t, const std::string& path, const char* key, double def) const {
+        return number(t, path, key, &def);
     }
 
-    long integer(const toml::table& t, const std::string& path, const char* key, long lo, long hi,
-                 const long* fallback) const {
+    long integer(const toml::table& t, const std::string& path, const char* key, const long* fallback) const {
         const toml::node* n = t.get(key);
         const std::string full = join(path, key);
-        const std::string valid = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        const ValueRange range = this->range(full);
+        const std::string valid = range.describe();
         if (!n) {
             if (!fallback) failMissing(t, full, "missing required key; expected " + valid);
             return *fallback;
         }
         if (!n->is_integer()) fail(n, full, "must be " + valid);
         const long v = static_cast<long>(n->value<int64_t>().value());
-        if (v < lo || v > hi) fail(n, full, "must be " + valid);
+        if (!range.contains(static_cast<double>(v))) fail(n, full, "must be " + valid);
         return v;
     }
 
@@ -285,7 +294,7 @@ public:
     }
 
     std::vector<double> numbers(const toml::table& t, const std::string& path, const char* key, size_t count,
-                                const Range& range, bool requiredKey) const {
+                                bool requiredKey) const {
         const toml::node* n = t.get(key);
         const std::string full = join(path, key);
         const std::string shape = count ? "an array of " + std::to_string(count) + " numbers" : "an array of numbers";
@@ -300,6 +309,7 @@ public:
         for (size_t i = 0; i < a.size(); ++i) {
             const toml::node& e = a[i];
             const std::string ek = full + "[" + std::to_string(i) + "]";
+            const ValueRange range = this->range(ek);
             if (!e.is_number()) fail(&e, ek, "must be " + range.describe());
             const double v = toDouble(e);
             if (!range.contains(v)) fail(&e, ek, "must be " + range.describe());
@@ -313,6 +323,7 @@ public:
 private:
     std::string file_;
     const std::set<std::string>& overridden_;
+    const Scene& scene_;
 };
 
 // An array of tables, possibly empty (--set loads=[] removes the loads; toml++ does not count
@@ -321,23 +332,21 @@ bool isListOfTables(const toml::node& n) {
     return n.is_array() && (n.as_array()->empty() || n.is_array_of_tables());
 }
 
-constexpr double kMaxRfes = 1'000'000;  // 12n states: beyond this the run does not fit in memory
-
 Segment readSegment(const Reader& r, const toml::table& t, const std::string& path) {
     r.checkKeys(t, path, {"length", "E", "G", "rho", "F", "J1", "J2", "kappa", "a1", "a2", "e", "retardation"});
     Segment s;
-    s.length = r.required(t, path, "length", positive("m"));
-    s.E = r.required(t, path, "E", positive("Pa"));
-    s.G = r.required(t, path, "G", positive("Pa"));
-    s.rho = r.required(t, path, "rho", positive("kg/m^3"));
-    s.F = r.required(t, path, "F", positive("m^2"));
-    s.J1 = r.required(t, path, "J1", positive("m^4"));
-    s.J2 = r.required(t, path, "J2", positive("m^4"));
-    s.kappa = r.required(t, path, "kappa", positive("m^4"));
-    s.a1 = r.optional(t, path, "a1", {1.0, INFINITY, false, false, "(shear form factor)"}, 1.0);
-    s.a2 = r.optional(t, path, "a2", {1.0, INFINITY, false, false, "(shear form factor)"}, 1.0);
-    s.e = r.optional(t, path, "e", any("m"), 0.0);
-    s.retardation = r.optional(t, path, "retardation", nonNegative("s"), 0.0);
+    s.length = r.required(t, path, "length");
+    s.E = r.required(t, path, "E");
+    s.G = r.required(t, path, "G");
+    s.rho = r.required(t, path, "rho");
+    s.F = r.required(t, path, "F");
+    s.J1 = r.required(t, path, "J1");
+    s.J2 = r.required(t, path, "J2");
+    s.kappa = r.required(t, path, "kappa");
+    s.a1 = r.optional(t, path, "a1", 1.0);
+    s.a2 = r.optional(t, path, "a2", 1.0);
+    s.e = r.optional(t, path, "e", 0.0);
+    s.retardation = r.optional(t, path, "retardation", 0.0);
     return s;
 }
 
@@ -347,37 +356,28 @@ JointProfile readProfile(const Reader& r, const toml::table& t, const std::strin
     if (kind == "constant") {
         r.checkKeys(t, path, {"kind", "value"});
         p.kind = JointProfile::Kind::Constant;
-        p.initial = r.optional(t, path, "value", any("rad or m"), 0.0);
+        p.initial = r.optional(t, path, "value", 0.0);
     } else if (kind == "cycloidal") {
         r.checkKeys(t, path, {"kind", "from", "to", "start", "duration"});
         p.kind = JointProfile::Kind::Cycloidal;
-        p.initial = r.required(t, path, "from", any("rad or m"));
-        p.final = r.required(t, path, "to", any("rad or m"));
-        p.start = r.optional(t, path, "start", nonNegative("s"), 0.0);
-        p.duration = r.required(t, path, "duration", positive("s"));
+        p.initial = r.required(t, path, "from");
+        p.final = r.required(t, path, "to");
+        p.start = r.optional(t, path, "start", 0.0);
+        p.duration = r.required(t, path, "duration");
     } else if (kind == "spin-up") {
         r.checkKeys(t, path, {"kind", "initial", "rate", "start", "duration"});
         p.kind = JointProfile::Kind::SpinUp;
-        p.initial = r.optional(t, path, "initial", any("rad or m"), 0.0);
-        p.rate = r.required(t, path, "rate", any("rad/s or m/s"));
-        p.start = r.optional(t, path, "start", nonNegative("s"), 0.0);
-        p.duration = r.required(t, path, "duration", positive("s"));
+        p.initial = r.optional(t, path, "initial", 0.0);
+        p.rate = r.required(t, path, "rate");
+        p.start = r.optional(t, path, "start", 0.0);
+        p.duration = r.required(t, path, "duration");
     } else {
         r.checkKeys(t, path, {"kind", "times", "values", "velocities", "accelerations"});
         p.kind = JointProfile::Kind::Keyframes;
-        p.times = r.numbers(t, path, "times", 0, nonNegative("s"), true);
-        p.values = r.numbers(t, path, "values", 0, any("rad or m"), true);
-        p.velocities = r.numbers(t, path, "velocities", 0, any("rad/s or m/s"), false);
-        p.accelerations = r.numbers(t, path, "accelerations", 0, any("rad/s^2 or m/s^2"), false);
-        const std::string problem = validateProfile(p);
-        if (!problem.empty()) {
-            // Point at the key at fault: a list whose length does not match the times, else the times.
-            const char* key = "times";
-            if (p.times.size() >= 2 && p.values.size() != p.times.size()) key = "values";
-            else if (!p.velocities.empty() && p.velocities.size() != p.times.size()) key = "velocities";
-            else if (!p.accelerations.empty() && p.accelerations.size() != p.times.size()) key = "accelerations";
-            r.fail(t.get(key), Reader::join(path, key), problem);
-        }
+        p.times = r.numbers(t, path, "times", 0, true);
+        p.values = r.numbers(t, path, "values", 0, true);
+        p.velocities = r.numbers(t, path, "velocities", 0, false);
+        p.accelerations = r.numbers(t, path, "accelerations", 0, false);
     }
     return p;
 }
@@ -398,10 +398,6 @@ Eigen::Matrix4d readRigidTransform(const Reader& r, const toml::table& t, const 
             T(i, j) = toDouble(e);
         }
     }
-    const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
-    const bool rigid = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9 && R.determinant() > 0.0 &&
-                       T.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
-    if (!rigid) r.fail(n, full, "must be " + shape + " whose 3×3 block is a rotation (orthonormal, det +1)");
     return T;
 }
 
@@ -421,10 +417,10 @@ BaseChain readBase(const Reader& r, const toml::table* t) {
             DhJoint j;
             j.type = r.choice(jt, jp, "type", {"rotary", "sliding"}, "rotary") == "rotary" ? DhJoint::Type::Rotary
                                                                                            : DhJoint::Type::Sliding;
-            j.a = r.optional(jt, jp, "a", any("m"), 0.0);
-            j.alpha = r.optional(jt, jp, "alpha", any("rad"), 0.0);
-            j.d = r.optional(jt, jp, "d", any("m"), 0.0);
-            j.theta = r.optional(jt, jp, "theta", any("rad"), 0.0);
+            j.a = r.optional(jt, jp, "a", 0.0);
+            j.alpha = r.optional(jt, jp, "alpha", 0.0);
+            j.d = r.optional(jt, jp, "d", 0.0);
+            j.theta = r.optional(jt, jp, "theta", 0.0);
             if (const toml::table* pt = r.table(jt, jp, "profile", false)) j.profile = readProfile(r, *pt, jp + ".profile");
             chain.joints.push_back(j);
         }
@@ -432,22 +428,22 @@ BaseChain readBase(const Reader& r, const toml::table* t) {
     return chain;
 }
 
-Scene readScene(const Reader& r, const toml::table& root) {
+// Reads `root` into `s`: the types and shapes of the keys here, every value against its range
+// of validation.hpp as it is read (some ranges depend on keys read before), then the checks
+// across keys by validate().
+void readScene(const Reader& r, const toml::table& root, Scene& s) {
     r.checkKeys(root, "", {"title", "time", "beam", "model", "damping", "loads", "solver", "base"});
-    Scene s;
     s.title = r.text(root, "", "title", "");
 
     const toml::table& time = *r.table(root, "", "time", true);
     r.checkKeys(time, "time", {"end", "output_dt"});
-    s.time.end = r.required(time, "time", "end", positive("s"));
+    s.time.end = r.required(time, "time", "end");
     // the default interval obeys the range it is read with: never beyond the end
-    s.time.outputInterval = r.optional(time, "time", "output_dt", {0.0, s.time.end, true, false, "s (≤ time.end)"},
-                                       std::min(0.01, s.time.end));
+    s.time.outputInterval = r.optional(time, "time", "output_dt", std::min(0.01, s.time.end));
 
     const toml::table& beam = *r.table(root, "", "beam", true);
     r.checkKeys(beam, "beam", {"n", "segments"});
-    const long maxN = static_cast<long>(kMaxRfes);
-    s.model.n = static_cast<int>(r.integer(beam, "beam", "n", 0, maxN, nullptr));
+    s.model.n = static_cast<int>(r.integer(beam, "beam", "n", nullptr));
     const toml::node* segs = beam.get("segments");
     if (!segs) r.failMissing(beam, "beam.segments", "missing: at least one [[beam.segments]] table");
     if (!segs->is_array_of_tables() || segs->as_array()->empty())
@@ -458,19 +454,16 @@ Scene readScene(const Reader& r, const toml::table& root) {
 
     if (const toml::table* model = r.table(root, "", "model", false)) {
         r.checkKeys(*model, "model", {"variant", "gravity"});
-        const std::string v = r.choice(*model, "model", "variant",
-                                       {"static-linear", "static-nonlinear", "linear", "nonlinear", "rigid", "exact"}, "nonlinear");
+        const std::string v = r.choice(*model, "model", "variant", variantNames(), variantName(s.model.variant));
         parseVariant(v, s.model.variant);
-        const std::vector<double> g = r.numbers(*model, "model", "gravity", 3, any("m/s^2"), false);
+        const std::vector<double> g = r.numbers(*model, "model", "gravity", 3, false);
         if (!g.empty()) s.model.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
     }
     if (const toml::table* d = r.table(root, "", "damping", false)) {
         r.checkKeys(*d, "damping", {"alpha", "beta"});
-        s.model.rayleigh.alpha = r.optional(*d, "damping", "alpha", nonNegative("1/s"), 0.0);
-        s.model.rayleigh.beta = r.optional(*d, "damping", "beta", nonNegative("s"), 0.0);
+        s.model.rayleigh.alpha = r.optional(*d, "damping", "alpha", 0.0);
+        s.model.rayleigh.beta = r.optional(*d, "damping", "beta", 0.0);
     }
-    double length = 0.0;
-    for (const Segment& g : s.model.segments) length += g.length;
     if (const toml::node* loads = root.get("loads")) {
         if (!isListOfTables(*loads)) r.fail(loads, "loads", "must be an array of tables [[loads]]");
         const toml::array& la = *loads->as_array();
@@ -479,9 +472,9 @@ Scene readScene(const Reader& r, const toml::table& root) {
             const std::string lp = "loads[" + std::to_string(i) + "]";
             r.checkKeys(lt, lp, {"x3", "force", "moment"});
             PointLoad load;
-            load.x3 = r.required(lt, lp, "x3", {0.0, length, false, false, "m (on the link, 0 to L)"});
-            const auto f = r.numbers(lt, lp, "force", 3, any("N"), false);
-            const auto m = r.numbers(lt, lp, "moment", 3, any("N m"), false);
+            load.x3 = r.required(lt, lp, "x3");
+            const auto f = r.numbers(lt, lp, "force", 3, false);
+            const auto m = r.numbers(lt, lp, "moment", 3, false);
             if (!f.empty()) load.force = Eigen::Vector3d(f[0], f[1], f[2]);
             if (!m.empty()) load.moment = Eigen::Vector3d(m[0], m[1], m[2]);
             s.model.loads.push_back(load);
@@ -491,43 +484,27 @@ Scene readScene(const Reader& r, const toml::table& root) {
     s.solver.dt = std::min(s.solver.dt, s.time.outputInterval);
     if (const toml::table* sol = r.table(root, "", "solver", false)) {
         r.checkKeys(*sol, "solver", {"method", "rtol", "atol", "dt", "jacobian", "max_order", "hht_alpha", "fixed_step", "modes", "check_stability", "max_steps", "divergence_limit"});
-        s.solver.method = r.choice(*sol, "solver", "method", methodNames(), s.solver.method);
-        const Range unit{0.0, 1.0, true, true, ""};
-        s.solver.rtol = r.optional(*sol, "solver", "rtol", unit, s.solver.rtol);
-        s.solver.atol = r.optional(*sol, "solver", "atol", unit, s.solver.atol);
-        // rk4, newmark and fixed-step dopri5 step at most one output interval; gauss6 and radau5
-        // interpolate between longer steps (even one longer than the run), and the adaptive
-        // methods do not use dt
+        parseMethod(r.choice(*sol, "solver", "method", methodNames(), methodName(s.solver.method)), s.solver.method);
+        s.solver.rtol = r.optional(*sol, "solver", "rtol", s.solver.rtol);
+        s.solver.atol = r.optional(*sol, "solver", "atol", s.solver.atol);
+        // the range of dt depends on how the method uses it (fixed_step for dopri5)
         s.solver.fixedStep = r.flag(*sol, "solver", "fixed_step", false);
-        const std::string& m = s.solver.method;
-        if (stepsWithinOutputInterval(s.solver)) {
-            // a scene written for gauss6 has a dt too long for these: say what to give instead
-            const std::string within =
-                "s (≤ time.output_dt: " + m + " steps at most one output interval; give it a dt of its own, e.g. " +
-                (m == "newmark" ? std::string("5e-4") : std::string("below the stability limit 2√2/ω_max that `rfem run` prints")) +
-                ", with --set solver.dt=...; gauss6 and radau5 take longer steps)";
-            s.solver.dt = r.optional(*sol, "solver", "dt", {0.0, s.time.outputInterval, true, false, within.c_str()},
-                                     s.solver.dt);
-        } else {
-            s.solver.dt = r.optional(*sol, "solver", "dt", positive("s"), s.solver.dt);
-        }
-        s.solver.jacobian = r.choice(*sol, "solver", "jacobian", {"analytic", "difference"}, s.solver.jacobian);
-        s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", {-1.0 / 3.0, 0.0, false, false, "(HHT-α)"}, 0.0);
+        s.solver.dt = r.optional(*sol, "solver", "dt", s.solver.dt);
+        parseJacobian(r.choice(*sol, "solver", "jacobian", jacobianNames(), jacobianName(s.solver.jacobian)),
+                      s.solver.jacobian);
+        s.solver.hhtAlpha = r.optional(*sol, "solver", "hht_alpha", 0.0);
         s.solver.checkStability = r.flag(*sol, "solver", "check_stability", true);
         const long defModes = s.solver.modes;
-        s.solver.modes = static_cast<int>(r.integer(*sol, "solver", "modes", 1, 6L * 200, &defModes));
+        s.solver.modes = static_cast<int>(r.integer(*sol, "solver", "modes", &defModes));
         const long defOrder = s.solver.maxOrder;
-        s.solver.maxOrder = static_cast<int>(r.integer(*sol, "solver", "max_order", 1, 5, &defOrder));
+        s.solver.maxOrder = static_cast<int>(r.integer(*sol, "solver", "max_order", &defOrder));
         const long defSteps = s.solver.maxSteps;
-        s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", 1, 1'000'000'000'000L, &defSteps);
-        s.solver.divergenceLimit = r.optional(*sol, "solver", "divergence_limit", nonNegative("m (0: link length)"), 0.0);
-        if (s.solver.method == "modal" && s.model.variant == Variant::Exact)
-            r.fail(sol->get("method"), "solver.method",
-                   "\"modal\" projects on the modes of the small-deflection model and cannot integrate "
-                   "model.variant = \"exact\"; valid with it: " + methodNamesOtherThan("modal"));
+        s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", &defSteps);
+        s.solver.divergenceLimit = r.optional(*sol, "solver", "divergence_limit", 0.0);
     }
     s.model.base = readBase(r, r.table(root, "", "base", false));
-    return s;
+    const std::vector<ValidationProblem> problems = validate(s.model, s.solver, s.time);
+    if (!problems.empty()) r.failProblem(root, problems.front());
 }
 
 // Splits "beam.segments[0].E" into ["beam", "segments", "[0]", "E"]. Returns an empty string,
@@ -703,8 +680,10 @@ Scene parseScene(const std::string& text, const std::string& sourceName, const s
     }
     std::set<std::string> overridden;
     for (const std::string& o : overrides) applyOverride(root, o, sourceName, overridden);
-    const Reader reader(sourceName, overridden);
-    return readScene(reader, root);
+    Scene scene;
+    const Reader reader(sourceName, overridden, scene);
+    readScene(reader, root, scene);
+    return scene;
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {

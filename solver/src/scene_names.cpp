@@ -1,52 +1,40 @@
-// The names scene files use for variants and methods, and how each method uses dt (model.hpp,
-// integrators.hpp), apart from the model and the integrators, so that the scene library stands
-// alone (solver/CMakeLists.txt).
-#include "rfem/integrators.hpp"
+// The rows of the variant registry (model.hpp), apart from the model so that the scene library
+// stands alone (solver/CMakeLists.txt).
 #include "rfem/model.hpp"
 
 namespace rfem {
-namespace {
 
-struct VariantSpelling {
-    Variant variant;
-    const char* name;
-};
-constexpr VariantSpelling kVariants[] = {
-    {Variant::StaticLinear, "static-linear"}, {Variant::StaticNonlinear, "static-nonlinear"},
-    {Variant::Linear, "linear"},              {Variant::Nonlinear, "nonlinear"},
-    {Variant::Rigid, "rigid"},                {Variant::Exact, "exact"},
-};
-
-}  // namespace
+const std::vector<VariantInfo>& variantRegistry() {
+    static const std::vector<VariantInfo> rows = {
+        {Variant::StaticLinear, "static-linear", "vibrations about a fixed base, K q only (B = C = F = Ω = 0)", false, true},
+        {Variant::StaticNonlinear, "static-nonlinear", "vibrations about a fixed base with Ω(q) (B = C = F = 0)", false, true},
+        {Variant::Linear, "linear", "moving base without Ω(q): no centrifugal stiffening", true, true},
+        {Variant::Nonlinear, "nonlinear", "all terms of the paper's equations (38)", true, true},
+        {Variant::Rigid, "rigid", "n = 0: the link moves rigidly with the base", true, true},
+        {Variant::Exact, "exact", "finite rotations of the RFEs (beyond the paper)", true, false},
+    };
+    return rows;
+}
 
 std::string variantName(Variant v) {
-    for (const auto& s : kVariants)
-        if (s.variant == v) return s.name;
+    for (const VariantInfo& row : variantRegistry())
+        if (row.variant == v) return row.name;
     return "?";
 }
 
 bool parseVariant(const std::string& name, Variant& out) {
-    for (const auto& s : kVariants)
-        if (name == s.name) {
-            out = s.variant;
+    for (const VariantInfo& row : variantRegistry())
+        if (name == row.name) {
+            out = row.variant;
             return true;
         }
     return false;
 }
 
-std::vector<std::string> methodNames() { return {"rk4", "dopri5", "newmark", "gauss6", "radau5", "cvode-bdf", "arkode-dirk", "modal"}; }
-
-bool fixedStepExplicit(const SolverOptions& o) { return o.method == "rk4" || (o.method == "dopri5" && o.fixedStep); }
-
-bool stepsWithinOutputInterval(const SolverOptions& o) { return fixedStepExplicit(o) || o.method == "newmark"; }
-
-bool stepsSpanOutputs(const std::string& method) { return method == "gauss6" || method == "radau5"; }
-
-std::string methodNamesOtherThan(const std::string& excluded) {
-    std::string out;
-    for (const std::string& m : methodNames())
-        if (m != excluded) out += (out.empty() ? "" : ", ") + m;
-    return out;
+std::vector<std::string> variantNames() {
+    std::vector<std::string> names;
+    for (const VariantInfo& row : variantRegistry()) names.emplace_back(row.name);
+    return names;
 }
 
 }  // namespace rfem

@@ -6,19 +6,19 @@
 #include <string>
 #include <vector>
 
+#include "rfem/methods.hpp"
 #include "rfem/model.hpp"
 
 namespace rfem {
 
 /// How to integrate. Every field is a scene key `solver.<name>` or `time.<name>`.
 struct SolverOptions {
-    std::string method = "cvode-bdf";  ///< One of methodNames(): "rk4" (fixed dt, the paper's),
-                                       ///< "dopri5", "newmark", "cvode-bdf", ...
+    Method method = Method::CvodeBdf;  ///< The method (methods.hpp: the registry).
     double rtol = 1e-8;                ///< Relative tolerance of adaptive methods, in (0, 1).
     double atol = 1e-10;               ///< Absolute tolerance [m, rad, m/s, rad/s], in (0, 1).
     double dt = 1e-4;                  ///< Step of fixed-step methods [s]; rounded down so
                                        ///< that it divides the output interval.
-    std::string jacobian = "analytic"; ///< Implicit methods: "analytic" or "difference" (banded).
+    JacobianKind jacobian = JacobianKind::Analytic;  ///< Implicit methods: analytic or banded difference quotients.
     int maxOrder = 5;                  ///< cvode-bdf: highest BDF order, 1..5. Orders 3–5 are not
                                        ///< A-stable: on undamped stiff links 2 can be far cheaper.
     double hhtAlpha = 0.0;             ///< newmark: HHT-α in [−1/3, 0]; 0 is average acceleration,
@@ -35,7 +35,7 @@ struct SolverOptions {
 
 /// The time grid of a run.
 struct TimeGrid {
-    double end = 30.0;           ///< Final time [s], > 0.
+    double end = 30.0;           ///< Final time [s], > 0; required in a scene file (30: WII's).
     double outputInterval = 0.01;  ///< Output interval [s], in (0, end].
 };
 
@@ -64,6 +64,7 @@ enum class RunStatus {
     Diverged,   ///< The solution left the model's range (non-finite or tip beyond the limit).
     Failed,     ///< The integrator could not continue (e.g. step size underflow).
     Cancelled,  ///< The caller asked to stop.
+    Invalid,    ///< The model or the settings fail validate() (validation.hpp): nothing was run.
 };
 std::string statusName(RunStatus s);
 
@@ -82,7 +83,7 @@ struct RunResult {
     RunStatus status = RunStatus::Ok;
     FailureCause cause = FailureCause::None;
     std::string message;   ///< For any status but Ok: what happened, where, and the likely cause.
-    std::string method;
+    Method method = Method::CvodeBdf;
     RunStats stats;
     std::vector<Sample> samples;
     /// For a fixed-step explicit method with solver.check_stability: the highest natural
@@ -106,32 +107,18 @@ struct RunControl {
     std::vector<double> initialState;        ///< y(0) (12n); empty: at rest, undeformed.
 };
 
-/// Integrates from t = 0 up to grid.end, sampling every grid.outputInterval.
+/// Integrates from t = 0 up to grid.end, sampling every grid.outputInterval. Settings that fail
+/// validate() give RunStatus::Invalid with the problems in the message; nothing is run.
 RunResult integrate(const Model& model, const SolverOptions& options, const TimeGrid& grid,
                     const RunControl& control = {});
 
-/// Names of the available methods.
-std::vector<std::string> methodNames();
-
-/// The names of methodNames() but `excluded`, joined by ", " (for messages that offer them).
-std::string methodNamesOtherThan(const std::string& excluded);
-
-/// How a method uses solver.dt. The fixed-step explicit ones (rk4, dopri5 with fixed_step) are
-/// bound by a stability limit; they and newmark step at most one output interval; gauss6 and
-/// radau5 take fixed steps that may span many outputs (interpolated); the rest ignore dt.
+/// How a method uses solver.dt (the registry's StepUse; dopri5 with fixed_step is explicit).
+StepUse stepUse(const SolverOptions& options);
+/// The fixed-step explicit ones (rk4, dopri5 with fixed_step) are bound by a stability limit;
+/// they and newmark step at most one output interval; gauss6 and radau5 take fixed steps that
+/// may span many outputs (interpolated); the rest ignore dt.
 bool fixedStepExplicit(const SolverOptions& options);
 bool stepsWithinOutputInterval(const SolverOptions& options);
-bool stepsSpanOutputs(const std::string& method);
-
-/// Estimate of the highest natural frequency ω_max [rad/s] of the undamped link: the largest
-/// eigenvalue of M⁻¹K by power iteration (accurate to about 1e-6 relative).
-double estimateOmegaMax(const Model& model);
-
-/// Largest stable step of classical RK4 on undamped modes up to ω_max: 2√2 / ω_max [s].
-double rk4StabilityLimit(double omegaMax);
-
-/// Largest stable step of the fixed-step explicit methods on undamped modes up to ω_max [s]:
-/// rk4's 2√2/ω_max, dopri5's (with solver.fixed_step) 3.3/ω_max.
-double explicitStabilityLimit(const SolverOptions& options, double omegaMax);
+bool stepsSpanOutputs(Method method);
 
 }  // namespace rfem

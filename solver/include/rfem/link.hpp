@@ -10,7 +10,9 @@
 
 namespace rfem {
 
-/// One segment of the link: a prismatic beam piece. SI units throughout.
+/// One segment of the link: a prismatic beam piece. SI units throughout. The defaults are those
+/// of a scene file; the keys a file must give (length, E, G, rho, F, J1, J2, kappa) hold the
+/// example's values (MODEL.md §6, segment 1).
 struct Segment {
     double length = 1.0;          ///< B, segment length along axis 3 [m]. Example: 8/3.
     double E = 6.8950e10;         ///< Young's modulus [Pa].
@@ -20,8 +22,8 @@ struct Segment {
     double J1 = 1.5e-7;           ///< ∫x2² dF, bending about axis 1 (deflection along 2) [m^4].
     double J2 = 1.5e-7;           ///< ∫x1² dF, bending about axis 2 (deflection along 1) [m^4].
     double kappa = 2.2e-7;        ///< Torsion constant κ [m^4].
-    double a1 = 2.09;             ///< Shear form factor for shear along axis 1 [-], ≥ 1.
-    double a2 = 2.09;             ///< Shear form factor for shear along axis 2 [-], ≥ 1.
+    double a1 = 1.0;              ///< Shear form factor for shear along axis 1 [-], ≥ 1.
+    double a2 = 1.0;              ///< Shear form factor for shear along axis 2 [-], ≥ 1.
     double e = 0.0;               ///< Offset of the bending (shear-centre) axis along axis 2 [m].
     double retardation = 0.0;     ///< Kelvin–Voigt material damping time τ [s]: damper = τ·spring.
 };

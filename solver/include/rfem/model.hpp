@@ -24,10 +24,22 @@ enum class Variant {
     Exact,            ///< Beyond the paper: finite rotations of the RFEs, exact kinetic energy
                       ///< and the exact gradient of the SDE energy (see "The exact variant").
 };
+/// One row of the variant registry.
+struct VariantInfo {
+    Variant variant;
+    const char* name;     ///< Scene spelling, e.g. "nonlinear".
+    const char* summary;  ///< One line for help texts and lists.
+    bool movingBase;      ///< B, C and F of the base motion are kept.
+    bool smallAngle;      ///< The paper's linearised rotations (all but exact).
+};
+/// Every variant, in the order the tools list them.
+const std::vector<VariantInfo>& variantRegistry();
 /// Scene spelling of a variant ("static-linear", ..., "rigid").
 std::string variantName(Variant v);
 /// Parses a scene spelling; returns false if unknown.
 bool parseVariant(const std::string& name, Variant& out);
+/// The spellings of every variant, in registry order.
+std::vector<std::string> variantNames();
 
 /// Rayleigh damping αM + βK, added to the SDE dampers of the segments (MODEL.md §4).
 struct RayleighDamping {
@@ -45,7 +57,8 @@ struct PointLoad {
 /// Everything that defines a model; compiled into a Model.
 struct ModelDefinition {
     std::vector<Segment> segments;                        ///< Along axis 3 from the clamp.
-    int n = 6;                                            ///< Number of moving RFEs (0: rigid).
+    int n = 6;                                            ///< Number of moving RFEs (0: rigid); required in a
+                                                          ///< scene file (6: the example's).
     Variant variant = Variant::Nonlinear;
     BaseChain base;                                       ///< Prescribed motion of {r}.
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< g in {0} [m/s²]. Example: (0,0,−9.81).

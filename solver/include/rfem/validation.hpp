@@ -1,0 +1,53 @@
+// One validation of a model and its run settings, for every caller: the scene loader maps its
+// problems to file:line:column, the viewer checks its edits with it, and integrate() refuses
+// what it rejects. Keys are the dotted scene paths ("beam.segments[0].E", "solver.dt").
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "rfem/integrators.hpp"
+#include "rfem/model.hpp"
+
+namespace rfem {
+
+/// The values a scene key may take: a real or integer interval, with its unit.
+struct ValueRange {
+    double lo = -std::numeric_limits<double>::infinity();  ///< Lower bound (−∞: none).
+    double hi = std::numeric_limits<double>::infinity();   ///< Upper bound (+∞: none).
+    bool loOpen = false, hiOpen = false;  ///< Open ends exclude the bound.
+    std::string unit;                     ///< Shown after the range, e.g. "Pa" or "s (≤ time.end)".
+    bool integer = false;                 ///< Whole numbers only.
+
+    /// Finite, within the bounds (and whole, for an integer range).
+    bool contains(double v) const;
+    /// "a finite number > 0 Pa", "a number in (0, 1]", "an integer in [1, 5]".
+    std::string describe() const;
+};
+
+/// The range of the numeric scene key `key` (indices allowed: "beam.segments[2].E",
+/// "model.gravity[0]") for a scene whose other values are those given: some ranges depend on
+/// them (time.output_dt ≤ time.end, a load's x3 ≤ L, solver.dt by the method). Throws
+/// std::invalid_argument for a key that is not numeric.
+ValueRange parameterRange(const std::string& key, const ModelDefinition& model, const SolverOptions& solver,
+                          const TimeGrid& time);
+
+/// The largest n a scene may give (12n states): beyond it the run does not fit in memory.
+constexpr long kMaxRfes = 1'000'000;
+
+/// What is wrong with one key.
+struct ValidationProblem {
+    std::string key;      ///< Dotted scene path, e.g. "beam.segments[0].E".
+    std::string message;  ///< What is valid, e.g. "must be a finite number > 0 Pa".
+};
+
+/// Every problem of the model and its settings, in scene order (time, beam, model, damping,
+/// loads, solver, base). Empty when the run can be made.
+std::vector<ValidationProblem> validate(const ModelDefinition& model, const SolverOptions& solver,
+                                        const TimeGrid& time);
+
+/// The problems joined into one message "key: message; key: message" (empty if none).
+std::string describeProblems(const std::vector<ValidationProblem>& problems);
+
+}  // namespace rfem

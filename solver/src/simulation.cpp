@@ -1,0 +1,91 @@
+// The stepping API (simulation.hpp) and the method factory.
+#include "rfem/simulation.hpp"
+
+#include "rfem/validation.hpp"
+#include "stepper.hpp"
+
+namespace rfem {
+namespace {
+
+// One case per method: -Wswitch (an error in our builds) catches a registry row without one.
+std::unique_ptr<Stepper> makeStepper(const Model& model, const SolverOptions& o, double interval, const double* y0) {
+    switch (o.method) {
+        case Method::Rk4: return makeRk4Stepper(model, o, interval);
+        case Method::Dopri5: return makeDopri5Stepper(model, o, interval, y0);
+        case Method::Newmark: return makeNewmarkStepper(model, o, interval, y0);
+        case Method::Gauss6:
+        case Method::Radau5: return makeCollocationStepper(model, o, interval, y0);
+        case Method::CvodeBdf: return makeCvodeBdfStepper(model, o, y0);
+        case Method::ArkodeDirk: return makeArkodeDirkStepper(model, o, y0);
+        case Method::Modal: return makeModalStepper(model, o, interval, y0);
+    }
+    throw StepperFailure("unknown method", 0.0);
+}
+
+void checkSize(const Model& model, const std::vector<double>& y) {
+    if (y.size() != static_cast<size_t>(model.stateSize()))
+        throw std::invalid_argument("the state has " + std::to_string(y.size()) + " values; the model has " +
+                                    std::to_string(model.stateSize()) + " states (12 per RFE)");
+}
+
+}  // namespace
+
+Simulation::Simulation(const Model& model, const SolverOptions& options, double outputInterval, double t0,
+                       const std::vector<double>& y0)
+    : model_(model), options_(options), t_(t0), y_(static_cast<size_t>(model.stateSize()), 0.0) {
+    const std::vector<ValidationProblem> problems =
+        validate(model.definition(), options, TimeGrid{outputInterval, outputInterval});
+    if (!problems.empty()) throw std::invalid_argument(describeProblems(problems));
+    if (!y0.empty()) {
+        checkSize(model, y0);
+        y_ = y0;
+    }
+    if (model.stateSize() == 0) return;
+    try {
+        stepper_ = makeStepper(model, options_, outputInterval, y_.data());
+        if (t0 != 0.0) stepper_->restartFrom(t0, y_.data());
+    } catch (const StepperFailure& f) {
+        throw IntegrationError(f.what(), f.t);
+    }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::advanceTo(double t) {
+    if (!(t > t_)) throw std::invalid_argument("advanceTo: the time " + std::to_string(t) + " s is not after " +
+                                               std::to_string(t_) + " s");
+    if (stepper_) {
+        try {
+            stepper_->advanceTo(t, y_.data());
+        } catch (const StepperFailure& f) {
+            throw IntegrationError(f.what(), f.t);
+        }
+    }
+    t_ = t;
+}
+
+void Simulation::reset(double t, const std::vector<double>& y) {
+    checkSize(model_, y);
+    y_ = y;
+    t_ = t;
+    if (!stepper_) return;
+    try {
+        stepper_->restartFrom(t, y_.data());
+    } catch (const StepperFailure& f) {
+        throw IntegrationError(f.what(), f.t);
+    }
+}
+
+bool Simulation::reparametrize() {
+    if (!stepper_ || !model_.reparametrize(y_.data())) return false;
+    try {
+        stepper_->restartFrom(t_, y_.data());
+    } catch (const StepperFailure& f) {
+        throw IntegrationError(f.what(), f.t);
+    }
+    return true;
+}
+
+RunStats Simulation::stats() const { return stepper_ ? stepper_->stats() : RunStats{}; }
+
+}  // namespace rfem
