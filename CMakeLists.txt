@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.22)
 project(rfem VERSION 0.1.0 LANGUAGES C CXX)
 
 # rfem: dynamics of flexible manipulator links by the Rigid Finite Element Method.
-# Layout: solver/ (library, no GL), app/ (the rfem executable), tests/, bench/, scenes/.
+# Layout: solver/ (library, no GL), studies/ (the studies engine over it), app/ (the rfem
+# executable), tests/, bench/, scenes/.
 
 option(RFEM_BUILD_APP "Build the rfem executable" ON)
 option(RFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -74,6 +75,7 @@ find_package(tomlplusplus CONFIG QUIET)
 rfem_require_package(tomlplusplus libtomlplusplus-dev)
 
 add_subdirectory(solver)
+add_subdirectory(studies)
 if(RFEM_BUILD_APP OR RFEM_BUILD_TESTS)
   add_subdirectory(app/view)  # the viewer's GL-free logic; its tests also run without the app
 endif()

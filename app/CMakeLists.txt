@@ -10,17 +10,10 @@ add_library(rfem_app_io STATIC atomic_file.cpp decimal_format.cpp trace_csv.cpp)
 target_include_directories(rfem_app_io PUBLIC .)
 target_link_libraries(rfem_app_io PUBLIC rfem_solver PRIVATE rfem_warnings)
 
-find_package(Threads REQUIRED)
-# rfem bench: sweep plan, records and CSV, budgeted worker pool, study pieces, summary (no GL),
-# and its charts (offscreen).
-add_library(rfem_bench STATIC bench/bench_plan.cpp bench/bench_record.cpp bench/budgeted_pool.cpp bench/bench_reference.cpp
-                              bench/bench_study.cpp bench/bench_report.cpp)
-target_include_directories(rfem_bench PUBLIC .)
-target_link_libraries(rfem_bench PUBLIC rfem_solver PRIVATE rfem_warnings Threads::Threads)
 # The command line of both executables, and `rfem run`.
 add_library(rfem_cli STATIC command_line.cpp run_command.cpp modal_truncation.cpp)
 target_include_directories(rfem_cli PUBLIC .)
-target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw rfem_bench PRIVATE rfem_warnings)
+target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw rfem_studies PRIVATE rfem_warnings)
 
 # rfem, without GL, runs `rfem run` and execs rfem-graphics (below) for the subcommands that
 # draw (snapshot, view, bench). So a run never loads the GL libraries (OSMesa pulls in LLVM),
@@ -44,8 +37,9 @@ target_include_directories(rfem_offscreen PUBLIC .)
 target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plot rfem_imgui_opengl3
                                      PRIVATE rfem_warnings)
 
+# The charts of rfem bench (its study is in studies/).
 add_library(rfem_bench_charts STATIC bench/bench_charts.cpp)
-target_link_libraries(rfem_bench_charts PUBLIC rfem_bench rfem_offscreen PRIVATE rfem_warnings)
+target_link_libraries(rfem_bench_charts PUBLIC rfem_studies rfem_offscreen PRIVATE rfem_warnings)
 
 # The interactive viewer (rfem view): GLFW window + Dear ImGui over the shared renderer and
 # plot widget. Its GL-free logic, rfem_view_logic, lives in view/CMakeLists.txt.

@@ -11,16 +11,17 @@
 
 #include "atomic_file.hpp"
 #include "bench/bench_charts.hpp"
-#include "bench/bench_plan.hpp"
-#include "bench/bench_reference.hpp"
-#include "bench/bench_report.hpp"
-#include "bench/bench_study.hpp"
 #include "rfem/scene.hpp"
+#include "rfem/studies/plan.hpp"
+#include "rfem/studies/reference.hpp"
+#include "rfem/studies/report.hpp"
+#include "rfem/studies/run_spec.hpp"
 
 namespace rfem::app {
 namespace {
 
 using namespace bench;
+using namespace studies;
 
 struct BadInput : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -4,7 +4,7 @@
 
 namespace rfem::app {
 
-ModalTruncation measureModalTruncation(const Model& model, const Scene& scene, const bench::TipSeries& modal) {
+ModalTruncation measureModalTruncation(const Model& model, const Scene& scene, const studies::TipSeries& modal) {
     SolverOptions full = scene.solver;
     full.method = "dopri5";  // the modal method's own integrator, on every DOF
     full.fixedStep = false;
@@ -15,9 +15,9 @@ ModalTruncation measureModalTruncation(const Model& model, const Scene& scene, c
         out.why = "the full model's run " + statusName(r.status) + ": " + r.message;
         return out;
     }
-    bench::TipSeries reference;
+    studies::TipSeries reference;
     for (const Sample& s : r.samples) reference.t.push_back(s.t), reference.tip.push_back(s.tip);
-    out.difference = bench::compareTraces(modal, reference);
+    out.difference = studies::compareTraces(modal, reference);
     out.measured = out.difference.samplesCompared > 0;
     if (!out.measured) out.why = "no output times in common with the full model's run";
     return out;

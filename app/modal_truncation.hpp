@@ -5,21 +5,21 @@
 
 #include <string>
 
-#include "bench/bench_study.hpp"
 #include "rfem/model.hpp"
 #include "rfem/scene.hpp"
+#include "rfem/studies/tip_series.hpp"
 
 namespace rfem::app {
 
 struct ModalTruncation {
     bool measured = false;
     std::string why;                     ///< If not measured: the full model's failure.
-    bench::TraceComparison difference;   ///< max |modal − full| per trace (U2, U3, θ, U).
+    studies::TraceComparison difference; ///< max |modal − full| per trace (U2, U3, θ, U).
     double fullCpuSeconds = 0.0;         ///< CPU time of the full model's run [s].
 };
 
 /// Runs the full model of `scene` (model.variant as given, every DOF) with solver.method
 /// dopri5 and the scene's rtol and atol, and compares the tip traces of the modal run with it.
-ModalTruncation measureModalTruncation(const Model& model, const Scene& scene, const bench::TipSeries& modal);
+ModalTruncation measureModalTruncation(const Model& model, const Scene& scene, const studies::TipSeries& modal);
 
 }  // namespace rfem::app

@@ -28,7 +28,7 @@ struct TraceSummary {
     Peak u2, u3, th, u;
     double simulated = 0.0;
     bool keep = false;
-    bench::TipSeries traces;
+    studies::TipSeries traces;
     void add(const Sample& s) {
         u2.update(s.tip.U2, s.t);
         u3.update(s.tip.U3, s.t);

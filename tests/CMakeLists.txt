@@ -95,10 +95,12 @@ if(TARGET rfem_app_io)
   target_link_libraries(trace_csv_test PRIVATE rfem_app_io)
 endif()
 
-# rfem bench: CSV and sweep plan (no GL), the log axis of its charts, the command end to end.
-if(TARGET rfem_bench)
-  rfem_test(bench_record_test)
-  target_link_libraries(bench_record_test PRIVATE rfem_bench)
+# The studies engine (studies/): records and their CSV, the sweep plan.
+rfem_test(studies_record_test)
+target_link_libraries(studies_record_test PRIVATE rfem_studies)
+
+# rfem bench: the log axis of its charts, the command end to end.
+if(TARGET rfem_plot)
   rfem_test(log_axis_test)
   target_link_libraries(log_axis_test PRIVATE rfem_plot)
   if(RFEM_TEST_GL AND RFEM_TEST_TIMED)  # it renders the charts and times CPU budgets

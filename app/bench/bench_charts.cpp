@@ -9,6 +9,8 @@
 namespace rfem::app::bench {
 namespace {
 
+using studies::BenchStatus;
+
 constexpr int kPanelWidth = 640, kPanelHeight = 660, kLegendHeight = 72;
 
 // Families in order of first appearance: their colours stay the same across panels.

@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_record.hpp"
 #include "render/png_image.hpp"
+#include "rfem/studies/record.hpp"
 
 namespace rfem::app::bench {
+
+using studies::BenchRecord;
 
 /// Max relative error of each trace (U2, U3, theta, U) of the solution at n against the finest.
 struct ConvergencePoint {

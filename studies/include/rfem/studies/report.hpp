@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_record.hpp"
+#include "rfem/studies/record.hpp"
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 
 constexpr double kTargetDisplacementError = 1e-5;  ///< [m], the accuracy the summary asks for.
 
@@ -17,4 +17,4 @@ const BenchRecord* fastestToTarget(const std::vector<BenchRecord>& records, int 
 /// The one-screen table (ASCII).
 std::string summaryTable(const std::vector<BenchRecord>& records, const std::vector<int>& ns);
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

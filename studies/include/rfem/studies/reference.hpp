@@ -6,9 +6,17 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_study.hpp"
+#include "rfem/studies/run_spec.hpp"
 
-namespace rfem::app::bench {
+namespace rfem::studies {
+
+/// Fills the error fields of an ok record from its traces; a run that did not reach the end
+/// keeps them unmeasured.
+void measureErrors(BenchRecord& record, const TipSeries& traces, const TipSeries& reference);
+
+/// (4 fine − coarse) / 3: for a second-order method with steps h and h/2 whose error expands
+/// in h² (Newmark's average acceleration is symmetric), accurate to O(h⁴).
+TipSeries richardson(const TipSeries& coarse, const TipSeries& fine);
 
 /// The step h ≤ 1e-4 s such that 2h, h and h/2 all divide the output interval.
 double referenceStep(double outputInterval);
@@ -38,4 +46,4 @@ struct Reference {
 Reference evaluateReference(const ReferencePlan& plan, const std::vector<RunOutcome>& runs,
                             const std::vector<RunOutcome>& sweep);
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 
 /// One run of a sweep: scene overrides on top of the scene and beam.n.
 struct SweepPoint {
@@ -34,4 +34,4 @@ std::vector<Family> familiesOf(const std::string& method, double rk4Limit);
 /// "1e-06"-style short number for settings.
 std::string shortNumber(double v);
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

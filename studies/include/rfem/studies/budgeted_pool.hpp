@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 
 /// What a task sees of its worker: the cancel flag of the run it is about to start.
 class RunBudget {
@@ -28,4 +28,4 @@ using BudgetedTask = std::function<void(RunBudget&)>;
 /// budgeted run. A task must not throw.
 void runBudgeted(const std::vector<BudgetedTask>& tasks, int workers, double budgetSeconds);
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

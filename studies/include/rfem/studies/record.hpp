@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 
 /// Outcome of a bench run: "ok", "unstable" (diverged), "failed", "timeout" (over the CPU
 /// budget, or skipped because a cheaper setting of its family already was), "unavailable"
@@ -41,4 +41,4 @@ std::string benchCsvHeader();
 /// when they hold a comma, quote or newline.
 std::string benchCsv(const std::vector<BenchRecord>& records);
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

@@ -1,10 +1,10 @@
-#include "bench/bench_record.hpp"
+#include "rfem/studies/record.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 
 std::string benchStatusName(BenchStatus s) {
     switch (s) {
@@ -69,4 +69,4 @@ std::string benchCsv(const std::vector<BenchRecord>& records) {
     return csv;
 }
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

@@ -1,12 +1,12 @@
-#include "bench/bench_reference.hpp"
+#include "rfem/studies/reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "bench/bench_plan.hpp"
+#include "rfem/studies/plan.hpp"
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 namespace {
 
 constexpr int kLargestCheckedN = 6;  // dopri5 is stability-limited: its cost grows like n^2
@@ -21,6 +21,30 @@ std::string describe(const char* what, const TraceComparison& c) {
 double largestDisplacement(const TraceComparison& c) { return std::max({c.maxAbs[0], c.maxAbs[1], c.maxAbs[3]}); }
 
 }  // namespace
+
+void measureErrors(BenchRecord& record, const TipSeries& traces, const TipSeries& reference) {
+    if (record.status != BenchStatus::Ok) return;
+    const TraceComparison c = compareTraces(traces, reference);
+    if (c.samplesCompared == 0 || c.samplesCompared < reference.t.size()) {
+        record.status = BenchStatus::Failed;
+        record.message = "output times do not match the reference's";
+        return;
+    }
+    record.maxAbsError = c.maxAbs;
+    record.maxRelError = c.maxRel;
+}
+
+TipSeries richardson(const TipSeries& coarse, const TipSeries& fine) {
+    TipSeries out;
+    const size_t count = std::min(coarse.t.size(), fine.t.size());
+    for (size_t i = 0; i < count; ++i) {
+        const TipDisplacement &c = coarse.tip[i], &f = fine.tip[i];
+        out.t.push_back(fine.t[i]);
+        out.tip.push_back({(4 * f.U2 - c.U2) / 3, (4 * f.U3 - c.U3) / 3, (4 * f.theta - c.theta) / 3,
+                           (4 * f.U - c.U) / 3});
+    }
+    return out;
+}
 
 double referenceStep(double outputInterval) { return outputInterval / (2.0 * std::ceil(outputInterval / 2e-4)); }
 
@@ -85,4 +109,4 @@ Reference evaluateReference(const ReferencePlan& p, const std::vector<RunOutcome
     return ref;
 }
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

@@ -1,15 +1,15 @@
-// The bench CSV: columns, empty fields for what was not measured, quoting, derived errors, and
-// the sweep plan's families.
+// The records of a study and their CSV (rfem bench's work_precision.csv): columns, empty
+// fields for what was not measured, quoting, derived errors, and the sweep plan's families.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "bench/bench_plan.hpp"
-#include "bench/bench_record.hpp"
+#include "rfem/studies/plan.hpp"
+#include "rfem/studies/record.hpp"
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 namespace {
 
 std::vector<std::string> splitLines(const std::string& text) {
@@ -102,4 +102,4 @@ TEST(BenchPlan, EveryKnownMethodHasFamiliesLoosestFirst) {
 }
 
 }  // namespace
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

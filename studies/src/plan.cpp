@@ -1,9 +1,9 @@
-#include "bench/bench_plan.hpp"
+#include "rfem/studies/plan.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 
 const std::vector<std::string>& benchMethodNames() {
     static const std::vector<std::string> names{"rk4",       "dopri5",      "newmark", "gauss6",
@@ -98,4 +98,4 @@ std::vector<Family> familiesOf(const std::string& method, double rk4Limit) {
     throw std::invalid_argument("unknown method '" + method + "'");
 }
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

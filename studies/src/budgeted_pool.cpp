@@ -1,4 +1,4 @@
-#include "bench/budgeted_pool.hpp"
+#include "rfem/studies/budgeted_pool.hpp"
 
 #include <pthread.h>
 #include <time.h>
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 namespace {
 
 double cpuSecondsOf(clockid_t clock) {
@@ -75,4 +75,4 @@ void runBudgeted(const std::vector<BudgetedTask>& tasks, int workers, double bud
     watchdog.join();
 }
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

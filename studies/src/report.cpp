@@ -1,10 +1,10 @@
-#include "bench/bench_report.hpp"
+#include "rfem/studies/report.hpp"
 
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 namespace {
 
 std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
@@ -72,4 +72,4 @@ std::string summaryTable(const std::vector<BenchRecord>& records, const std::vec
     return out;
 }
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

@@ -1,0 +1,15 @@
+# The studies engine: runs of a scene under CPU budgets, their tip traces and errors, the
+# reference solutions, records and reports, and the planners over them (rfem bench's
+# work-precision study). No GL, no console output: the app prints what it returns.
+find_package(Threads REQUIRED)
+add_library(rfem_studies STATIC
+  src/record.cpp
+  src/plan.cpp
+  src/tip_series.cpp
+  src/run_spec.cpp
+  src/budgeted_pool.cpp
+  src/reference.cpp
+  src/report.cpp
+)
+target_include_directories(rfem_studies PUBLIC include)
+target_link_libraries(rfem_studies PUBLIC rfem_solver Threads::Threads PRIVATE rfem_warnings)
