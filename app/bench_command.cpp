@@ -16,6 +16,7 @@
 #include "rfem/studies/reference.hpp"
 #include "rfem/studies/report.hpp"
 #include "rfem/studies/run_spec.hpp"
+#include "rfem/studies/thread_executor.hpp"
 
 namespace rfem::app {
 namespace {
@@ -134,18 +135,20 @@ int benchCommand(const BenchCommandOptions& options) {
     std::vector<BudgetedTask> tasks;
     // biggest n first: the longest tasks start early and the two workers finish together
     for (size_t k = referenceSpecs.size(); k-- > 0;)
-        tasks.push_back([&, k](RunBudget& budget) {
-            referenceOutcomes[k] = runSpec(scene, options.scenePath, referenceSpecs[k], budget);
-            report(referenceOutcomes[k].record);
-        });
+        tasks.push_back({options.budgetSeconds, [&, k](RunBudget& budget) {
+            std::vector<RunOutcome> outcomes{runSpec(scene, options.scenePath, referenceSpecs[k], budget)};
+            report(outcomes[0].record);
+            return outcomes;
+        }});
     for (size_t t = familyTasks.size(); t-- > 0;)
-        tasks.push_back([&, t](RunBudget& budget) {
+        tasks.push_back({options.budgetSeconds, [&, t](RunBudget& budget) {
             const FamilyTask& task = familyTasks[t];
+            std::vector<RunOutcome> outcomes(task.family.points.size());
             bool overBudget = false;
             double previousCpu = 0.0;
             for (size_t i = 0; i < task.family.points.size(); ++i) {
                 const SweepPoint& point = task.family.points[i];
-                RunOutcome& out = sweep[task.first + i];
+                RunOutcome& out = outcomes[i];
                 const double predicted = previousCpu * point.costOverPrevious;
                 if (overBudget || predicted > options.budgetSeconds) {
                     out.record.method = task.family.method, out.record.family = task.family.label;
@@ -168,8 +171,15 @@ int benchCommand(const BenchCommandOptions& options) {
                 }
                 report(out.record);
             }
-        });
-    runBudgeted(tasks, options.jobs, options.budgetSeconds);
+            return outcomes;
+        }});
+    ThreadExecutor executor(options.jobs);
+    std::vector<std::vector<RunOutcome>> done = executor.run(tasks);
+    for (size_t k = 0; k < referenceSpecs.size(); ++k) referenceOutcomes[k] = std::move(done[referenceSpecs.size() - 1 - k][0]);
+    for (size_t t = 0; t < familyTasks.size(); ++t) {
+        std::vector<RunOutcome>& outcomes = done[referenceSpecs.size() + familyTasks.size() - 1 - t];
+        for (size_t i = 0; i < outcomes.size(); ++i) sweep[familyTasks[t].first + i] = std::move(outcomes[i]);
+    }
 
     for (size_t k = 0; k < referenceOutcomes.size(); ++k) {
         const RunOutcome& r = referenceOutcomes[k];

@@ -7,7 +7,7 @@ add_library(rfem_studies STATIC
   src/plan.cpp
   src/tip_series.cpp
   src/run_spec.cpp
-  src/budgeted_pool.cpp
+  src/thread_executor.cpp
   src/reference.cpp
   src/report.cpp
 )

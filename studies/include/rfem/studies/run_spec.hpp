@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rfem/scene.hpp"
-#include "rfem/studies/budgeted_pool.hpp"
+#include "rfem/studies/run_budget.hpp"
 #include "rfem/studies/record.hpp"
 #include "rfem/studies/tip_series.hpp"
 

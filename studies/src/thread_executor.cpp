@@ -1,9 +1,11 @@
-#include "rfem/studies/budgeted_pool.hpp"
+#include "rfem/studies/thread_executor.hpp"
 
 #include <pthread.h>
 #include <time.h>
 
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -24,6 +26,11 @@ public:
         std::lock_guard<std::mutex> lock(mutex_);
         pthread_getcpuclockid(pthread_self(), &clock_);
     }
+    // the budget of the runs of the task this worker starts now
+    void setBudget(double seconds) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        budgetSeconds_ = seconds;
+    }
     const std::atomic<bool>* start(bool budgeted) override {
         std::lock_guard<std::mutex> lock(mutex_);
         cancel = false;
@@ -37,9 +44,9 @@ public:
     }
     // Called by the watchdog. The worker thread lives until every slot is unbound, so its
     // clock stays valid while armed.
-    void enforce(double budgetSeconds) {
+    void enforce() {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (armed_ && cpuSecondsOf(clock_) - startCpu_ > budgetSeconds) cancel = true;
+        if (armed_ && cpuSecondsOf(clock_) - startCpu_ > budgetSeconds_) cancel = true;
     }
 
 private:
@@ -47,32 +54,37 @@ private:
     clockid_t clock_{};
     bool armed_ = false;
     double startCpu_ = 0.0;
+    double budgetSeconds_ = 0.0;
 };
 
 }  // namespace
 
-void runBudgeted(const std::vector<BudgetedTask>& tasks, int workers, double budgetSeconds) {
-    if (workers < 1) workers = 1;
+std::vector<std::vector<RunOutcome>> ThreadExecutor::run(const std::vector<BudgetedTask>& tasks) {
+    std::vector<std::vector<RunOutcome>> outcomes(tasks.size());
     std::vector<std::unique_ptr<WorkerSlot>> slots;
-    for (int k = 0; k < workers; ++k) slots.push_back(std::make_unique<WorkerSlot>());
+    for (int k = 0; k < workers_; ++k) slots.push_back(std::make_unique<WorkerSlot>());
     std::atomic<size_t> next{0};
     std::atomic<bool> allDone{false};
 
     std::thread watchdog([&] {
         while (!allDone) {
-            for (auto& slot : slots) slot->enforce(budgetSeconds);
+            for (auto& slot : slots) slot->enforce();
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         }
     });
     std::vector<std::thread> threads;
-    for (int k = 0; k < workers; ++k)
+    for (int k = 0; k < workers_; ++k)
         threads.emplace_back([&, k] {
             slots[k]->bindToCurrentThread();
-            for (size_t i = next++; i < tasks.size(); i = next++) tasks[i](*slots[k]);
+            for (size_t i = next++; i < tasks.size(); i = next++) {
+                slots[k]->setBudget(tasks[i].budgetSeconds);
+                outcomes[i] = tasks[i].run(*slots[k]);
+            }
         });
     for (std::thread& t : threads) t.join();
     allDone = true;
     watchdog.join();
+    return outcomes;
 }
 
 }  // namespace rfem::studies
