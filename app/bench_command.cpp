@@ -1,11 +1,9 @@
 #include "bench_command.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,10 +11,9 @@
 #include "bench/bench_charts.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/plan.hpp"
-#include "rfem/studies/reference.hpp"
 #include "rfem/studies/report.hpp"
-#include "rfem/studies/run_spec.hpp"
 #include "rfem/studies/thread_executor.hpp"
+#include "rfem/studies/work_precision.hpp"
 
 namespace rfem::app {
 namespace {
@@ -60,10 +57,17 @@ std::vector<int> parseNs(const std::string& text) {
         ns.push_back(static_cast<int>(n));
     }
     if (ns.empty()) throw BadInput("--n: no value given");
-    std::sort(ns.begin(), ns.end());
-    ns.erase(std::unique(ns.begin(), ns.end()), ns.end());
-    return ns;
+    return ns;  // the study sorts them
 }
+
+// The plan on stdout, each finished run on stderr.
+class ConsoleProgress final : public ProgressSink {
+public:
+    void planned(const std::string& line) override { std::printf("%s\n", line.c_str()); }
+    void finished(const BenchRecord& record, size_t done, size_t total) override {
+        std::fprintf(stderr, "%s\n", progressLine(record, done, total).c_str());
+    }
+};
 
 }  // namespace
 
@@ -87,172 +91,42 @@ int benchCommand(const BenchCommandOptions& options) {
         return 2;
     }
 
-    const double h = referenceStep(scene.time.outputInterval);
-    const int convergenceN = 2 * ns.back();
-    std::vector<RunSpec> referenceSpecs;
-    std::vector<ReferencePlan> references;
-    for (int n : ns) references.push_back(planReference(n, h, referenceSpecs));
-    // HHT damping: average acceleration's Newton iteration fails on the spin-up at n = 48; the
-    // small O(dt^2) error it adds is far below the discretisation errors this run judges
-    const size_t convergenceIndex = referenceSpecs.size();
-    referenceSpecs.push_back(newmarkReference(convergenceN, h, -0.05));
-
-    // the sweep: one task per family and n; a family stops at its first timeout
-    struct FamilyTask {
-        int n;
-        Family family;
-        size_t first;  // index of its first record
-    };
-    std::vector<FamilyTask> familyTasks;
-    size_t recordCount = 0;
-    for (int n : ns) {
-        ModelDefinition definition = scene.model;
-        definition.n = n;
-        const double limit = rk4StabilityLimit(estimateOmegaMax(Model(definition)));
-        if (!options.quiet)
-            std::printf("n = %d: omega_max = %.6g rad/s, RK4 stability limit 2*sqrt(2)/omega_max = %.4g s\n", n,
-                        2.0 * std::sqrt(2.0) / limit, limit);
-        for (const std::string& m : methods)
-            for (Family& f : familiesOf(m, limit)) {
-                familyTasks.push_back({n, f, recordCount});
-                recordCount += f.points.size();
-            }
+    WorkPrecisionResult study;
+    try {
+        ThreadExecutor executor(options.jobs);
+        ConsoleProgress console;
+        study = runWorkPrecision(scene, {methods, ns, options.budgetSeconds, options.scenePath}, executor,
+                                 options.quiet ? nullptr : &console);
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "rfem bench: " << e.what() << "\n";
+        return 2;
+    } catch (const ReferenceRunFailed& e) {
+        std::cerr << "rfem bench: " << e.what() << "\n";
+        return 3;
     }
-
-    std::vector<RunOutcome> referenceOutcomes(referenceSpecs.size()), sweep(recordCount);
-    std::mutex printMutex;
-    size_t finished = 0;
-    const size_t totalRuns = referenceSpecs.size() + recordCount;
-    auto report = [&](const BenchRecord& r) {
-        if (options.quiet) return;
-        std::lock_guard<std::mutex> lock(printMutex);
-        ++finished;
-        std::fprintf(stderr, "[%3zu/%zu] n = %-4d %-22s %-15s %-11s %8.3f s CPU\n", finished, totalRuns, r.n,
-                     r.family.c_str(), r.setting.c_str(), benchStatusName(r.status).c_str(),
-                     std::isfinite(r.cpuSeconds) ? r.cpuSeconds : 0.0);
-    };
-
-    std::vector<BudgetedTask> tasks;
-    // biggest n first: the longest tasks start early and the two workers finish together
-    for (size_t k = referenceSpecs.size(); k-- > 0;)
-        tasks.push_back({options.budgetSeconds, [&, k](RunBudget& budget) {
-            std::vector<RunOutcome> outcomes{runSpec(scene, options.scenePath, referenceSpecs[k], budget)};
-            report(outcomes[0].record);
-            return outcomes;
-        }});
-    for (size_t t = familyTasks.size(); t-- > 0;)
-        tasks.push_back({options.budgetSeconds, [&, t](RunBudget& budget) {
-            const FamilyTask& task = familyTasks[t];
-            std::vector<RunOutcome> outcomes(task.family.points.size());
-            bool overBudget = false;
-            double previousCpu = 0.0;
-            for (size_t i = 0; i < task.family.points.size(); ++i) {
-                const SweepPoint& point = task.family.points[i];
-                RunOutcome& out = outcomes[i];
-                const double predicted = previousCpu * point.costOverPrevious;
-                if (overBudget || predicted > options.budgetSeconds) {
-                    out.record.method = task.family.method, out.record.family = task.family.label;
-                    out.record.n = task.n, out.record.setting = point.setting;
-                    out.record.status = BenchStatus::Timeout;
-                    char why[160];
-                    if (overBudget)
-                        std::snprintf(why, sizeof why, "not run: a cheaper setting of this family exceeded the budget");
-                    else
-                        std::snprintf(why, sizeof why, "not run: predicted %.3g s CPU from the previous setting's %.3g s",
-                                      predicted, previousCpu);
-                    out.record.message = why;
-                    overBudget = true;
-                } else {
-                    out = runSpec(scene, options.scenePath,
-                                  {task.n, task.family.method, task.family.label, point.setting, point.overrides, true},
-                                  budget);
-                    overBudget = out.record.status == BenchStatus::Timeout;
-                    previousCpu = out.record.cpuSeconds;
-                }
-                report(out.record);
-            }
-            return outcomes;
-        }});
-    ThreadExecutor executor(options.jobs);
-    std::vector<std::vector<RunOutcome>> done = executor.run(tasks);
-    for (size_t k = 0; k < referenceSpecs.size(); ++k) referenceOutcomes[k] = std::move(done[referenceSpecs.size() - 1 - k][0]);
-    for (size_t t = 0; t < familyTasks.size(); ++t) {
-        std::vector<RunOutcome>& outcomes = done[referenceSpecs.size() + familyTasks.size() - 1 - t];
-        for (size_t i = 0; i < outcomes.size(); ++i) sweep[familyTasks[t].first + i] = std::move(outcomes[i]);
-    }
-
-    for (size_t k = 0; k < referenceOutcomes.size(); ++k) {
-        const RunOutcome& r = referenceOutcomes[k];
-        if (k != convergenceIndex && r.record.status != BenchStatus::Ok) {
-            std::cerr << "rfem bench: the reference run " << r.record.method << " " << r.record.setting
-                      << " at n = " << r.record.n << " did not succeed (" << benchStatusName(r.record.status)
-                      << "): " << r.record.message << "\n";
-            return 3;
-        }
-    }
-
-    // references, their error estimates and the check against a second method
-    std::vector<TipSeries> referenceTraces;
-    std::vector<double> floors;
-    std::printf("\nreference: newmark (average acceleration), Richardson extrapolation of dt = %.4g s and %.4g s\n",
-                h, h / 2);
-    for (const ReferencePlan& p : references) {
-        Reference ref = evaluateReference(p, referenceOutcomes, sweep);
-        std::printf("%s", ref.report.c_str());
-        referenceTraces.push_back(std::move(ref.traces));
-        floors.push_back(100 * ref.relativeError);
-    }
-
-    std::vector<BenchRecord> records;
-    for (size_t i = 0; i < sweep.size(); ++i) {
-        const size_t nIndex = static_cast<size_t>(std::find(ns.begin(), ns.end(), sweep[i].record.n) - ns.begin());
-        measureErrors(sweep[i].record, sweep[i].traces, referenceTraces[nIndex]);
-        records.push_back(sweep[i].record);
-    }
-
-    // discretisation: the reference at each n against newmark dt = h at twice the largest n
-    // (if that run fails, against the largest n)
-    const RunOutcome& finest = referenceOutcomes[convergenceIndex];
-    const bool finestOk = finest.record.status == BenchStatus::Ok;
-    const TipSeries& convergenceReference = finestOk ? finest.traces : referenceTraces.back();
-    const int referenceN = finestOk ? convergenceN : ns.back();
-    if (!finestOk)
-        std::printf("the run at n = %d for the convergence chart %s (%s); compared against n = %d instead\n",
-                    convergenceN, benchStatusName(finest.record.status).c_str(), finest.record.message.c_str(), referenceN);
-    std::vector<ConvergencePoint> convergence;
-    for (size_t k = 0; k < ns.size(); ++k)
-        if (ns[k] != referenceN)
-            convergence.push_back({ns[k], compareTraces(referenceTraces[k], convergenceReference).maxRel});
-    char convergenceTitle[200];
-    if (finestOk)
-        std::snprintf(convergenceTitle, sizeof convergenceTitle,
-                      "Discretisation error vs n: each n's reference against n = %d (newmark HHT a=-0.05, dt=%.3g s)",
-                      referenceN, h);
-    else
-        std::snprintf(convergenceTitle, sizeof convergenceTitle,
-                      "Discretisation error vs n: each n's reference against the reference at n = %d", referenceN);
+    std::printf("\n%s%s", study.referenceReport.c_str(), study.convergence.note.c_str());
 
     const std::filesystem::path dir(options.outputDir);
     try {
-        writeFileAtomically((dir / "work_precision.csv").string(), benchCsv(records));
+        writeFileAtomically((dir / "work_precision.csv").string(), benchCsv(study.records));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: " << e.what() << "\n";
         return 2;
     }
     try {
         const std::string title = scene.title.empty() ? "Work precision" : scene.title;
-        writeFileAtomically((dir / "work_precision.png").string(), render::encodePng(workPrecisionChart(records, ns, floors, title)));
-        writeFileAtomically((dir / "convergence.png").string(), render::encodePng(convergenceChart(convergence, convergenceTitle)));
+        writeFileAtomically((dir / "work_precision.png").string(),
+                            render::encodePng(workPrecisionChart(study.records, study.ns, study.floors, title)));
+        writeFileAtomically((dir / "convergence.png").string(),
+                            render::encodePng(convergenceChart(study.convergence.points, study.convergence.title)));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: cannot render the charts: " << e.what() << "\n";
         return 4;
     }
 
-    std::printf("\n%s\n", summaryTable(records, ns).c_str());
-    std::printf("discretisation error (max over traces, relative) against n = %d:", referenceN);
-    for (const ConvergencePoint& p : convergence)
-        std::printf("  n = %d: %.2e", p.n, *std::max_element(p.maxRel.begin(), p.maxRel.end()));
-    std::printf("\nwrote %s, %s, %s\n", (dir / "work_precision.csv").c_str(), (dir / "work_precision.png").c_str(),
+    std::printf("\n%s\n", summaryTable(study.records, study.ns).c_str());
+    std::printf("%s\nwrote %s, %s, %s\n", convergenceSummary(study.convergence).c_str(),
+                (dir / "work_precision.csv").c_str(), (dir / "work_precision.png").c_str(),
                 (dir / "convergence.png").c_str());
     return 0;
 }

@@ -1,6 +1,7 @@
 // `rfem bench SCENE -o DIR`: the work-precision study. Every method over its tolerances or
 // steps and over n, against a reference solution; writes DIR/work_precision.csv,
 // DIR/work_precision.png, DIR/convergence.png and prints a summary (README.md, "rfem bench").
+// The study itself is studies/ (runWorkPrecision); this parses, prints, draws and writes.
 #pragma once
 
 #include <string>

@@ -10,6 +10,10 @@ add_library(rfem_studies STATIC
   src/thread_executor.cpp
   src/reference.cpp
   src/report.cpp
+  src/convergence.cpp
+  src/progress.cpp
+  src/family_run.cpp
+  src/work_precision.cpp
 )
 target_include_directories(rfem_studies PUBLIC include)
 target_link_libraries(rfem_studies PUBLIC rfem_solver Threads::Threads PRIVATE rfem_warnings)

@@ -2,22 +2,17 @@
 // axes) and discretisation convergence (error against n).
 #pragma once
 
-#include <array>
 #include <string>
 #include <vector>
 
 #include "render/png_image.hpp"
+#include "rfem/studies/convergence.hpp"
 #include "rfem/studies/record.hpp"
 
 namespace rfem::app::bench {
 
 using studies::BenchRecord;
-
-/// Max relative error of each trace (U2, U3, theta, U) of the solution at n against the finest.
-struct ConvergencePoint {
-    int n = 0;
-    std::array<double, 4> maxRel{};
-};
+using studies::ConvergencePoint;
 
 /// Error (max over the traces, relative to each trace's peak) against CPU time; one panel per
 /// n, one line per family; `title` heads every panel.

@@ -48,27 +48,36 @@ TipSeries richardson(const TipSeries& coarse, const TipSeries& fine) {
 
 double referenceStep(double outputInterval) { return outputInterval / (2.0 * std::ceil(outputInterval / 2e-4)); }
 
-RunSpec newmarkReference(int n, double dt, double hhtAlpha) {
+RunSpec newmarkReference(const RunSpec& base, int n, double dt, double hhtAlpha) {
     char step[64], alpha[64];
     std::snprintf(step, sizeof step, "solver.dt=%.17g", dt);
     std::snprintf(alpha, sizeof alpha, "solver.hht_alpha=%.17g", hhtAlpha);
     std::string setting = "dt=" + shortNumber(dt);
     if (hhtAlpha != 0.0) setting += " hht_alpha=" + shortNumber(hhtAlpha);
-    return {n, "newmark", "reference", setting, {"solver.method=newmark", step, alpha}, false};
+    return {base.scene, base.sceneName, {"solver.method=newmark", step, alpha}, n, "newmark", "reference", setting, false};
 }
 
-ReferencePlan planReference(int n, double h, std::vector<RunSpec>& specs) {
+ReferencePlan planReference(const RunSpec& base, int n, double h, std::vector<RunSpec>& specs) {
     ReferencePlan p;
     p.n = n;
-    p.coarse = specs.size(), specs.push_back(newmarkReference(n, 2 * h));
-    p.mid = specs.size(), specs.push_back(newmarkReference(n, h));
-    p.fine = specs.size(), specs.push_back(newmarkReference(n, h / 2));
+    p.coarse = specs.size(), specs.push_back(newmarkReference(base, n, 2 * h));
+    p.mid = specs.size(), specs.push_back(newmarkReference(base, n, h));
+    p.fine = specs.size(), specs.push_back(newmarkReference(base, n, h / 2));
     if (n <= kLargestCheckedN) {
         p.hasCheck = true, p.check = specs.size();
-        specs.push_back({n, "dopri5", "check", "rtol=1e-11",
-                         {"solver.method=dopri5", "solver.rtol=1e-11", "solver.atol=1e-13"}, false});
+        specs.push_back({base.scene, base.sceneName,
+                         {"solver.method=dopri5", "solver.rtol=1e-11", "solver.atol=1e-13"}, n, "dopri5", "check",
+                         "rtol=1e-11", false});
     }
     return p;
+}
+
+std::string referenceHeader(double h) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "reference: newmark (average acceleration), Richardson extrapolation of dt = %.4g s and %.4g s\n", h,
+                  h / 2);
+    return line;
 }
 
 Reference evaluateReference(const ReferencePlan& p, const std::vector<RunOutcome>& runs,

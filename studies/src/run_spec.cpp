@@ -22,10 +22,11 @@ BenchStatus statusOf(RunStatus s) {
 
 }  // namespace
 
-RunOutcome runSpec(const Scene& scene, const std::string& sceneName, const RunSpec& spec, RunBudget& budget) {
+RunOutcome runSpec(const RunSpec& spec, RunBudget& budget) {
     RunOutcome out;
     BenchRecord& r = out.record;
-    r.method = spec.method, r.family = spec.family, r.n = spec.n, r.setting = spec.setting;
+    r.method = spec.method, r.family = spec.family, r.setting = spec.setting;
+    r.n = spec.n > 0 ? spec.n : spec.scene->model.n;
     if (!methodAvailable(spec.method)) {
         r.status = BenchStatus::Unavailable;
         r.message = "method not built into this rfem";
@@ -33,9 +34,11 @@ RunOutcome runSpec(const Scene& scene, const std::string& sceneName, const RunSp
     }
     Scene runScene;
     try {
-        std::vector<std::string> overrides{"beam.n=" + std::to_string(spec.n)};
+        std::vector<std::string> overrides;
+        if (spec.n > 0) overrides.push_back("beam.n=" + std::to_string(spec.n));
         overrides.insert(overrides.end(), spec.overrides.begin(), spec.overrides.end());
-        runScene = parseScene(sceneToToml(scene), sceneName, overrides);
+        // through the scene's text, so that every override is checked as `--set` checks it
+        runScene = parseScene(sceneToToml(*spec.scene), spec.sceneName, overrides);
     } catch (const std::exception& e) {
         r.status = BenchStatus::Failed;
         r.message = e.what();

@@ -21,8 +21,8 @@ TipSeries richardson(const TipSeries& coarse, const TipSeries& fine);
 /// The step h ≤ 1e-4 s such that 2h, h and h/2 all divide the output interval.
 double referenceStep(double outputInterval);
 
-/// A Newmark run at step dt, never cancelled.
-RunSpec newmarkReference(int n, double dt, double hhtAlpha = 0.0);
+/// A Newmark run of the scene of `base` at n and step dt, never cancelled.
+RunSpec newmarkReference(const RunSpec& base, int n, double dt, double hhtAlpha = 0.0);
 
 /// Where the reference runs of one n are in the list of reference runs.
 struct ReferencePlan {
@@ -31,8 +31,8 @@ struct ReferencePlan {
     bool hasCheck = false;
 };
 
-/// Appends the reference runs of n (step h) to `specs`.
-ReferencePlan planReference(int n, double h, std::vector<RunSpec>& specs);
+/// Appends the reference runs of n (step h) on the scene of `base` to `specs`.
+ReferencePlan planReference(const RunSpec& base, int n, double h, std::vector<RunSpec>& specs);
 
 struct Reference {
     TipSeries traces;
@@ -40,6 +40,9 @@ struct Reference {
     double relativeError = 0.0;      ///< Estimated max error over the traces / their peaks.
     std::string report;              ///< Lines for the console: the estimate and the check.
 };
+
+/// "reference: newmark (average acceleration), Richardson extrapolation of dt = …" (a line).
+std::string referenceHeader(double h);
 
 /// The reference from its finished runs; `sweep` is only read for the report (the ratio of the
 /// smallest error judged to the reference's).

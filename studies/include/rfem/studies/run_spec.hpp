@@ -1,22 +1,25 @@
-// One solver run of a study: the scene at n with overrides, under a CPU budget, and what came
-// of it (its record and its tip traces).
+// One solver run of a study: a scene, changed by dotted-key overrides as `--set` takes them,
+// under a CPU budget, and what came of it (its record and its tip traces).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rfem/scene.hpp"
-#include "rfem/studies/run_budget.hpp"
 #include "rfem/studies/record.hpp"
+#include "rfem/studies/run_budget.hpp"
 #include "rfem/studies/tip_series.hpp"
 
 namespace rfem::studies {
 
-/// One solver run to make.
+/// One solver run to make: `scene` with `overrides` (or a modified scene and none), labelled.
 struct RunSpec {
-    int n = 0;
-    std::string method, family, setting;
-    std::vector<std::string> overrides;  ///< On top of the scene and beam.n.
+    std::shared_ptr<const Scene> scene;  ///< Shared: the runs of a study use one scene.
+    std::string sceneName;               ///< In error messages, e.g. the scene's file.
+    std::vector<std::string> overrides;  ///< "dotted.key=value", applied after beam.n.
+    int n = 0;                           ///< beam.n of the run; 0: the scene's.
+    std::string method, family, setting; ///< The label its record carries.
     bool budgeted = true;                ///< false: references, never cancelled.
 };
 
@@ -25,8 +28,8 @@ struct RunOutcome {
     TipSeries traces;
 };
 
-/// Runs `spec` on `scene` (the user's scene with its overrides). A method not in methodNames()
-/// is "unavailable" without running; overrides the scene rejects make a "failed" record.
-RunOutcome runSpec(const Scene& scene, const std::string& sceneName, const RunSpec& spec, RunBudget& budget);
+/// Runs `spec`. A method not in methodNames() is "unavailable" without running; overrides the
+/// scene rejects make a "failed" record.
+RunOutcome runSpec(const RunSpec& spec, RunBudget& budget);
 
 }  // namespace rfem::studies
