@@ -95,9 +95,12 @@ if(TARGET rfem_app_io)
   target_link_libraries(trace_csv_test PRIVATE rfem_app_io)
 endif()
 
-# The studies engine (studies/): records and their CSV, the sweep plan.
-rfem_test(studies_record_test)
-target_link_libraries(studies_record_test PRIVATE rfem_studies)
+# The studies engine (studies/): records and their CSV, the sweep plan, the thread pool and
+# the work-precision planner (over a fake executor).
+foreach(studies_test studies_record_test studies_executor_test studies_work_precision_test)
+  rfem_test(${studies_test})
+  target_link_libraries(${studies_test} PRIVATE rfem_studies)
+endforeach()
 
 # rfem bench: the log axis of its charts, the command end to end.
 if(TARGET rfem_plot)
