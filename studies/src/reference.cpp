@@ -1,12 +1,12 @@
-#include "bench/bench_reference.hpp"
+#include "rfem/studies/reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "bench/bench_plan.hpp"
+#include "rfem/studies/plan.hpp"
 
-namespace rfem::app::bench {
+namespace rfem::studies {
 namespace {
 
 constexpr int kLargestCheckedN = 6;  // dopri5 is stability-limited: its cost grows like n^2
@@ -22,29 +22,62 @@ double largestDisplacement(const TraceComparison& c) { return std::max({c.maxAbs
 
 }  // namespace
 
+void measureErrors(BenchRecord& record, const TipSeries& traces, const TipSeries& reference) {
+    if (record.status != BenchStatus::Ok) return;
+    const TraceComparison c = compareTraces(traces, reference);
+    if (c.samplesCompared == 0 || c.samplesCompared < reference.t.size()) {
+        record.status = BenchStatus::Failed;
+        record.message = "output times do not match the reference's";
+        return;
+    }
+    record.maxAbsError = c.maxAbs;
+    record.maxRelError = c.maxRel;
+}
+
+TipSeries richardson(const TipSeries& coarse, const TipSeries& fine) {
+    TipSeries out;
+    const size_t count = std::min(coarse.t.size(), fine.t.size());
+    for (size_t i = 0; i < count; ++i) {
+        const TipDisplacement &c = coarse.tip[i], &f = fine.tip[i];
+        out.t.push_back(fine.t[i]);
+        out.tip.push_back({(4 * f.U2 - c.U2) / 3, (4 * f.U3 - c.U3) / 3, (4 * f.theta - c.theta) / 3,
+                           (4 * f.U - c.U) / 3});
+    }
+    return out;
+}
+
 double referenceStep(double outputInterval) { return outputInterval / (2.0 * std::ceil(outputInterval / 2e-4)); }
 
-RunSpec newmarkReference(int n, double dt, double hhtAlpha) {
+RunSpec newmarkReference(const RunSpec& base, int n, double dt, double hhtAlpha) {
     char step[64], alpha[64];
     std::snprintf(step, sizeof step, "solver.dt=%.17g", dt);
     std::snprintf(alpha, sizeof alpha, "solver.hht_alpha=%.17g", hhtAlpha);
     std::string setting = "dt=" + shortNumber(dt);
     if (hhtAlpha != 0.0) setting += " hht_alpha=" + shortNumber(hhtAlpha);
-    return {n, "newmark", "reference", setting, {"solver.method=newmark", step, alpha}, false};
+    return {base.scene, base.sceneName, {"solver.method=newmark", step, alpha}, n, "newmark", "reference", setting, false};
 }
 
-ReferencePlan planReference(int n, double h, std::vector<RunSpec>& specs) {
+ReferencePlan planReference(const RunSpec& base, int n, double h, std::vector<RunSpec>& specs) {
     ReferencePlan p;
     p.n = n;
-    p.coarse = specs.size(), specs.push_back(newmarkReference(n, 2 * h));
-    p.mid = specs.size(), specs.push_back(newmarkReference(n, h));
-    p.fine = specs.size(), specs.push_back(newmarkReference(n, h / 2));
+    p.coarse = specs.size(), specs.push_back(newmarkReference(base, n, 2 * h));
+    p.mid = specs.size(), specs.push_back(newmarkReference(base, n, h));
+    p.fine = specs.size(), specs.push_back(newmarkReference(base, n, h / 2));
     if (n <= kLargestCheckedN) {
         p.hasCheck = true, p.check = specs.size();
-        specs.push_back({n, "dopri5", "check", "rtol=1e-11",
-                         {"solver.method=dopri5", "solver.rtol=1e-11", "solver.atol=1e-13"}, false});
+        specs.push_back({base.scene, base.sceneName,
+                         {"solver.method=dopri5", "solver.rtol=1e-11", "solver.atol=1e-13"}, n, "dopri5", "check",
+                         "rtol=1e-11", false});
     }
     return p;
+}
+
+std::string referenceHeader(double h) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "reference: newmark (average acceleration), Richardson extrapolation of dt = %.4g s and %.4g s\n", h,
+                  h / 2);
+    return line;
 }
 
 Reference evaluateReference(const ReferencePlan& p, const std::vector<RunOutcome>& runs,
@@ -85,4 +118,4 @@ Reference evaluateReference(const ReferencePlan& p, const std::vector<RunOutcome
     return ref;
 }
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies

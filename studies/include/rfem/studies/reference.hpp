@@ -6,15 +6,23 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_study.hpp"
+#include "rfem/studies/run_spec.hpp"
 
-namespace rfem::app::bench {
+namespace rfem::studies {
+
+/// Fills the error fields of an ok record from its traces; a run that did not reach the end
+/// keeps them unmeasured.
+void measureErrors(BenchRecord& record, const TipSeries& traces, const TipSeries& reference);
+
+/// (4 fine − coarse) / 3: for a second-order method with steps h and h/2 whose error expands
+/// in h² (Newmark's average acceleration is symmetric), accurate to O(h⁴).
+TipSeries richardson(const TipSeries& coarse, const TipSeries& fine);
 
 /// The step h ≤ 1e-4 s such that 2h, h and h/2 all divide the output interval.
 double referenceStep(double outputInterval);
 
-/// A Newmark run at step dt, never cancelled.
-RunSpec newmarkReference(int n, double dt, double hhtAlpha = 0.0);
+/// A Newmark run of the scene of `base` at n and step dt, never cancelled.
+RunSpec newmarkReference(const RunSpec& base, int n, double dt, double hhtAlpha = 0.0);
 
 /// Where the reference runs of one n are in the list of reference runs.
 struct ReferencePlan {
@@ -23,8 +31,8 @@ struct ReferencePlan {
     bool hasCheck = false;
 };
 
-/// Appends the reference runs of n (step h) to `specs`.
-ReferencePlan planReference(int n, double h, std::vector<RunSpec>& specs);
+/// Appends the reference runs of n (step h) on the scene of `base` to `specs`.
+ReferencePlan planReference(const RunSpec& base, int n, double h, std::vector<RunSpec>& specs);
 
 struct Reference {
     TipSeries traces;
@@ -33,9 +41,12 @@ struct Reference {
     std::string report;              ///< Lines for the console: the estimate and the check.
 };
 
+/// "reference: newmark (average acceleration), Richardson extrapolation of dt = …" (a line).
+std::string referenceHeader(double h);
+
 /// The reference from its finished runs; `sweep` is only read for the report (the ratio of the
 /// smallest error judged to the reference's).
 Reference evaluateReference(const ReferencePlan& plan, const std::vector<RunOutcome>& runs,
                             const std::vector<RunOutcome>& sweep);
 
-}  // namespace rfem::app::bench
+}  // namespace rfem::studies
