@@ -112,3 +112,9 @@ if(TARGET rfem_plot)
     add_dependencies(bench_cli_test rfem)
   endif()
 endif()
+
+# The solver as a library: one validation, the registries, the analysis at rest, the stepping API.
+rfem_test(validation_test)
+rfem_test(method_registry_test)
+rfem_test(analysis_test)
+rfem_test(simulation_test)

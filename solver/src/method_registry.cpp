@@ -11,8 +11,10 @@ const std::vector<MethodInfo>& methodRegistry() {
     static const std::vector<MethodInfo> rows = {
         {Method::Rk4, "rk4", "classical Runge-Kutta, fixed step (the paper's)", StepUse::FixedExplicit, 2.8284271247461903,
          "2√2", true, false},
+        // |R(iy)| of Dormand–Prince's fifth-order solution, 1 + z + … + z⁵/120 + z⁶/600, exceeds 1
+        // from y = 0.9972 on (1.75 at y = 3.3): the imaginary interval is short
         {Method::Dopri5, "dopri5", "Dormand-Prince 5(4), adaptive with dense output (or fixed step)", StepUse::Adaptive,
-         3.3, "3.3", true, true},
+         0.99, "0.99", true, true},
         {Method::Newmark, "newmark", "Newmark average acceleration or HHT-alpha, fixed step, Newton",
          StepUse::FixedWithinOutput, 0.0, "", true, true},
         {Method::Gauss6, "gauss6", "Gauss-Legendre collocation, 3 stages: order 6, A-stable, no numerical damping",

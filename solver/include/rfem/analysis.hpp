@@ -40,7 +40,7 @@ NaturalModes naturalModes(const Model& model, int count);
 constexpr int kMaxDenseModesRfes = 200;
 
 /// Largest stable step [s] of a fixed-step explicit method on undamped modes up to ω_max:
-/// its registry stability radius over ω_max (rk4 2√2/ω_max, fixed-step dopri5 3.3/ω_max).
+/// its registry stability radius over ω_max (rk4 2√2/ω_max, fixed-step dopri5 0.99/ω_max).
 double explicitStabilityLimit(const SolverOptions& options, double omegaMax);
 /// Classical RK4's 2√2/ω_max [s].
 double rk4StabilityLimit(double omegaMax);

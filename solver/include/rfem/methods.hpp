@@ -38,7 +38,7 @@ struct MethodInfo {
     const char* summary;      ///< One line for help texts and lists.
     StepUse stepUse;          ///< With dopri5, the use without solver.fixed_step (adaptive).
     double stabilityRadius;   ///< Explicit steps: the largest ω·dt on the imaginary axis that is
-                              ///< stable (rk4 2√2, dopri5 3.3); 0 for implicit methods.
+                              ///< stable (rk4 2√2, dopri5 0.99); 0 for implicit methods.
     const char* stabilityFormula;  ///< The radius as written in messages ("2√2"), or "".
     bool integratesExact;     ///< Can integrate model.variant = "exact" (modal cannot).
     bool usesTolerances;      ///< solver.rtol/atol matter (adaptive error control or Newton).
