@@ -36,6 +36,7 @@ std::vector<std::string> splitCommas(const std::string& text) {
 
 std::vector<std::string> parseMethods(const std::string& text) {
     const std::vector<std::string>& known = benchMethodNames();
+    if (text.empty()) return known;  // the options' default: every method
     std::vector<std::string> methods = splitCommas(text);
     if (methods.empty()) throw BadInput("--methods: no method given");
     for (const std::string& m : methods)

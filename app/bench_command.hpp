@@ -12,7 +12,7 @@ namespace rfem::app {
 struct BenchCommandOptions {
     std::string scenePath;
     std::string outputDir;
-    std::string methods = "rk4,dopri5,newmark,gauss6,radau5,cvode-bdf,arkode-dirk,modal";  ///< Comma separated.
+    std::string methods;                 ///< Comma separated; empty: every method of the registry.
     std::string nList = "6,12,24";       ///< Comma separated numbers of RFEs.
     double budgetSeconds = 20.0;         ///< CPU time of one run before it is cancelled.
     int jobs = 2;                        ///< Runs at a time.

@@ -1,8 +1,22 @@
 #include "command_line.hpp"
 
 #include "render/camera_framing.hpp"
+#include "rfem/methods.hpp"
+#include "rfem/model.hpp"
 
 namespace rfem::app {
+namespace {
+
+// The methods and variants a scene may choose, from their registries, for the help texts.
+std::string choicesHelp() {
+    std::string text = "solver.method:\n";
+    for (const MethodInfo& m : methodRegistry()) text += "  " + std::string(m.name) + ": " + m.summary + "\n";
+    text += "model.variant:\n";
+    for (const VariantInfo& v : variantRegistry()) text += "  " + std::string(v.name) + ": " + v.summary + "\n";
+    return text;
+}
+
+}  // namespace
 
 CommandLine::CommandLine() {
     app.require_subcommand(1);
@@ -12,6 +26,7 @@ CommandLine::CommandLine() {
     runCmd->add_option("-o,--output", run.outputPath, "CSV file for the traces t,U2,U3,theta,U,...");
     runCmd->add_option("--set", run.overrides, "Override a scene key: dotted.key=value (repeatable)");
     runCmd->add_flag("-q,--quiet", run.quiet, "No summary");
+    runCmd->footer(choicesHelp());
 
     snapshotCmd = app.add_subcommand(
         "snapshot", "Render the manipulator (or the tip traces) at a time into a PNG, offscreen (no display)");
@@ -56,6 +71,7 @@ CommandLine::CommandLine() {
     benchCmd->add_option("scene", bench.scenePath, "Scene file (TOML)")->required();
     benchCmd->add_option("-o,--output", bench.outputDir, "Directory for work_precision.csv, work_precision.png, convergence.png")
         ->required();
+    for (const std::string& m : methodNames()) bench.methods += (bench.methods.empty() ? "" : ",") + m;
     benchCmd->add_option("--methods", bench.methods, "Methods, comma separated")->capture_default_str();
     benchCmd->add_option("--n", bench.nList, "Numbers of RFEs, comma separated")->capture_default_str();
     benchCmd->add_option("--budget", bench.budgetSeconds, "CPU seconds per run before it is cancelled (timeout)")
