@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(rfem VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR etc., used by the libraries' include directories
 
 # rfem: dynamics of flexible manipulator links by the Rigid Finite Element Method.
 # Layout: solver/ (library, no GL), app/ (the rfem executable), tests/, bench/, scenes/.
