@@ -69,7 +69,26 @@ endfunction()
 
 find_package(Eigen3 3.4 CONFIG QUIET)
 rfem_require_package(Eigen3 libeigen3-dev)
-find_package(SUNDIALS CONFIG QUIET)
+# The solver uses the SUNDIALS 6 API (SUNContext, …), which SUNDIALS 7 changed. SUNDIALS'
+# version file accepts the same major version only (6.x >= 6.0); the version check after it
+# also stops a SUNDIALS 7 whose version file would accept any newer version.
+find_package(SUNDIALS 6.0 CONFIG QUIET)
+set(_rfem_sundials_api "rfem uses the SUNDIALS 6 API (Debian 12: libsundials-dev 6.4)")
+if(SUNDIALS_FOUND AND SUNDIALS_VERSION VERSION_GREATER_EQUAL 7)
+  message(FATAL_ERROR "${_rfem_sundials_api}; SUNDIALS 7 is not supported yet (found ${SUNDIALS_VERSION} in ${SUNDIALS_DIR})")
+elseif(NOT SUNDIALS_FOUND AND SUNDIALS_CONSIDERED_VERSIONS)
+  # found, but refused by its version: say which and why
+  set(_refused "")
+  foreach(_v _c IN ZIP_LISTS SUNDIALS_CONSIDERED_VERSIONS SUNDIALS_CONSIDERED_CONFIGS)
+    string(APPEND _refused "\n  ${_v} (${_c})")
+  endforeach()
+  if(SUNDIALS_CONSIDERED_VERSIONS MATCHES "(^|;)([7-9]|[1-9][0-9]+)\\.")
+    set(_why "SUNDIALS 7 is not supported yet")
+  else()
+    set(_why "SUNDIALS older than 6.0 lacks it")
+  endif()
+  message(FATAL_ERROR "${_rfem_sundials_api}; ${_why}. Refused:${_refused}")
+endif()
 rfem_require_package(SUNDIALS libsundials-dev)
 find_package(tomlplusplus CONFIG QUIET)
 rfem_require_package(tomlplusplus libtomlplusplus-dev)
