@@ -30,6 +30,15 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Position-independent code in every library, so that a shared object (a Python module, a
+# plugin) can link the static libraries (tests/solver/embed_check.cpp). The static rfem
+# executable loses nothing: the linker turns the GOT accesses and the dynamic TLS model of the
+# thread-local scratch pools back into direct ones there.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# ... and without the optimisations PIC forgoes so that a shared object's functions can be
+# interposed, which rfem never needs: 0.44 % more instructions in a spin-up run without it, 0.05 %
+# with it (valgrind --tool=lackey)
+add_compile_options(-fno-semantic-interposition)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
