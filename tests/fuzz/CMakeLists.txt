@@ -13,4 +13,5 @@ if(RFEM_BUILD_TESTS)
   add_test(NAME SceneLoaderFuzz.ReplaysSeedsAndRegressions
            COMMAND scene_loader_fuzz_replay ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/seeds
                    ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+  set_tests_properties(SceneLoaderFuzz.ReplaysSeedsAndRegressions PROPERTIES LABELS unit)  # tests/CMakeLists.txt
 endif()

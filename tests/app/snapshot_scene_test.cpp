@@ -1,7 +1,7 @@
 // Scene snapshots: the paper's WI at 8 s and WII at 6 s against golden PNGs, and a physics
 // check on the picture: during the spin-up the link's tip lags behind the rotation.
 //
-// Goldens live in tests/golden/ (320×180). To renew them after an intended change of the
+// Goldens live in tests/app/golden/ (320×180). To renew them after an intended change of the
 // picture: RFEM_UPDATE_GOLDEN=1 ctest -R SnapshotGolden, then look at them before committing.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ void writeBytes(const std::string& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
-// Renders with the rfem binary and compares with tests/golden/<name>.png.
+// Renders with the rfem binary and compares with tests/app/golden/<name>.png.
 void expectMatchesGolden(const std::string& name, const std::string& arguments, int width = 320, int height = 180) {
     const std::string actualPath = outputPath(name + ".png");
     std::remove(actualPath.c_str());

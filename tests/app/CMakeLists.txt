@@ -1,0 +1,37 @@
+# The executables and their libraries (app/): the command line end to end, the CSV and its
+# number formatting, plot axes, drawing, rendering, rfem bench.
+if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
+  # the modal truncation report: two stiff DOPRI5 runs
+  rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$")
+  add_dependencies(cli_test rfem)
+endif()
+
+if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
+  rfem_test(nice_ticks_test LIBS rfem_plot)
+  rfem_test(manipulator_draw_list_test LIBS rfem_draw)
+endif()
+if(TARGET rfem_draw AND RFEM_TEST_GL)
+  # Rendering: run under OSMesa, so they pass with DISPLAY unset.
+  rfem_test(renderer_test LIBS rfem_renderer rfem_headless LABELS gl)
+  rfem_test(snapshot_scene_test LIBS rfem_offscreen LABELS gl TIMED "^SnapshotPerformance\\.")
+  target_compile_definitions(snapshot_scene_test PRIVATE RFEM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  add_dependencies(snapshot_scene_test rfem)
+  rfem_test(snapshot_cli_test LIBS rfem_headless LABELS gl)
+  add_dependencies(snapshot_cli_test rfem)
+endif()
+
+# The CSV and its number formatting (the app's output library).
+if(TARGET rfem_app_io)
+  rfem_test(decimal_format_test LIBS rfem_app_io)
+  rfem_test(trace_csv_test LIBS rfem_app_io)
+endif()
+
+# rfem bench: CSV and sweep plan (no GL), the log axis of its charts, the command end to end.
+if(TARGET rfem_bench)
+  rfem_test(bench_record_test LIBS rfem_bench)
+  rfem_test(log_axis_test LIBS rfem_plot)
+  if(RFEM_TEST_GL AND RFEM_TEST_TIMED)  # it renders the charts and times CPU budgets
+    rfem_test(bench_cli_test LIBS rfem_headless LABELS gl timed)
+    add_dependencies(bench_cli_test rfem)
+  endif()
+endif()

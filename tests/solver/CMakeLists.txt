@@ -1,0 +1,30 @@
+# The solver library (solver/): model, integrators, scene files. No GL.
+rfem_test(link_division_test)
+rfem_test(joint_profile_test)
+rfem_test(base_motion_test)
+rfem_test(kinetic_terms_test)
+rfem_test(elastic_terms_test)
+rfem_test(rotation_vector_test)
+# the 40-RFE circle; the 3- and 10-RFE ones cover the code
+rfem_test(exact_sde_test LONG "^Rfes/CircleClosure\\..*/40$")
+# the exact variant over long runs; its unit tests, the circles and the roll-up cover the code
+rfem_test(exact_dynamics_test
+          LONG "^ExactDynamics\\.(AgreesWithTheNonlinear|ConservesEnergyOverOneHundred|RollUpScene)")
+rfem_test(equations_of_motion_test)
+rfem_test(statics_test)
+rfem_test(frequencies_test)
+rfem_test(rotating_beam_test)
+# the two 30-s maneuvers of RK4 against BDF (AgreementTest runs the same code on a shorter spin-up)
+rfem_test(dynamics_test LONG "^PaperManeuvers/ManeuverTest\\.Rk4AndBdfAgree/")
+rfem_test(newton_system_test)
+rfem_test(integrators_test)
+# gauss6 and radau5 against RK4 at 0.1 ms over the whole spin-up (the other collocation tests
+# cover the code)
+rfem_test(integrator_collocation_test LONG "^CollocationSpinUp\\.")
+rfem_test(real_complex_eigen_test)
+rfem_test(scene_loader_test)
+rfem_test(toml_shield_test)
+# toml++'s own tables, header-only as in the solver (solver/CMakeLists.txt)
+target_include_directories(toml_shield_test SYSTEM PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(toml_shield_test PRIVATE TOML_HEADER_ONLY=1)
+
