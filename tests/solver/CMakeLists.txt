@@ -28,3 +28,17 @@ rfem_test(toml_shield_test)
 target_include_directories(toml_shield_test SYSTEM PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(toml_shield_test PRIVATE TOML_HEADER_ONLY=1)
 
+# The solver in a shared object, as a Python module will link it: rfem_embed_check (MODULE)
+# exports one C function that loads and integrates a scene; embed_check_test dlopens it. The
+# libraries' own symbols stay inside the module (--exclude-libs), as another module linking them
+# too needs.
+add_library(rfem_embed_check MODULE embed_check.cpp)
+target_link_libraries(rfem_embed_check PRIVATE rfem_solver rfem_warnings)
+set_target_properties(rfem_embed_check PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(rfem_embed_check PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT RFEM_SANITIZE)  # the sanitizer runtimes come with the executable
+  target_link_options(rfem_embed_check PRIVATE -Wl,-z,defs)  # every symbol resolved at link time
+endif()
+rfem_test(embed_check_test LIBS ${CMAKE_DL_LIBS})
+target_compile_definitions(embed_check_test PRIVATE RFEM_EMBED_MODULE="$<TARGET_FILE:rfem_embed_check>")
+add_dependencies(embed_check_test rfem_embed_check)
