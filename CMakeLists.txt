@@ -4,10 +4,13 @@ include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR etc., used by the libraries'
 
 # rfem: dynamics of flexible manipulator links by the Rigid Finite Element Method.
 # Layout: solver/ (library, no GL), app/ (the rfem executable), tests/, bench/, scenes/.
+# Installed (cmake/install.cmake), a project uses it by find_package(rfem) and rfem::solver; or
+# it adds this folder with add_subdirectory, which builds the libraries alone unless asked.
 
-option(RFEM_BUILD_APP "Build the rfem executable" ON)
-option(RFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(RFEM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
+option(RFEM_BUILD_APP "Build the rfem executable" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_INSTALL "Install rules: headers, libraries, CMake package, executables, scenes" ${PROJECT_IS_TOP_LEVEL})
 option(RFEM_WERROR "Treat warnings as errors" OFF)
 option(RFEM_BUILD_GRAPHICS "Build rfem-graphics (view, snapshot, bench) and the GL libraries; OFF: rfem runs 'run' only (sanitizer test builds)" ON)
 option(RFEM_TEST_GL "Build the tests that render with Mesa (OSMesa, the viewer under Xvfb)" ON)
@@ -118,4 +121,7 @@ if(RFEM_BUILD_TESTS OR RFEM_FUZZ)
 endif()
 if(RFEM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(RFEM_INSTALL)
+  include(cmake/install.cmake)
 endif()
