@@ -5,6 +5,8 @@
 #   app/      the executables and their libraries: command line, CSV, plot, drawing, rendering
 #   view/     the viewer: its GL-free logic and threads, and the real window
 #   studies/  the studies library, when there is one
+# (consumer/ is a project of its own that uses the installed rfem: scripts/test-consumer; fuzz/
+# is added by the top level, also for the fuzzer alone.)
 #
 # Labels (ctest -L / -LE), one set per test case:
 #   unit   the default
