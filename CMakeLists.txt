@@ -1,14 +1,18 @@
 cmake_minimum_required(VERSION 3.22)
 project(rfem VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)  # CMAKE_INSTALL_INCLUDEDIR etc., used by the libraries' include directories
 
 # rfem: dynamics of flexible manipulator links by the Rigid Finite Element Method.
 # Layout: solver/ (library, no GL), studies/ (the studies engine over it), app/ (the rfem
-# executable), tests/, bench/, scenes/.
+# executable), python/ (the Python module), tests/, bench/, scenes/.
+# Installed (cmake/install.cmake), a project uses it by find_package(rfem) and rfem::solver; or
+# it adds this folder with add_subdirectory, which builds the libraries alone unless asked.
 
-option(RFEM_BUILD_APP "Build the rfem executable" ON)
-option(RFEM_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(RFEM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
-option(RFEM_BUILD_PYTHON "Build the Python module rfem (python/; needs pybind11-dev)" ON)
+option(RFEM_BUILD_APP "Build the rfem executable" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_BUILD_BENCHMARKS "Build the Google Benchmark executable" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_INSTALL "Install rules: headers, libraries, CMake package, executables, scenes" ${PROJECT_IS_TOP_LEVEL})
+option(RFEM_BUILD_PYTHON "Build the Python module rfem (python/; needs pybind11-dev)" ${PROJECT_IS_TOP_LEVEL})
 option(RFEM_WERROR "Treat warnings as errors" OFF)
 option(RFEM_BUILD_GRAPHICS "Build rfem-graphics (view, snapshot, bench) and the GL libraries; OFF: rfem runs 'run' only (sanitizer test builds)" ON)
 option(RFEM_TEST_GL "Build the tests that render with Mesa (OSMesa, the viewer under Xvfb)" ON)
@@ -31,9 +35,14 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-# every library can go into a shared object (the Python module); without semantic
-# interposition the compiler still inlines across the library's own functions, as without PIC
+# Position-independent code in every library, so that a shared object (a Python module, a
+# plugin) can link the static libraries (tests/solver/embed_check.cpp). The static rfem
+# executable loses nothing: the linker turns the GOT accesses and the dynamic TLS model of the
+# thread-local scratch pools back into direct ones there.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# ... and without the optimisations PIC forgoes so that a shared object's functions can be
+# interposed, which rfem never needs: 0.44 % more instructions in a spin-up run without it, 0.05 %
+# with it (valgrind --tool=lackey)
 add_compile_options(-fno-semantic-interposition)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -74,7 +83,26 @@ endfunction()
 
 find_package(Eigen3 3.4 CONFIG QUIET)
 rfem_require_package(Eigen3 libeigen3-dev)
-find_package(SUNDIALS CONFIG QUIET)
+# The solver uses the SUNDIALS 6 API (SUNContext, …), which SUNDIALS 7 changed. SUNDIALS'
+# version file accepts the same major version only (6.x >= 6.0); the version check after it
+# also stops a SUNDIALS 7 whose version file would accept any newer version.
+find_package(SUNDIALS 6.0 CONFIG QUIET)
+set(_rfem_sundials_api "rfem uses the SUNDIALS 6 API (Debian 12: libsundials-dev 6.4)")
+if(SUNDIALS_FOUND AND SUNDIALS_VERSION VERSION_GREATER_EQUAL 7)
+  message(FATAL_ERROR "${_rfem_sundials_api}; SUNDIALS 7 is not supported yet (found ${SUNDIALS_VERSION} in ${SUNDIALS_DIR})")
+elseif(NOT SUNDIALS_FOUND AND SUNDIALS_CONSIDERED_VERSIONS)
+  # found, but refused by its version: say which and why
+  set(_refused "")
+  foreach(_v _c IN ZIP_LISTS SUNDIALS_CONSIDERED_VERSIONS SUNDIALS_CONSIDERED_CONFIGS)
+    string(APPEND _refused "\n  ${_v} (${_c})")
+  endforeach()
+  if(SUNDIALS_CONSIDERED_VERSIONS MATCHES "(^|;)([7-9]|[1-9][0-9]+)\\.")
+    set(_why "SUNDIALS 7 is not supported yet")
+  else()
+    set(_why "SUNDIALS older than 6.0 lacks it")
+  endif()
+  message(FATAL_ERROR "${_rfem_sundials_api}; ${_why}. Refused:${_refused}")
+endif()
 rfem_require_package(SUNDIALS libsundials-dev)
 find_package(tomlplusplus CONFIG QUIET)
 rfem_require_package(tomlplusplus libtomlplusplus-dev)
@@ -99,4 +127,7 @@ if(RFEM_BUILD_BENCHMARKS)
 endif()
 if(RFEM_BUILD_PYTHON)
   add_subdirectory(python)
+endif()
+if(RFEM_INSTALL)
+  include(cmake/install.cmake)
 endif()

@@ -15,5 +15,7 @@ add_library(rfem_studies STATIC
   src/family_run.cpp
   src/work_precision.cpp
 )
-target_include_directories(rfem_studies PUBLIC include)
-target_link_libraries(rfem_studies PUBLIC rfem_solver Threads::Threads PRIVATE rfem_warnings)
+target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rfem_studies PUBLIC rfem_solver Threads::Threads PRIVATE $<BUILD_INTERFACE:rfem_warnings>)
+add_library(rfem::studies ALIAS rfem_studies)

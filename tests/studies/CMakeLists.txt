@@ -1,0 +1,5 @@
+# The studies engine (studies/): records and their CSV, the sweep plan, the thread pool and
+# the work-precision planner (over a fake executor).
+rfem_test(studies_record_test LIBS rfem_studies)
+rfem_test(studies_executor_test LIBS rfem_studies)
+rfem_test(studies_work_precision_test LIBS rfem_studies)
