@@ -83,8 +83,10 @@ std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene&
         if (times.empty()) throw BadInput("--times needs at least one time");
     } else if (o.every > 0.0) {
         const double end = std::isnan(o.time) ? scene.time.end : o.time;
-        const long count = std::lround(std::floor(end / o.every + 1e-9));
-        if (count > 100000) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
+        // the count is checked before it is converted: end / every may not fit a long
+        const double images = std::floor(end / o.every + 1e-9);
+        if (!(images <= 100000.0)) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
+        const long count = std::lround(images);
         for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * o.every);
     } else if (!std::isnan(o.time)) {
         times.push_back(o.time);

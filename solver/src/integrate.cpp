@@ -181,7 +181,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
 
     std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
     long reparametrizations = 0;
-    // validate() bounds the ratio, so the count fits
+    // validate() bounds the ratio by kMaxOutputIntervals, so the count converts exactly
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
     // the last accepted sample: the back of result.samples, or `latest` when they are not kept
     const bool keep = control.keepSamples;

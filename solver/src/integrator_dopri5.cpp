@@ -54,7 +54,7 @@ public:
 
     void advanceTo(double tout, double* y) override {
         if (options_.fixedStep) {
-            const long m = std::max(1L, std::lround(std::ceil((tout - t_) / h_ - 1e-9)));
+            const long m = stepsAcross(t_, tout, h_);
             const double h = (tout - t_) / static_cast<double>(m), t0 = t_;
             for (long k = 0; k < m; ++k) {
                 attempt(t0 + static_cast<double>(k) * h, h);

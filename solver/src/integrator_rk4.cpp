@@ -19,7 +19,7 @@ public:
 
     void advanceTo(double tout, double* y) override {
         const double t0 = t_;
-        const long m = std::max(1L, std::lround(std::ceil((tout - t0) / h_ - 1e-9)));
+        const long m = stepsAcross(t0, tout, h_);
         const double h = (tout - t0) / static_cast<double>(m);
         for (long k = 0; k < m; ++k) {
             t_ = t0 + static_cast<double>(k) * h;

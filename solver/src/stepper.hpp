@@ -2,12 +2,15 @@
 // to the next; the driver in integrate.cpp samples, checks divergence and reports.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "rfem/integrators.hpp"
+#include "rfem/validation.hpp"
 
 namespace rfem {
 
@@ -24,6 +27,18 @@ inline void addCounters(RunStats& total, const RunStats& more) {
     total.rhsEvaluations += more.rhsEvaluations;
     total.jacobianEvaluations += more.jacobianEvaluations;
     total.newtonIterations += more.newtonIterations;
+}
+
+/// The whole steps of about h that span (t0, tout], at least one. The count is checked before
+/// it is converted: validate() bounds it for a run, but Simulation::advanceTo may be asked to
+/// cross any span.
+inline long stepsAcross(double t0, double tout, double h) {
+    const double steps = std::ceil((tout - t0) / h - 1e-9);
+    if (!(steps <= 2.0 * kMaxFixedSteps))
+        throw StepperFailure("advancing from t = " + std::to_string(t0) + " s to " + std::to_string(tout) +
+                                 " s would take more than 2^52 steps of " + std::to_string(h) + " s",
+                             t0);
+    return std::max(1L, static_cast<long>(steps));
 }
 
 class Stepper {

@@ -149,6 +149,33 @@ void checkProfile(Checker& c, const std::string& path, const JointProfile& p) {
     }
 }
 
+// A count from a time ratio must fit before anything converts it (integrate's output count,
+// the integrators' steps per interval): above the bound, name both keys and the largest valid
+// value of each. Checked only when both values are valid on their own.
+void checkTimeRatios(Checker& c, const SolverOptions& solver, const TimeGrid& time) {
+    const ValueRange endRange = parameterRange("time.end", {}, solver, time);
+    const ValueRange intervalRange = parameterRange("time.output_dt", {}, solver, time);
+    if (!endRange.contains(time.end) || !intervalRange.contains(time.outputInterval)) return;
+    const double intervals = time.end / time.outputInterval;
+    if (!(intervals <= kMaxOutputIntervals)) {
+        c.add("time.output_dt", "time.end / time.output_dt = " + shortest(intervals) +
+                                    " output intervals, more than the 2^52 ≈ 4.5e15 a run can count: with time.end = " +
+                                    shortest(time.end) + " s, time.output_dt ≥ " +
+                                    shortest(time.end / kMaxOutputIntervals) + " s; with time.output_dt = " +
+                                    shortest(time.outputInterval) + " s, time.end ≤ " +
+                                    shortest(time.outputInterval * kMaxOutputIntervals) + " s");
+        return;
+    }
+    if (stepUse(solver) == StepUse::Adaptive || !std::isfinite(solver.dt) || !(solver.dt > 0.0)) return;
+    const double steps = time.end / solver.dt;
+    if (!(steps <= kMaxFixedSteps))
+        c.add("solver.dt", methodName(solver.method) + " would take time.end / solver.dt = " + shortest(steps) +
+                               " steps, more than the 2^51 ≈ 2.3e15 a run can count: with time.end = " +
+                               shortest(time.end) + " s, solver.dt ≥ " + shortest(time.end / kMaxFixedSteps) +
+                               " s; with solver.dt = " + shortest(solver.dt) + " s, time.end ≤ " +
+                               shortest(solver.dt * kMaxFixedSteps) + " s");
+}
+
 }  // namespace
 
 bool ValueRange::contains(double v) const {
@@ -217,6 +244,7 @@ std::vector<ValidationProblem> validate(const ModelDefinition& model, const Solv
     c.number("solver.max_order", solver.maxOrder);
     c.number("solver.max_steps", static_cast<double>(solver.maxSteps));
     c.number("solver.divergence_limit", solver.divergenceLimit);
+    checkTimeRatios(c, solver, time);
     if (!methodInfo(solver.method).integratesExact && model.variant == Variant::Exact)
         c.add("solver.method", "\"" + methodName(solver.method) +
                                    "\" projects on the modes of the small-deflection model and cannot integrate "

@@ -36,6 +36,14 @@ ValueRange parameterRange(const std::string& key, const ModelDefinition& model, 
 /// The largest n a scene may give (12n states): beyond it the run does not fit in memory.
 constexpr long kMaxRfes = 1'000'000;
 
+/// The most output intervals a run may have, time.end / time.output_dt: 2^52 ≈ 4.5e15. A double
+/// holds whole numbers exactly up to 2^53, and near t = time.end a step of time.end / 2^52 is
+/// still more than the rounding of t, so every count derived from the ratio converts exactly.
+constexpr double kMaxOutputIntervals = 4503599627370496.0;  // 2^52
+/// The most steps of a method with fixed steps, time.end / solver.dt: 2^51, as rounding dt to
+/// divide the output interval at most doubles the count, which then stays within 2^52.
+constexpr double kMaxFixedSteps = 2251799813685248.0;  // 2^51
+
 /// What is wrong with one key.
 struct ValidationProblem {
     std::string key;      ///< Dotted scene path, e.g. "beam.segments[0].E".
