@@ -12,6 +12,8 @@ CommandLine::CommandLine() {
     runCmd->add_option("-o,--output", run.outputPath, "CSV file for the traces t,U2,U3,theta,U,...");
     runCmd->add_option("--set", run.overrides, "Override a scene key: dotted.key=value (repeatable)");
     runCmd->add_flag("-q,--quiet", run.quiet, "No summary");
+    runCmd->add_flag("--dry-run", run.dryRun, "Print the estimate (rows, CSV bytes, steps, memory) and stop");
+    runCmd->add_flag("--force", run.force, "Run even when the estimate exceeds the free disk space or the memory");
 
     snapshotCmd = app.add_subcommand(
         "snapshot", "Render the manipulator (or the tip traces) at a time into a PNG, offscreen (no display)");

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "modal_truncation.hpp"
+#include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "trace_csv.hpp"
 
@@ -128,28 +130,53 @@ int runCommand(const RunCommandOptions& options) {
         std::cerr << "rfem run: " << e.what() << "\n";
         return 2;
     }
+    const bool modal = scene.solver.method == Method::Modal;
+    // before the model is built: its memory is part of the estimate
+    PreflightRequest request;
+    request.csvPath = options.outputPath;
+    if (modal && !options.quiet) request.bytesPerKeptSample = sizeof(double) + sizeof(TipDisplacement);
+    const PreflightReport preflightReport = preflight(scene.model, scene.solver, scene.time, request);
+    if (options.dryRun) std::fputs(describeEstimate(preflightReport.estimate, scene.solver, "estimate  ").c_str(), stdout);
+    for (const PreflightFinding& w : preflightReport.warnings) std::cerr << "rfem run: warning: " << w.key << ": " << w.message << "\n";
+    for (const PreflightFinding& r : preflightReport.refusals)
+        std::cerr << "rfem run: " << (options.force ? "" : "refused: ") << r.key << ": " << r.message
+                  << (options.force ? " (--force: run anyway)" : "; --force runs it anyway") << "\n";
+    if (!preflightReport.refusals.empty() && !options.force) return 2;
+    if (options.dryRun) return 0;
+
     const Model model(scene.model);
     // the samples go straight to the summary and the CSV, and are not kept
     RunResult result;
     TraceSummary traces;
-    const bool modal = scene.solver.method == Method::Modal;
     traces.keep = modal && !options.quiet;
+    std::string writeError;
     try {
         std::unique_ptr<TraceCsvWriter> csv;
         if (!options.outputPath.empty()) csv = std::make_unique<TraceCsvWriter>(options.outputPath);
         ProgressBar bar(scene.time.end);
+        std::atomic<bool> stop{false};  // the disk is full: no point in going on
         RunControl control;
         control.keepSamples = false;
+        control.cancel = &stop;
         control.onSample = [&](const Sample& s) {
             traces.add(s);
-            if (csv) csv->add(s);
+            if (csv && !csv->add(s)) stop = true;
             bar.update(s.t);
         };
         result = integrate(model, scene.solver, scene.time, control);
-        if (csv) csv->finish(result);
+        if (csv) {
+            csv->finish(result);
+            writeError = csv->writeError();
+        }
     } catch (const std::runtime_error& e) {  // the output file (the solver reports by status)
         std::cerr << "rfem run: " << e.what() << "\n";
         return 2;
+    }
+    if (!writeError.empty()) {
+        if (!options.quiet) printSummary(scene, model, result, traces);
+        std::cerr << "rfem run: " << writeError << ": the run stopped at t = " << traces.simulated
+                  << " s; " << options.outputPath << " keeps the rows written whole before it\n";
+        return 3;
     }
     if (!options.quiet) printSummary(scene, model, result, traces);
     if (traces.keep && result.status == RunStatus::Ok)

@@ -48,16 +48,37 @@ std::string traceCsv(const RunResult& result) {
     return out + statusLine(result);
 }
 
-TraceCsvWriter::TraceCsvWriter(const std::string& path) : file_(path) { file_.write(kHeader, std::strlen(kHeader)); }
+TraceCsvWriter::TraceCsvWriter(const std::string& path, WriteCall writeCall) : file_(path, std::move(writeCall)) {
+    file_.write(kHeader, std::strlen(kHeader));
+}
 
-void TraceCsvWriter::add(const Sample& sample) {
+bool TraceCsvWriter::add(const Sample& sample) {
+    if (!writeError_.empty()) return false;
     char line[256];
-    file_.write(line, static_cast<std::size_t>(formatRow(line, sample) - line));
+    try {
+        file_.write(line, static_cast<std::size_t>(formatRow(line, sample) - line));
+    } catch (const FileWriteError& e) {
+        writeError_ = e.what();
+        return false;
+    }
+    return true;
 }
 
 void TraceCsvWriter::finish(const RunResult& result) {
-    file_.write(statusLine(result));
-    file_.commit();
+    if (writeError_.empty()) {
+        try {
+            file_.write(statusLine(result));
+            file_.commit();
+            return;
+        } catch (const FileWriteError& e) {
+            writeError_ = e.what();
+        }
+    }
+    // the rows that reached the disk whole stay; the status line says why they stop
+    RunResult stopped;
+    stopped.status = RunStatus::Failed;
+    stopped.message = writeError_ + "; the rows written whole before it are kept";
+    file_.keepWholeLines(statusLine(stopped));
 }
 
 std::vector<Sample> parseTraceCsv(const std::string& text, const std::string& sourceName) {

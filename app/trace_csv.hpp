@@ -15,15 +15,21 @@ std::string traceCsv(const RunResult& result);
 
 /// The same text streamed to `path` as the samples come (RunControl::onSample), without
 /// keeping them: add() each sample, then finish() with the result (its status line) to put the
-/// file in place. Destroyed unfinished, it leaves no file. Failures throw std::runtime_error.
+/// file in place. Destroyed unfinished, it leaves no file. A write that fails (a full disk)
+/// makes add() return false and finish() keep the complete rows written, then a status line
+/// saying why they stop (if it fits); other failures throw std::runtime_error.
 class TraceCsvWriter {
 public:
-    explicit TraceCsvWriter(const std::string& path);
-    void add(const Sample& sample);
+    explicit TraceCsvWriter(const std::string& path, WriteCall writeCall = {});
+    /// False once a write has failed: the row is not written, nor any after it.
+    bool add(const Sample& sample);
     void finish(const RunResult& result);
+    /// Why writing stopped ("cannot write PATH: No space left on device"), or "".
+    const std::string& writeError() const { return writeError_; }
 
 private:
     AtomicFileWriter file_;
+    std::string writeError_;
 };
 
 /// Reads such text back: one Sample (t, tip, energies) per row; `#` comment lines are

@@ -39,6 +39,8 @@ add_library(rfem_solver STATIC
   src/analysis.cpp
   src/simulation.cpp
   src/integrate.cpp
+  src/machine_facts.cpp
+  src/preflight.cpp
 )
 target_include_directories(rfem_solver PUBLIC include PRIVATE src)
 # SUNDIALS from its archives: the solver needs no shared library, so that the rfem executable

@@ -93,6 +93,9 @@ if(TARGET rfem_app_io)
   target_link_libraries(decimal_format_test PRIVATE rfem_app_io)
   rfem_test(trace_csv_test)
   target_link_libraries(trace_csv_test PRIVATE rfem_app_io)
+  # the pre-flight estimate, measured against runs and their CSV
+  rfem_test(preflight_test)
+  target_link_libraries(preflight_test PRIVATE rfem_app_io)
 endif()
 
 # The studies engine (studies/): records and their CSV, the sweep plan, the thread pool and

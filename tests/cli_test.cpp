@@ -357,4 +357,100 @@ TEST_F(Cli, LinearSpinupDivergesWithPartialTraces) {
     EXPECT_GT(std::abs(csv.rows.back()[1]), 1.0);
 }
 
+// A count that cannot fit: exit 2 naming both keys, never a successful empty run, nothing written.
+TEST_F(Cli, PreflightOverflowingOutputCountExits2) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + " --set time.end=1e17");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.err.find("time.end"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("time.output_dt"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("status    ok"), std::string::npos) << r.out;
+    EXPECT_TRUE(files().empty());
+}
+
+// A CSV larger than the disk: refused at once (exit 2) with its size, before any step.
+TEST_F(Cli, PreflightCsvLargerThanTheDiskExits2AtOnce) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("x.csv") + " --set time.end=1e12");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_LT(r.seconds, 1.0);
+    EXPECT_NE(r.err.find("the traces would take 12.1 PB, 1e+14 rows"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("free on the file system of"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+    EXPECT_TRUE(files().empty());
+}
+
+double numberAfter(const std::string& text, const std::string& key) {
+    const size_t at = text.find(key);
+    EXPECT_NE(at, std::string::npos) << "no '" << key << "' in\n" << text;
+    return at == std::string::npos ? -1.0 : std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
+// --dry-run prints rows, CSV bytes, steps and memory, writes nothing; the same run measures
+// them: rows and CSV bytes of the file, steps of the summary (within 10 %, exact here).
+TEST_F(Cli, PreflightDryRunMatchesTheRun) {
+    for (const std::string& settings : {std::string(" --set time.end=5"), std::string(" --set time.end=0.3 --set solver.method=newmark --set solver.dt=1e-3")}) {
+        SCOPED_TRACE(settings);
+        const Process dry = rfem("run " + scene("spinup.toml") + " --dry-run -o " + quotedPath("out.csv") + settings);
+        ASSERT_EQ(dry.status, 0) << dry.err;
+        EXPECT_TRUE(files().empty());
+        const Process run = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + settings);
+        ASSERT_EQ(run.status, 0) << run.err;
+        const std::string text = readFile(path("out.csv"));
+        const double rows = static_cast<double>(std::count(text.begin(), text.end(), '\n') - 1);
+        EXPECT_EQ(numberAfter(dry.out, "estimate  rows "), rows);
+        const double bytes = static_cast<double>(text.size());
+        EXPECT_NEAR(numberAfter(dry.out, ", CSV "), bytes, 0.1 * bytes);
+        EXPECT_EQ(numberAfter(dry.out, "estimate  steps "), numberAfter(run.out, "steps     "));
+        EXPECT_GT(numberAfter(dry.out, "estimate  memory "), 1e6);
+        fs::remove(path("out.csv"));
+    }
+}
+
+// The memory estimate against the peak resident set of the process (GNU time), at an n where
+// the link dominates, per method.
+TEST_F(Cli, PreflightMemoryMatchesThePeakResidentSet) {
+    if (std::system("/usr/bin/time -f %M true > /dev/null 2>&1") != 0) GTEST_SKIP() << "no GNU time";
+    for (const char* settings : {"--set solver.method=gauss6 --set solver.dt=0.05", "--set solver.method=newmark --set solver.dt=1e-6",
+                                 "--set solver.method=cvode-bdf", "--set solver.method=rk4 --set solver.dt=1e-7 --set solver.check_stability=false"}) {
+        SCOPED_TRACE(settings);
+        const std::string args = "run " + scene("spinup.toml") + " --set beam.n=30000 --set time.end=1e-6 --set time.output_dt=1e-6 " + settings;
+        const Process dry = rfem(args + " --dry-run");
+        ASSERT_EQ(dry.status, 0) << dry.err;
+        const double estimate = numberAfter(dry.out, "estimate  memory ");
+        const fs::path rss = dir_ / "rss.txt";
+        const std::string command = "/usr/bin/time -o " + shellQuoted(rss.string()) + " -f %M " + shellQuoted(RFEM_BINARY) +
+                                    " " + args + " -q > /dev/null 2>&1";
+        ASSERT_EQ(std::system(command.c_str()), 0);
+        const double measured = 1024.0 * std::strtod(readFile(rss).c_str(), nullptr);
+        fs::remove(rss);
+        std::cout << "[ memory   ] " << settings << ": estimate " << estimate << " B, peak resident " << measured << " B\n";
+        EXPECT_NEAR(estimate, measured, 0.1 * measured);
+    }
+}
+
+// The disk fills during a run (a 64 kB tmpfs, as root; skipped where mount is not permitted):
+// without --force it is refused up front; with it, the run stops with exit 3, says so, and keeps
+// its complete rows and a final status line.
+TEST_F(Cli, PreflightDiskFullKeepsCompleteRows) {
+    const fs::path mount = dir_ / "small";
+    fs::create_directory(mount);
+    if (std::system(("mount -t tmpfs -o size=64k tmpfs " + shellQuoted(mount.string()) + " 2>/dev/null").c_str()) != 0)
+        GTEST_SKIP() << "cannot mount a tmpfs here";
+    const std::string out = shellQuoted((mount / "out.csv").string());
+    const Process refused = rfem("run " + scene("spinup.toml") + " -o " + out + " --set time.end=10");
+    EXPECT_EQ(refused.status, 2) << refused.err;
+    EXPECT_NE(refused.err.find("free on the file system"), std::string::npos) << refused.err;
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + out + " --set time.end=10 --force");
+    const std::string text = readFile(mount / "out.csv");
+    std::system(("umount " + shellQuoted(mount.string())).c_str());
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    const Csv csv = parseCsv(text);
+    EXPECT_TRUE(csv.wellFormed);
+    ASSERT_GT(csv.rows.size(), 100u);
+    EXPECT_LT(csv.rows.size(), 1001u);
+    for (size_t i = 0; i < csv.rows.size(); ++i) EXPECT_NEAR(csv.rows[i][0], 0.01 * static_cast<double>(i), 1e-9);
+    ASSERT_EQ(csv.comments.size(), 1u);
+    EXPECT_EQ(csv.lastLine.rfind("# status: failed: cannot write", 0), 0u) << csv.lastLine;
+}
+
 }  // namespace
