@@ -14,6 +14,7 @@
 #include "offscreen_images.hpp"
 #include "render/camera_framing.hpp"
 #include "render/manipulator_draw_list.hpp"
+#include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "trace_csv.hpp"
 
@@ -145,6 +146,20 @@ std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& sc
     return std::move(result.samples);
 }
 
+// The pre-flight estimate of the run solveOrRead() makes (it keeps every sample, with its
+// state for a 3D view): warnings said, false (after saying why) when it cannot fit.
+bool fitsThisMachine(const SnapshotCommandOptions& o, const Scene& scene, double lastTime) {
+    TimeGrid grid = scene.time;
+    grid.end = lastTime;
+    grid.outputInterval = std::min(grid.outputInterval, lastTime);
+    PreflightRequest request;
+    request.bytesPerKeptSample = sampleBytes(scene.model.n, !o.plot);
+    const PreflightReport report = preflight(scene.model, scene.solver, grid, request);
+    for (const PreflightFinding& w : report.warnings) std::cerr << "rfem snapshot: warning: " << w.key << ": " << w.message << "\n";
+    for (const PreflightFinding& r : report.refusals) std::cerr << "rfem snapshot: refused: " << r.key << ": " << r.message << "\n";
+    return report.refusals.empty();
+}
+
 const Sample& nearestSample(const std::vector<Sample>& samples, double t) {
     const auto later = std::lower_bound(samples.begin(), samples.end(), t,
                                         [](const Sample& s, double time) { return s.t < time; });
@@ -216,6 +231,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     }
     const bool sequence = !options.timesList.empty() || options.every > 0.0;
     const double lastTime = *std::max_element(times.begin(), times.end());
+    if (options.tracesPath.empty() && lastTime > 0.0 && !fitsThisMachine(options, scene, lastTime)) return 2;
     const Model model(scene.model);
 
     std::vector<Sample> samples;

@@ -249,5 +249,30 @@ TEST(ViewerState, AnInvalidProfileIsNotSubmitted) {
     EXPECT_EQ(view.latestSubmitted, 0u) << "nothing reached the worker";
 }
 
+// The viewer shows the pre-flight estimate of each run, holds a run above the thresholds
+// (1e8 rows here) until it is confirmed, and refuses one beyond the machine's memory.
+TEST(ViewerState, ALargeRunWaitsForConfirmation) {
+    SolverHandoff handoff;
+    ViewerState state;
+    state.handoff = &handoff;
+    state.editedScene = loadScene(test::scenePath("spinup.toml"), {"time.end=1e5", "time.output_dt=1e-3", "beam.n=1"});
+    state.submitEditedScene();
+    EXPECT_NE(state.runEstimate.find("rows 100000001"), std::string::npos) << state.runEstimate;
+    EXPECT_NE(state.largeRunWarning.find("time.output_dt"), std::string::npos) << state.largeRunWarning;
+    ResultsView view;
+    handoff.copyNewResults(view);
+    EXPECT_EQ(view.latestSubmitted, 0u) << "held until confirmed";
+    state.confirmLargeRun();
+    handoff.copyNewResults(view);
+    EXPECT_EQ(view.latestSubmitted, 1u);
+    EXPECT_TRUE(state.largeRunWarning.empty());
+
+    state.editedScene = loadScene(test::scenePath("spinup.toml"), {"beam.n=1000000", "time.end=1e4"});
+    state.submitEditedScene();  // 1e6 samples of 6e6 coordinates: ~48 TB
+    EXPECT_NE(state.editError.find("memory"), std::string::npos) << state.editError;
+    handoff.copyNewResults(view);
+    EXPECT_EQ(view.latestSubmitted, 1u) << "refused: not submitted";
+}
+
 }  // namespace
 }  // namespace rfem::view

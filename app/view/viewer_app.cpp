@@ -99,6 +99,7 @@ void ViewerApp::buildUi(float width, float height) {
     placeWindow(leftWidth, 0.0f, width - leftWidth, modelHeight);
     ImGui::Begin("Model", nullptr, kPanelFlags);
     bool edited = drawModelPanel(state_.editedScene, state_.results, state_.peakRotation);
+    drawRunEstimate();
     ImGui::Separator();
     drawFilesSection();
     ImGui::End();
@@ -168,6 +169,17 @@ void ViewerApp::drawPlaybackBar() {
     if (ImGui::SliderScalar("##time", ImGuiDataType_Double, &t, &zero, &end, "t = %.2f s")) p.scrub(t, r.frontTime());
     ImGui::SameLine();
     ImGui::Text("computed to %.2f of %.2f s", r.frontTime(), r.endTime());
+}
+
+// The pre-flight estimate of the edited run; a large run waits here for a confirmation.
+void ViewerApp::drawRunEstimate() {
+    ImGui::Separator();
+    ImGui::TextDisabled("%s", state_.runEstimate.c_str());
+    if (state_.largeRunWarning.empty()) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.25f, 1.0f));
+    ImGui::TextWrapped("large run: %s", state_.largeRunWarning.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::Button("run it")) state_.confirmLargeRun();
 }
 
 void ViewerApp::drawFilesSection() {

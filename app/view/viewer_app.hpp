@@ -40,6 +40,7 @@ private:
     void frameCamera(const render::DrawList& list);
     void drawViewOverlay();
     void drawPlaybackBar();
+    void drawRunEstimate();
     void drawFilesSection();
     void drawStatusBar(float width, float height, float barHeight);
     void saveScene();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rfem/preflight.hpp"
+
 namespace rfem::view {
 
 void TraceColumns::clear() { t.clear(), U2.clear(), U3.clear(), theta.clear(), U.clear(); }
@@ -23,6 +25,24 @@ void ViewerState::submitEditedScene() {
         }
     }
     editError.clear();
+    largeRunWarning.clear();
+    // the viewer keeps every sample with its coordinates (6n doubles)
+    PreflightRequest request;
+    request.bytesPerKeptSample = static_cast<double>(sizeof(ViewSample) + 32) + 48.0 * editedScene.model.n;
+    const PreflightReport report = preflight(editedScene.model, editedScene.solver, editedScene.time, request);
+    runEstimate = describeEstimate(report.estimate, editedScene.solver);
+    if (!report.refusals.empty()) {
+        editError = report.refusals.front().key + ": " + report.refusals.front().message;
+        return;
+    }
+    for (const PreflightFinding& w : report.warnings) largeRunWarning += (largeRunWarning.empty() ? "" : "; ") + w.key + ": " + w.message;
+    if (!largeRunWarning.empty()) return;  // asks first (model panel)
+    handoff->submit(editedScene);
+}
+
+void ViewerState::confirmLargeRun() {
+    if (largeRunWarning.empty()) return;
+    largeRunWarning.clear();
     handoff->submit(editedScene);
 }
 

@@ -38,7 +38,11 @@ struct ViewerState {
     SolverHandoff* handoff = nullptr;
     std::string scenePath;     ///< Where "save scene" writes.
     Scene editedScene;         ///< The scene as edited; every change is submitted.
-    std::string editError;     ///< Why the last edit was not submitted (invalid profile).
+    std::string editError;     ///< Why the last edit was not submitted (invalid profile, or
+                               ///< the pre-flight estimate exceeds the machine).
+    std::string runEstimate;   ///< The pre-flight estimate of the edited scene's run (preflight.hpp).
+    std::string largeRunWarning;  ///< Non-empty: the edited run is above the thresholds and waits
+                                  ///< for confirmLargeRun().
 
     ResultsView results;       ///< Current run (copied from the hand-off each frame).
     TraceColumns traces;       ///< Its traces as columns.
@@ -67,6 +71,8 @@ struct ViewerState {
 
     /// Submits editedScene (after checking its profiles) and records why not otherwise.
     void submitEditedScene();
+    /// Submits the run that submitEditedScene() held back as large.
+    void confirmLargeRun();
     /// Copies the worker's new results; moves the current run to `previous` on a new one.
     void pullResults();
 };
