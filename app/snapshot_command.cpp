@@ -14,6 +14,7 @@
 #include "offscreen_images.hpp"
 #include "render/camera_framing.hpp"
 #include "render/manipulator_draw_list.hpp"
+#include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "trace_csv.hpp"
 
@@ -83,8 +84,10 @@ std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene&
         if (times.empty()) throw BadInput("--times needs at least one time");
     } else if (o.every > 0.0) {
         const double end = std::isnan(o.time) ? scene.time.end : o.time;
-        const long count = std::lround(std::floor(end / o.every + 1e-9));
-        if (count > 100000) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
+        // the count is checked before it is converted: end / every may not fit a long
+        const double images = std::floor(end / o.every + 1e-9);
+        if (!(images <= 100000.0)) throw BadInput("--every " + formatSeconds(o.every) + " makes more than 100000 images");
+        const long count = std::lround(images);
         for (long k = 0; k <= count; ++k) times.push_back(static_cast<double>(k) * o.every);
     } else if (!std::isnan(o.time)) {
         times.push_back(o.time);
@@ -141,6 +144,20 @@ std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& sc
         throw std::runtime_error("the integration stopped before t = " + formatSeconds(lastTime) + ": " +
                                  statusName(result.status) + ": " + result.message);
     return std::move(result.samples);
+}
+
+// The pre-flight estimate of the run solveOrRead() makes (it keeps every sample, with its
+// state for a 3D view): warnings said, false (after saying why) when it cannot fit.
+bool fitsThisMachine(const SnapshotCommandOptions& o, const Scene& scene, double lastTime) {
+    TimeGrid grid = scene.time;
+    grid.end = lastTime;
+    grid.outputInterval = std::min(grid.outputInterval, lastTime);
+    PreflightRequest request;
+    request.bytesPerKeptSample = sampleBytes(scene.model.n, !o.plot);
+    const PreflightReport report = preflight(scene.model, scene.solver, grid, request);
+    for (const PreflightFinding& w : report.warnings) std::cerr << "rfem snapshot: warning: " << w.key << ": " << w.message << "\n";
+    for (const PreflightFinding& r : report.refusals) std::cerr << "rfem snapshot: refused: " << r.key << ": " << r.message << "\n";
+    return report.refusals.empty();
 }
 
 const Sample& nearestSample(const std::vector<Sample>& samples, double t) {
@@ -214,6 +231,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     }
     const bool sequence = !options.timesList.empty() || options.every > 0.0;
     const double lastTime = *std::max_element(times.begin(), times.end());
+    if (options.tracesPath.empty() && lastTime > 0.0 && !fitsThisMachine(options, scene, lastTime)) return 2;
     const Model model(scene.model);
 
     std::vector<Sample> samples;

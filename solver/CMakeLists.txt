@@ -54,6 +54,8 @@ add_library(rfem_solver STATIC
   src/analysis.cpp
   src/simulation.cpp
   src/integrate.cpp
+  src/machine_facts.cpp
+  src/preflight.cpp
 )
 target_include_directories(rfem_solver PRIVATE src)
 # SUNDIALS from its archives: the solver needs no shared library, so that the rfem executable
