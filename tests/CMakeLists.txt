@@ -22,6 +22,8 @@ rfem_test(elastic_terms_test)
 rfem_test(rotation_vector_test)
 rfem_test(exact_sde_test)
 rfem_test(exact_dynamics_test)
+# a few seconds: label "long", so that `ctest -LE long` leaves it out
+rfem_test(exact_convergence_test LABELS long)
 rfem_test(equations_of_motion_test)
 rfem_test(statics_test)
 rfem_test(frequencies_test)

@@ -13,13 +13,20 @@
 namespace rfem {
 namespace {
 
-Model exactPaperLink(int n = 6) {
+Model exactPaperLink(SdeRotation measure, int n = 6) {
     ModelDefinition def;
     def.segments = test::paperSegments();
     def.n = n;
     def.variant = Variant::Exact;
+    def.sdeRotation = measure;
     return Model(def);
 }
+
+// every property of the exact variant holds for both measures of the SDE rotation
+class ExactDynamics : public ::testing::TestWithParam<SdeRotation> {
+protected:
+    std::string measureKey() const { return "model.sde_rotation=\"" + sdeRotationName(GetParam()) + "\""; }
+};
 
 // A state far from the small-angle range: rotations up to ~0.5 rad, rates of order 1
 Eigen::VectorXd largeState(const Model& model, std::mt19937& rng) {
@@ -30,8 +37,8 @@ Eigen::VectorXd largeState(const Model& model, std::mt19937& rng) {
     return y;
 }
 
-TEST(ExactDynamics, ElasticForcesAreTheGradientOfTheElasticEnergy) {
-    const Model model = exactPaperLink();
+TEST_P(ExactDynamics, ElasticForcesAreTheGradientOfTheElasticEnergy) {
+    const Model model = exactPaperLink(GetParam());
     std::mt19937 rng(21);
     const Eigen::VectorXd y = largeState(model, rng);
     Eigen::VectorXd q(model.dofs()), forces(model.dofs());
@@ -45,12 +52,13 @@ TEST(ExactDynamics, ElasticForcesAreTheGradientOfTheElasticEnergy) {
     EXPECT_LT(test::relativeError(forces, gradient), 1e-6);
 }
 
-TEST(ExactDynamics, BlockJacobianEqualsTheDenseDifferenceQuotient) {
+TEST_P(ExactDynamics, BlockJacobianEqualsTheDenseDifferenceQuotient) {
     // checks the colouring: every 12×12 block lands where it belongs, nothing is lost
     ModelDefinition def;
     def.segments = test::paperSegments();
     def.n = 7;
     def.variant = Variant::Exact;
+    def.sdeRotation = GetParam();
     def.base = loadScene(test::scenePath("spinup.toml")).model.base;
     def.gravity = {0.0, 0.0, -9.81};
     const Model model(def);
@@ -67,17 +75,20 @@ TEST(ExactDynamics, BlockJacobianEqualsTheDenseDifferenceQuotient) {
     EXPECT_LT(test::relativeError(lin.stateMatrix, dense), 1e-5);
 }
 
-TEST(ExactDynamics, RigidTurnsAboutTheFirstSpringGiveTheExactTipOutputsAndEnergy) {
+TEST_P(ExactDynamics, RigidTurnsAboutTheFirstSpringGiveTheExactTipOutputsAndEnergy) {
     // RFEs 1..n turned together by R about the point of SDE 1: only SDE 1 deforms, by θ = the
     // angle about one axis and d = 0, and the tip moves as a rigid body would
-    const Model model = exactPaperLink();
+    const Model model = exactPaperLink(GetParam());
     const int n = model.rfeCount();
     const double L = model.division().length;
     const SpringDampingElement& first = model.division().springs[0];
     const Eigen::Vector3d pivot(0.0, 0.0, first.x3e);
     for (double angle : {0.2, 1.0, 2.5}) {
         for (int axis : {0, 1, 2}) {
-            if (axis == 1 && angle > 1.5) continue;  // θ2 of X-Y-Z angles stays within ±π/2
+            // X-Y-Z angles keep θ2 within ±π/2: beyond, the output θ (the third angle of R_n)
+            // and the euler-xyz measure flip to the equivalent angles with θ1 = θ3 = π
+            const bool flipped = axis == 1 && angle > 1.5;
+            if (GetParam() == SdeRotation::EulerXyz && flipped) continue;
             const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
             Eigen::VectorXd q(6 * n);
             for (int i = 1; i <= n; ++i) {
@@ -90,7 +101,9 @@ TEST(ExactDynamics, RigidTurnsAboutTheFirstSpringGiveTheExactTipOutputsAndEnergy
             EXPECT_NEAR(tip.U2, -u[0], 1e-12);
             EXPECT_NEAR(tip.U3, -u[1], 1e-12);
             EXPECT_NEAR(tip.U, u[2], 1e-12);
-            EXPECT_NEAR(tip.theta, axis == 2 ? angle : 0.0, 1e-12);
+            if (!flipped) {
+                EXPECT_NEAR(tip.theta, axis == 2 ? angle : 0.0, 1e-12);
+            }
             const Eigen::VectorXd y = test::stateOf(q, Eigen::VectorXd::Zero(6 * n));
             const double expected = 0.5 * first.k[axis] * angle * angle;
             EXPECT_NEAR(model.energies(0.0, y.data()).elastic, expected, 1e-12 * expected);
@@ -98,13 +111,14 @@ TEST(ExactDynamics, RigidTurnsAboutTheFirstSpringGiveTheExactTipOutputsAndEnergy
     }
 }
 
-TEST(ExactDynamics, LinearisationAtRestIsThePapersOnTheBaseAtRest) {
+TEST_P(ExactDynamics, LinearisationAtRestIsThePapersOnTheBaseAtRest) {
     // without base rotation the paper's linearised model is exact to first order: same M, K
     ModelDefinition def;
     def.segments = test::paperSegments();
     def.n = 6;
     def.gravity = {0.3, -9.81, 1.0};
     def.variant = Variant::Exact;
+    def.sdeRotation = GetParam();
     const Model exact(def);
     def.variant = Variant::StaticLinear;
     const Model linear(def);
@@ -118,7 +132,7 @@ TEST(ExactDynamics, LinearisationAtRestIsThePapersOnTheBaseAtRest) {
     EXPECT_LT(test::relativeError(a, b), 1e-14);  // gravity alike
 }
 
-TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
+TEST_P(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
     // a stubby cantilever keeps ω_max/ω_1 small; flung by the velocity of its two lowest
     // modes (bending in both planes) into tip deflections of ~25 % of L, it must keep T + V to
     // the integration tolerance
@@ -129,6 +143,7 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
     def.segments = {s};
     def.n = 4;
     def.variant = Variant::Exact;
+    def.sdeRotation = GetParam();
     const Model model(def);
     const Eigen::VectorXd invSqrtM = test::massVector(model).cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd K = test::probedStiffness(model);
@@ -168,9 +183,9 @@ TEST(ExactDynamics, ConservesEnergyOverOneHundredPeriodsWithTheBaseAtRest) {
 // On the moving base the link's energy T + V (in {0}, RFEs 1..n) changes by the work the clamp
 // does through SDE 1: P = −(f·v_0 + τ·ω_0), with (f, τ) the wrench of SDE 1 on RFE 0 and
 // (v_0, ω_0) RFE 0's absolute velocity. Checked on the full WII spin-up, deflections ~0.35 m.
-TEST(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
+TEST_P(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
     Scene scene = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\"", "time.end=12.0",
-                                                             "time.output_dt=0.002"});
+                                                             "time.output_dt=0.002", measureKey()});
     scene.solver.method = Method::Rk4;
     scene.solver.dt = 2e-4;
     const Model model(scene.model);
@@ -196,7 +211,7 @@ TEST(ExactDynamics, WorkOfTheClampBalancesTheEnergyOnTheMovingBase) {
         vel1.w = rightJacobian(phi) * Eigen::Vector3d(q[9], q[10], q[11]);
         const ExactSdeWrenches w = exactSdeWrenches(div.springs[0], ElementPose{},
                                                     elementPose(rotationOfVector(phi), Eigen::Vector3d(q[0], q[1], q[2])),
-                                                    ElementVelocity{}, vel1, false);
+                                                    ElementVelocity{}, vel1, false, GetParam());
         power.push_back(-(w.onL.force.dot(v0) + w.onL.torque.dot(omega)));
         const double clampKinetic = 0.5 * clamp.m * v0.squaredNorm() + 0.5 * omega.dot(clampInertia.cwiseProduct(omega));
         energy.push_back(smp.energy.kinetic - clampKinetic + smp.energy.elastic);
@@ -240,13 +255,14 @@ std::vector<double> openPolygonState(const Model& model, double fraction) {
     return y;
 }
 
-TEST(ExactDynamics, RollsUpIntoACircleThroughTheRotationVectorSwitch) {
+TEST_P(ExactDynamics, RollsUpIntoACircleThroughTheRotationVectorSwitch) {
     const double L = 2.0;
     const Segment seg = test::uniformSegment(L);
     ModelDefinition def;
     def.segments = {seg};
     def.n = 9;
     def.variant = Variant::Exact;
+    def.sdeRotation = GetParam();
     def.rayleigh = {30.0, 2e-4};
     def.loads.push_back({L, Eigen::Vector3d::Zero(), Eigen::Vector3d(2.0 * M_PI * seg.E * seg.J1 / L, 0.0, 0.0)});
     const Model model(def);
@@ -272,8 +288,8 @@ TEST(ExactDynamics, RollsUpIntoACircleThroughTheRotationVectorSwitch) {
 }
 
 // The shipped demo: from straight, the step moment curls the link into the closed circle.
-TEST(ExactDynamics, RollUpSceneClosesTheCircle) {
-    const Scene scene = loadScene(test::scenePath("roll_up.toml"));
+TEST_P(ExactDynamics, RollUpSceneClosesTheCircle) {
+    const Scene scene = loadScene(test::scenePath("roll_up.toml"), {measureKey()});
     const RunResult r = integrate(Model(scene.model), scene.solver, scene.time);
     ASSERT_EQ(r.status, RunStatus::Ok) << r.message;
     const double L = 2.0;
@@ -288,13 +304,13 @@ struct SpinUpDifference {
     double peakU2 = 0, peakTheta = 0, dU2 = 0, dTheta = 0;
 };
 
-SpinUpDifference spinUpDifference(double rate) {
+SpinUpDifference spinUpDifference(double rate, const std::string& measureKey) {
     const std::string r = "base.joints[1].profile.rate=" + std::to_string(rate);
     SpinUpDifference d;
     RunResult runs[2];
     int k = 0;
     for (const char* variant : {"model.variant=\"nonlinear\"", "model.variant=\"exact\""}) {
-        Scene scene = loadScene(test::scenePath("spinup.toml"), {r, variant});
+        Scene scene = loadScene(test::scenePath("spinup.toml"), {r, variant, measureKey});
         scene.solver.method = Method::Rk4;
         scene.solver.dt = 2e-4;
         runs[k] = integrate(Model(scene.model), scene.solver, scene.time);
@@ -311,19 +327,22 @@ SpinUpDifference spinUpDifference(double rate) {
     return d;
 }
 
-TEST(ExactDynamics, AgreesWithTheNonlinearModelForSmallDeflections) {
-    const SpinUpDifference fast = spinUpDifference(1.0), slow = spinUpDifference(0.1);
+TEST_P(ExactDynamics, AgreesWithTheNonlinearModelForSmallDeflections) {
+    const SpinUpDifference fast = spinUpDifference(1.0, measureKey()), slow = spinUpDifference(0.1, measureKey());
     std::printf("Ω = 1: ΔU2 %.3e of %.3e m, Δθ %.3e of %.3e rad; Ω = 0.1: ΔU2 %.3e of %.3e m, Δθ %.3e of %.3e rad\n",
                 fast.dU2, fast.peakU2, fast.dTheta, fast.peakTheta, slow.dU2, slow.peakU2, slow.dTheta, slow.peakTheta);
-    EXPECT_LT(slow.dU2, 1e-4 * slow.peakU2);
-    EXPECT_LT(slow.dTheta, 1e-4 * slow.peakTheta);
-    EXPECT_GT(fast.dU2 / slow.dU2, 50.0);
-    EXPECT_GT(fast.dTheta / slow.dTheta, 50.0);
+    // the difference grows as the cube of the deflection (measured: ×920–950 for ×10, both
+    // measures); at n = 6 the rotation vector is 1.1e-4 of the peak θ away, euler-xyz 0.55e-4
+    EXPECT_LT(slow.dU2, 2e-4 * slow.peakU2);
+    EXPECT_LT(slow.dTheta, 2e-4 * slow.peakTheta);
+    EXPECT_GT(fast.dU2 / slow.dU2, 300.0);
+    EXPECT_GT(fast.dTheta / slow.dTheta, 300.0);
 }
 
-TEST(ExactDynamics, ScenesAcceptTheVariantButNotTheModalMethod) {
-    const Scene s = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\""});
+TEST_P(ExactDynamics, ScenesAcceptTheVariantButNotTheModalMethod) {
+    const Scene s = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\"", measureKey()});
     EXPECT_EQ(s.model.variant, Variant::Exact);
+    EXPECT_EQ(s.model.sdeRotation, GetParam());
     try {
         loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\"", "solver.method=\"modal\""});
         FAIL() << "modal with the exact variant was accepted";
@@ -331,6 +350,18 @@ TEST(ExactDynamics, ScenesAcceptTheVariantButNotTheModalMethod) {
         EXPECT_EQ(e.key(), "solver.method");
         EXPECT_NE(std::string(e.what()).find("exact"), std::string::npos) << e.what();
     }
+}
+
+std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
+    return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
+}
+
+INSTANTIATE_TEST_SUITE_P(Measures, ExactDynamics, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
+                         measureName);
+
+TEST(ExactDynamicsScene, RotationVectorIsTheDefaultMeasure) {
+    EXPECT_EQ(loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\""}).model.sdeRotation,
+              SdeRotation::RotationVector);
 }
 
 }  // namespace

@@ -36,6 +36,19 @@ TEST(RotationVector, VectorOfRotationInvertsTheExpMapUpToPi) {
     }
 }
 
+TEST(RotationVector, VectorOfTurnInvertsTheTurnKeepingTheDigitsOfSmallRotations) {
+    // from the turn R − I (Rodrigues, angle-axis built independently) back to φ, to round-off
+    // relative to |φ| however small, through the series switch and beyond a half turn's 2/3
+    std::mt19937 rng(8);
+    for (double angle : {1e-12, 1e-7, 0.01, 0.0499, 0.0501, 0.3, 1.5, 2.0, 2.2, 3.0, 3.14159}) {
+        const Eigen::Vector3d phi = angle * randomUnit(rng);
+        const Eigen::Vector3d n = phi.normalized();
+        const Eigen::Matrix3d S = crossMatrix(n);
+        const Eigen::Matrix3d turn = std::sin(angle) * S + (1.0 - std::cos(angle)) * S * S;
+        EXPECT_LT((vectorOfTurn(turn) - phi).norm(), 1e-14 * angle + (angle > 3.0 ? 1e-9 : 0.0)) << angle;
+    }
+}
+
 TEST(RotationVector, RightJacobianGivesTheBodyAngularVelocity) {
     // Rᵀ Ṙ = [J φ̇]×, with Ṙ by central differences along φ + h φ̇
     std::mt19937 rng(3);

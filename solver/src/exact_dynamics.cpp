@@ -71,11 +71,12 @@ void readChain(const LinkDivision& div, const double* y, bool withVelocities, Ch
 }
 
 // Σ of the SDE wrenches on every RFE into s.load
-void sdeLoads(const LinkDivision& div, bool withDampers, ChainState& s) {
+void sdeLoads(const LinkDivision& div, bool withDampers, SdeRotation measure, ChainState& s) {
     std::fill(s.load.begin(), s.load.end(), Wrench{});
     for (int i = 1; i <= div.n; ++i) {
         const ExactSdeWrenches w =
-            exactSdeWrenches(div.springs[i - 1], s.pose[i - 1], s.pose[i], s.velocity[i - 1], s.velocity[i], withDampers);
+            exactSdeWrenches(div.springs[i - 1], s.pose[i - 1], s.pose[i], s.velocity[i - 1], s.velocity[i], withDampers,
+                             measure);
         s.load[i - 1].force += w.onL.force;
         s.load[i - 1].torque += w.onL.torque;
         s.load[i].force += w.onP.force;
@@ -89,7 +90,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
     const int n = div_.n;
     ChainState& s = chainState(n);
     readChain(div_, y, true, s);
-    sdeLoads(div_, hasDamping_, s);
+    sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
     const FrameMotion base = frameMotion(basePose(t));
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
     for (size_t k = 0; k < def_.loads.size(); ++k) {
@@ -169,7 +170,7 @@ void Model::exactElasticForces(const double* q, double* out) const {
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < 6; ++j) y[12 * i + j] = q[6 * i + j];
     readChain(div_, y.data(), false, s);
-    sdeLoads(div_, false, s);
+    sdeLoads(div_, false, def_.sdeRotation, s);
     for (int i = 1; i <= n; ++i) {
         const Vec3 phi(q[6 * (i - 1) + 3], q[6 * (i - 1) + 4], q[6 * (i - 1) + 5]);
         const Vec3 torque = rightJacobian(phi).transpose() * s.load[i].torque;
@@ -227,7 +228,7 @@ Energies Model::exactEnergies(double t, const double* y) const {
         const Vec3 a = s.pose[i].R.transpose() * base.omega + s.velocity[i].w;
         e.kinetic += 0.5 * el.m * v.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
     }
-    for (int i = 1; i <= n; ++i) e.elastic += exactSdeEnergy(div_.springs[i - 1], s.pose[i - 1], s.pose[i]);
+    for (int i = 1; i <= n; ++i) e.elastic += exactSdeEnergy(div_.springs[i - 1], s.pose[i - 1], s.pose[i], def_.sdeRotation);
     return e;
 }
 

@@ -1,5 +1,6 @@
 // The gradient of the SDE energy by the chain rule through θ(Q) and d:
-//   body variations δ_l, δ_p: δQ_body = δ_p − Qᵀδ_l, δθ = E⁻¹ δQ_body,
+//   body variations δ_l, δ_p: δQ_body = δ_p − Qᵀδ_l, δθ = E⁻¹ δQ_body (E the right Jacobian
+//   J(θ) of SO(3) for the rotation vector, the Euler-rate matrix for the X-Y-Z angles),
 //   δd = R_lᵀ(δx_p − δx_l) − Q[η_p]× δ_p + [d + η_l]× δ_l.
 // The rates θ̇, ḋ follow from the same map with (δx, δ) → (v, w).
 #include "exact_sde.hpp"
@@ -16,12 +17,17 @@ struct Kinematics {
     Eigen::Vector3d theta, d, etaL, etaP;
 };
 
-Kinematics kinematics(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p) {
+Kinematics kinematics(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p, SdeRotation measure) {
     Kinematics k;
     k.etaL = vec(sde.etaL);
     k.etaP = vec(sde.etaP);
     k.Q = l.R.transpose() * p.R;
-    k.theta = eulerXyzAngles(k.Q);
+    if (measure == SdeRotation::EulerXyz) {
+        k.theta = eulerXyzAngles(k.Q);
+    } else {
+        // Q − I from the turns, so that small relative rotations keep their digits
+        k.theta = vectorOfTurn(l.turn.transpose() * p.R + p.turn);
+    }
     // o_M − o_F = (u_p − u_l) + (R_p − I)η_p − (R_l − I)η_l: the undeformed places of both
     // points are the SDE point, so they cancel exactly
     k.d = l.R.transpose() * (p.u - l.u + p.turn * k.etaP - l.turn * k.etaL);
@@ -34,22 +40,25 @@ ElementPose elementPose(const Eigen::Matrix3d& R, const Eigen::Vector3d& u) {
     return {R, R - Eigen::Matrix3d::Identity(), u};
 }
 
-ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p) {
-    const Kinematics k = kinematics(sde, l, p);
+ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
+                                        SdeRotation measure) {
+    const Kinematics k = kinematics(sde, l, p, measure);
     return {k.theta, k.d};
 }
 
-double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p) {
-    const Kinematics k = kinematics(sde, l, p);
+double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p, SdeRotation measure) {
+    const Kinematics k = kinematics(sde, l, p, measure);
     double e = 0.0;
     for (int j = 0; j < 3; ++j) e += 0.5 * (sde.k[j] * k.theta[j] * k.theta[j] + sde.c[j] * k.d[j] * k.d[j]);
     return e;
 }
 
 ExactSdeWrenches exactSdeWrenches(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
-                                  const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers) {
-    const Kinematics k = kinematics(sde, l, p);
-    const Eigen::Matrix3d Einv = eulerXyzRateMatrix(k.theta);
+                                  const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers,
+                                  SdeRotation measure) {
+    const Kinematics k = kinematics(sde, l, p, measure);
+    const Eigen::Matrix3d Einv =
+        measure == SdeRotation::EulerXyz ? eulerXyzRateMatrix(k.theta) : rightJacobianInverse(k.theta);
     // the stresses conjugate to θ and d
     Eigen::Vector3d rotational = vec(sde.k).cwiseProduct(k.theta);
     Eigen::Vector3d translational = vec(sde.c).cwiseProduct(k.d);

@@ -1,14 +1,21 @@
 // One spring-damping element of the exact variant: a 6-DOF spring between frame F, fixed on
 // RFE l at the SDE point with l's axes, and frame M, fixed on RFE p at the same point.
-// Deformation: θ, the body-fixed X-Y-Z Euler angles of M relative to F (R_lᵀR_p =
-// Rx(θ1)Ry(θ2)Rz(θ3); θ2 must stay within ±π/2), and d = R_lᵀ(o_M − o_F). Energy ½ Σ k_j θ_j² + ½ Σ c_j d_j²; the dampers
-// act on θ̇ and ḋ. Forces are the exact gradient: nothing is truncated.
+// Deformation: θ, a measure of the rotation Q = R_lᵀR_p of M relative to F, and
+// d = R_lᵀ(o_M − o_F). Energy ½ Σ k_j θ_j² + ½ Σ c_j d_j²; the dampers act on θ̇ and ḋ. Forces
+// are the exact gradient: nothing is truncated. The measures of θ (SdeRotation):
+// - rotation-vector: θ = log Q, Q = exp([θ]×). Swapping l and p turns θ into −θ exactly, and
+//   θ has the same components in F, M and the midpoint frame (Qθ = θ), so the spring has no
+//   preferred end; for the relative rotation of a smoothly bent piece θ = Δκ + O(Δ³);
+// - euler-xyz: the body-fixed X-Y-Z Euler angles, Q = Rx(θ1)Ry(θ2)Rz(θ3) (θ2 within ±π/2),
+//   as Simbody's bushing: θ3 = ψ3 + ½ψ1ψ2 + … of the rotation vector ψ, a quadratic term of
+//   bending and twist that is O(Δ²) per SDE and leaves the chain of n an O(1/n) error.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "rfem/link.hpp"
+#include "rfem/model.hpp"
 
 namespace rfem {
 
@@ -35,10 +42,11 @@ struct ExactSdeDeformation {
     Eigen::Vector3d theta = Eigen::Vector3d::Zero();
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
 };
-ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p);
+ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
+                                        SdeRotation measure);
 
 /// Strain energy ½ Σ k_j θ_j² + ½ Σ c_j d_j² [J].
-double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p);
+double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p, SdeRotation measure);
 
 /// What an SDE exerts on one RFE: force in {r} axes [N], torque in the RFE's own axes [N m]
 /// (the work conjugate of a body-fixed rotation increment R → R exp([δ]×)).
@@ -53,6 +61,7 @@ struct ExactSdeWrenches {
 /// The spring forces −∂V/∂(pose) and, with `withDampers`, the damper forces for the rates θ̇, ḋ
 /// of the given velocities (the same gradient applied to the damper stresses).
 ExactSdeWrenches exactSdeWrenches(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
-                                  const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers);
+                                  const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers,
+                                  SdeRotation measure);
 
 }  // namespace rfem

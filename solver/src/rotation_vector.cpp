@@ -52,6 +52,18 @@ Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
     return aa.angle() * aa.axis();
 }
 
+Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
+    // skew part sin|φ| φ/|φ|, cos|φ| = 1 + tr T / 2
+    const Eigen::Vector3d s = 0.5 * Eigen::Vector3d(T(2, 1) - T(1, 2), T(0, 2) - T(2, 0), T(1, 0) - T(0, 1));
+    const double sine = s.norm(), cosine = 1.0 + 0.5 * T.trace();
+    // near a half turn the skew part loses the axis: take it from the symmetric part
+    if (cosine < -0.5) return vectorOfRotation(Eigen::Matrix3d::Identity() + T);
+    const double angle = std::atan2(sine, cosine), a2 = angle * angle;
+    const double angleOverSine =
+        angle < kSeriesBelow ? 1.0 + a2 / 6.0 + 7.0 * a2 * a2 / 360.0 + 31.0 * a2 * a2 * a2 / 15120.0 : angle / sine;
+    return angleOverSine * s;
+}
+
 Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
     const JacobianCoefficients k = coefficients(phi.norm());
     const Eigen::Matrix3d S = crossMatrix(phi);

@@ -21,6 +21,10 @@ Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi);
 /// A rotation vector of R with |φ| ≤ π.
 Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R);
 
+/// The rotation vector of R = I + T (|φ| ≤ π) from its turn T = R − I, with the digits of a
+/// small rotation kept (from the skew part of T, not from R).
+Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T);
+
 /// Right Jacobian J(φ) = I − a[φ]× + b[φ]×², a = (1 − cos|φ|)/|φ|², b = (|φ| − sin|φ|)/|φ|³:
 /// body angular velocity ω = J φ̇ of R = exp([φ]×).
 Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi);

@@ -37,4 +37,17 @@ std::vector<std::string> variantNames() {
     return names;
 }
 
+std::string sdeRotationName(SdeRotation r) { return r == SdeRotation::EulerXyz ? "euler-xyz" : "rotation-vector"; }
+
+bool parseSdeRotation(const std::string& name, SdeRotation& out) {
+    for (SdeRotation r : {SdeRotation::RotationVector, SdeRotation::EulerXyz})
+        if (name == sdeRotationName(r)) {
+            out = r;
+            return true;
+        }
+    return false;
+}
+
+std::vector<std::string> sdeRotationNames() { return {"rotation-vector", "euler-xyz"}; }
+
 }  // namespace rfem

@@ -41,6 +41,19 @@ bool parseVariant(const std::string& name, Variant& out);
 /// The spellings of every variant, in registry order.
 std::vector<std::string> variantNames();
 
+/// The rotational deformation of an SDE of the exact variant (exact_sde.hpp).
+enum class SdeRotation {
+    RotationVector,  ///< θ = log(R_lᵀR_p): symmetric in l and p, second order in n (the default).
+    EulerXyz,        ///< θ = the body-fixed X-Y-Z Euler angles of R_lᵀR_p (Simbody's bushing):
+                     ///< not symmetric, first order in n where bending and twist couple.
+};
+/// Scene spelling of a measure ("rotation-vector", "euler-xyz").
+std::string sdeRotationName(SdeRotation r);
+/// Parses a scene spelling; returns false if unknown.
+bool parseSdeRotation(const std::string& name, SdeRotation& out);
+/// The spellings of every measure, the default first.
+std::vector<std::string> sdeRotationNames();
+
 /// Rayleigh damping αM + βK, added to the SDE dampers of the segments (MODEL.md §4).
 struct RayleighDamping {
     double alpha = 0.0;  ///< Mass-proportional coefficient α [1/s]. Typical: 0.
@@ -60,6 +73,7 @@ struct ModelDefinition {
     int n = 6;                                            ///< Number of moving RFEs (0: rigid); required in a
                                                           ///< scene file (6: the example's).
     Variant variant = Variant::Nonlinear;
+    SdeRotation sdeRotation = SdeRotation::RotationVector;  ///< Exact variant only.
     BaseChain base;                                       ///< Prescribed motion of {r}.
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< g in {0} [m/s²]. Example: (0,0,−9.81).
     std::vector<PointLoad> loads;

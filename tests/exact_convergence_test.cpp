@@ -1,0 +1,92 @@
+// Convergence in n of the exact variant on WII (a long test: ctest label "long", ~5 s).
+// The rotation-vector measure is second order in every trace; the euler-xyz measure converges
+// to the same limit, at first order in the traces twist couples into (U3, θ).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "rfem/integrators.hpp"
+#include "rfem/scene.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+using Traces = std::array<std::vector<double>, 4>;  // U2, U3, θ, U
+
+// WII to the end of the spin-up (15 s), radau5 on steps of 10 ms with a tight Newton: its time
+// error (< 1e-8 of the peaks) is far below the differences in n compared here
+Traces spinUp(int n, SdeRotation measure) {
+    Scene scene = loadScene(test::scenePath("spinup.toml"),
+                            {"model.variant=\"exact\"", "beam.n=" + std::to_string(n), "solver.method=\"radau5\"",
+                             "solver.dt=0.01", "solver.rtol=1e-10", "solver.atol=1e-12", "time.end=15.0",
+                             "time.output_dt=0.05"});
+    scene.model.sdeRotation = measure;
+    const RunResult r = integrate(Model(scene.model), scene.solver, scene.time);
+    EXPECT_EQ(r.status, RunStatus::Ok) << r.message;
+    Traces traces;
+    for (const Sample& s : r.samples) {
+        traces[0].push_back(s.tip.U2);
+        traces[1].push_back(s.tip.U3);
+        traces[2].push_back(s.tip.theta);
+        traces[3].push_back(s.tip.U);
+    }
+    return traces;
+}
+
+// max over time of |a − b| relative to the peak of b, per trace
+std::array<double, 4> difference(const Traces& a, const Traces& b) {
+    std::array<double, 4> d{};
+    for (int k = 0; k < 4; ++k) {
+        double worst = 0.0, peak = 0.0;
+        for (size_t i = 0; i < b[k].size() && i < a[k].size(); ++i) {
+            worst = std::max(worst, std::abs(a[k][i] - b[k][i]));
+            peak = std::max(peak, std::abs(b[k][i]));
+        }
+        d[k] = worst / peak;
+    }
+    return d;
+}
+
+const char* const kTrace[4] = {"U2", "U3", "theta", "U"};
+const int kRfes[4] = {12, 24, 48, 96};
+
+TEST(LongExactConvergence, RotationVectorMeasureIsSecondOrderInNOnEveryTraceOfWII) {
+    std::map<int, Traces> run;
+    for (int n : kRfes) run[n] = spinUp(n, SdeRotation::RotationVector);
+    std::array<double, 4> coarse = difference(run[12], run[24]);
+    for (int k = 1; k + 1 < 4; ++k) {
+        const std::array<double, 4> fine = difference(run[kRfes[k]], run[kRfes[k + 1]]);
+        for (int j = 0; j < 4; ++j) {
+            const double order = std::log2(coarse[j] / fine[j]);
+            std::printf("%-5s n = %d/%d/%d: differences %.3e, %.3e, observed order %.2f\n", kTrace[j], kRfes[k - 1],
+                        kRfes[k], kRfes[k + 1], coarse[j], fine[j], order);
+            EXPECT_GE(order, 1.8) << kTrace[j] << " at n = " << kRfes[k];  // measured 1.97–2.00
+        }
+        coarse = fine;
+    }
+}
+
+TEST(LongExactConvergence, BothMeasuresHaveTheSameLimitEulerAnglesAtFirstOrder) {
+    std::array<double, 4> previous{};
+    for (int n : kRfes) {
+        const std::array<double, 4> d =
+            difference(spinUp(n, SdeRotation::EulerXyz), spinUp(n, SdeRotation::RotationVector));
+        for (int j = 0; j < 4; ++j) {
+            std::printf("%-5s n = %d: euler-xyz against rotation-vector %.3e of the peak\n", kTrace[j], n, d[j]);
+            // the difference is euler-xyz's O(1/n) error: it halves as n doubles
+            if (n > kRfes[0]) {
+                EXPECT_GT(previous[j] / d[j], 1.8) << kTrace[j] << " at n = " << n;
+                EXPECT_LT(previous[j] / d[j], 2.2) << kTrace[j] << " at n = " << n;
+            }
+        }
+        previous = d;
+    }
+    EXPECT_LT(previous[1], 0.02);  // U3 at n = 96: measured 1.0e-2
+}
+
+}  // namespace
+}  // namespace rfem
