@@ -11,9 +11,11 @@
 
 namespace {
 
-rfem::Scene spinupScene(int n, const char* variant = "nonlinear") {
+// sdeRotation: the exact variant's measure of an SDE's rotation (ignored by the others)
+rfem::Scene spinupScene(int n, const char* variant = "nonlinear", const char* sdeRotation = "rotation-vector") {
     return rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/spinup.toml",
-                           {"beam.n=" + std::to_string(n), std::string("model.variant=") + variant});
+                           {"beam.n=" + std::to_string(n), std::string("model.variant=") + variant,
+                            std::string("model.sde_rotation=") + sdeRotation});
 }
 
 std::vector<double> smallState(const rfem::Model& model) {
@@ -26,8 +28,8 @@ std::vector<double> smallState(const rfem::Model& model) {
 
 // One right-hand side ẏ(t, y) of the nonlinear WII model; items = RFEs, so the report shows
 // the time per RFE.
-void rightHandSide(benchmark::State& state, const char* variant) {
-    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant).model);
+void rightHandSide(benchmark::State& state, const char* variant, const char* sdeRotation) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant, sdeRotation).model);
     const std::vector<double> y = smallState(model);
     std::vector<double> ydot(y.size());
     double t = 6.0;
@@ -38,13 +40,14 @@ void rightHandSide(benchmark::State& state, const char* variant) {
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK_CAPTURE(rightHandSide, nonlinear, "nonlinear")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
-BENCHMARK_CAPTURE(rightHandSide, exact, "exact")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(rightHandSide, nonlinear, "nonlinear", "rotation-vector")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(rightHandSide, exact, "exact", "rotation-vector")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(rightHandSide, exact_euler_xyz, "exact", "euler-xyz")->Arg(6)->Arg(60);
 
 // One Jacobian in blocks: analytic (nonlinear, including the tangent of Ω) or by difference
 // quotients on three colours of RFEs (exact, 37 right-hand sides).
-void jacobian(benchmark::State& state, const char* variant) {
-    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant).model);
+void jacobian(benchmark::State& state, const char* variant, const char* sdeRotation) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant, sdeRotation).model);
     const std::vector<double> y = smallState(model);
     rfem::BlockJacobian J;
     for (auto _ : state) {
@@ -53,8 +56,9 @@ void jacobian(benchmark::State& state, const char* variant) {
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK_CAPTURE(jacobian, nonlinear, "nonlinear")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
-BENCHMARK_CAPTURE(jacobian, exact, "exact")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(jacobian, nonlinear, "nonlinear", "rotation-vector")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(jacobian, exact, "exact", "rotation-vector")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
+BENCHMARK_CAPTURE(jacobian, exact_euler_xyz, "exact", "euler-xyz")->Arg(6)->Arg(60);
 
 // The base pose A0, Ȧ0, Ä0 of the WII manipulator (three DH joints, one moving), which every
 // right-hand side evaluates once.
@@ -108,6 +112,8 @@ BENCHMARK_CAPTURE(runSpinup, radau5_dt0.04, {"solver.method=radau5", "solver.dt=
 // the scene as it is (its default method), for the paper's model and the exact one
 BENCHMARK_CAPTURE(runSpinup, scene_nonlinear, {"model.variant=nonlinear"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, newmark_exact, {"model.variant=exact", "solver.method=newmark", "solver.dt=5e-4"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_exact_euler_xyz, {"model.variant=exact", "model.sde_rotation=euler-xyz", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, radau5_exact, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
     ->Unit(benchmark::kMillisecond);
