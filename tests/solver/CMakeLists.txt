@@ -6,10 +6,12 @@ rfem_test(kinetic_terms_test)
 rfem_test(elastic_terms_test)
 rfem_test(rotation_vector_test)
 # the 40-RFE circle; the 3- and 10-RFE ones cover the code
-rfem_test(exact_sde_test LONG "^Rfes/CircleClosure\\..*/40$")
+rfem_test(exact_sde_test LONG "^Rfes/CircleClosure\\..*/n40_")
 # the exact variant over long runs; its unit tests, the circles and the roll-up cover the code
 rfem_test(exact_dynamics_test
-          LONG "^ExactDynamics\\.(AgreesWithTheNonlinear|ConservesEnergyOverOneHundred|RollUpScene)")
+          LONG "^(Measures/)?ExactDynamics\\.(AgreesWithTheNonlinear|ConservesEnergyOverOneHundred|RollUpScene)")
+# the exact variant's order in n on WII: a few seconds, label "long" (`ctest -LE long` leaves it out)
+rfem_test(exact_convergence_test LABELS long)
 rfem_test(equations_of_motion_test)
 rfem_test(statics_test)
 rfem_test(frequencies_test)
