@@ -5,15 +5,11 @@ rfem_require_package(CLI11 libcli11-dev)
 add_subdirectory(render)
 add_subdirectory(plot)
 
-# Output plumbing shared by the subcommands (and tests): atomic files, fast decimal formatting, trace CSV.
-add_library(rfem_app_io STATIC atomic_file.cpp decimal_format.cpp trace_csv.cpp)
-target_include_directories(rfem_app_io PUBLIC .)
-target_link_libraries(rfem_app_io PUBLIC rfem_solver PRIVATE rfem_warnings)
 
 # The command line of both executables, and `rfem run`.
 add_library(rfem_cli STATIC command_line.cpp run_command.cpp modal_truncation.cpp)
 target_include_directories(rfem_cli PUBLIC .)
-target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_app_io rfem_draw rfem_studies PRIVATE rfem_warnings)
+target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_draw rfem_studies PRIVATE rfem_warnings)
 
 # rfem, without GL, runs `rfem run` and execs rfem-graphics (below) for the subcommands that
 # draw (snapshot, view, bench). So a run never loads the GL libraries (OSMesa pulls in LLVM),
@@ -59,7 +55,7 @@ add_library(rfem_view_ui STATIC
 )
 target_include_directories(rfem_view_ui PUBLIC .)
 target_link_libraries(rfem_view_ui
-  PUBLIC rfem_view_logic rfem_renderer rfem_plot rfem_app_io rfem_imgui_opengl3 rfem_imgui_glfw
+  PUBLIC rfem_view_logic rfem_renderer rfem_plot rfem_studies rfem_imgui_opengl3 rfem_imgui_glfw
   PRIVATE rfem_draw rfem_warnings)
 
 # rfem-graphics: the subcommands that draw, with the GL libraries.

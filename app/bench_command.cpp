@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "rfem/studies/atomic_file.hpp"
 #include "bench/bench_charts.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/plan.hpp"
@@ -109,16 +109,16 @@ int benchCommand(const BenchCommandOptions& options) {
 
     const std::filesystem::path dir(options.outputDir);
     try {
-        writeFileAtomically((dir / "work_precision.csv").string(), benchCsv(study.records));
+        studies::writeFileAtomically((dir / "work_precision.csv").string(), benchCsv(study.records));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: " << e.what() << "\n";
         return 2;
     }
     try {
         const std::string title = scene.title.empty() ? "Work precision" : scene.title;
-        writeFileAtomically((dir / "work_precision.png").string(),
+        studies::writeFileAtomically((dir / "work_precision.png").string(),
                             render::encodePng(workPrecisionChart(study.records, study.ns, study.floors, title)));
-        writeFileAtomically((dir / "convergence.png").string(),
+        studies::writeFileAtomically((dir / "convergence.png").string(),
                             render::encodePng(convergenceChart(study.convergence.points, study.convergence.title)));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: cannot render the charts: " << e.what() << "\n";

@@ -12,7 +12,7 @@
 #include "modal_truncation.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
-#include "trace_csv.hpp"
+#include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::app {
 namespace {
@@ -151,8 +151,8 @@ int runCommand(const RunCommandOptions& options) {
     traces.keep = modal && !options.quiet;
     std::string writeError;
     try {
-        std::unique_ptr<TraceCsvWriter> csv;
-        if (!options.outputPath.empty()) csv = std::make_unique<TraceCsvWriter>(options.outputPath);
+        std::unique_ptr<studies::TraceCsvWriter> csv;
+        if (!options.outputPath.empty()) csv = std::make_unique<studies::TraceCsvWriter>(options.outputPath);
         ProgressBar bar(scene.time.end);
         std::atomic<bool> stop{false};  // the disk is full: no point in going on
         RunControl control;

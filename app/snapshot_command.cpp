@@ -10,13 +10,13 @@
 #include <iostream>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "rfem/studies/atomic_file.hpp"
 #include "offscreen_images.hpp"
 #include "render/camera_framing.hpp"
 #include "render/manipulator_draw_list.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
-#include "trace_csv.hpp"
+#include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::app {
 namespace {
@@ -122,7 +122,7 @@ std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& sc
                                 double lastTime) {
     if (!o.tracesPath.empty()) {
         try {
-            return parseTraceCsv(readTextFile(o.tracesPath), o.tracesPath);
+            return studies::parseTraceCsv(readTextFile(o.tracesPath), o.tracesPath);
         } catch (const BadInput&) {
             throw;
         } catch (const std::runtime_error& e) {
@@ -303,7 +303,7 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     for (size_t k = 0; k < images.size(); ++k) {
         const std::string path = sequence ? sequenceFileName(options.outputPath, static_cast<int>(k)) : options.outputPath;
         try {
-            writeFileAtomically(path, render::encodePng(images[k]));
+            studies::writeFileAtomically(path, render::encodePng(images[k]));
         } catch (const std::exception& e) {
             std::cerr << "rfem snapshot: " << e.what() << "\n";
             return 2;

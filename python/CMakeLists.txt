@@ -35,5 +35,6 @@ if(RFEM_BUILD_TESTS)
   if(TARGET rfem)  # the CSV comparison runs the command line
     list(APPEND _env "RFEM_BINARY=$<TARGET_FILE:rfem>")
   endif()
-  set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 600 LABELS python)
+  # alone: run_many is checked to take less wall time on two threads than one after another
+  set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 600 LABELS "python;timed" RUN_SERIAL TRUE)
 endif()

@@ -1,8 +1,13 @@
-# The studies engine: runs of a scene under CPU budgets, their tip traces and errors, the
+# The studies engine and the outputs every front end writes (atomic files, the trace CSV and its
+# exact fast decimal formatting: the command line, the viewer and Python write the same bytes).
+# The studies: runs of a scene under CPU budgets, their tip traces and errors, the
 # reference solutions, records and reports, and the planners over them (rfem bench's
 # work-precision study). No GL, no console output: the app prints what it returns.
 find_package(Threads REQUIRED)
 add_library(rfem_studies STATIC
+  src/atomic_file.cpp
+  src/decimal_format.cpp
+  src/trace_csv.cpp
   src/record.cpp
   src/plan.cpp
   src/tip_series.cpp

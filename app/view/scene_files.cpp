@@ -4,13 +4,13 @@
 
 #include <cstring>
 
-#include "atomic_file.hpp"
+#include "rfem/studies/atomic_file.hpp"
 #include "render/png_image.hpp"
 
 namespace rfem::view {
 
 void writeSceneFile(const std::string& path, const Scene& scene) {
-    app::writeFileAtomically(path, sceneToToml(scene));
+    studies::writeFileAtomically(path, sceneToToml(scene));
 }
 
 RunResult toRunResult(const ResultsView& results) {
@@ -46,7 +46,7 @@ void writeFramebufferPng(const std::string& path, int width, int height) {
         std::memcpy(&image.pixels[static_cast<std::size_t>(y) * rowBytes],
                     &glRows[static_cast<std::size_t>(height - 1 - y) * rowBytes], rowBytes);
     for (std::size_t k = 3; k < image.pixels.size(); k += 4) image.pixels[k] = 255;  // opaque window
-    app::writeFileAtomically(path, render::encodePng(image));
+    studies::writeFileAtomically(path, render::encodePng(image));
 }
 
 }  // namespace rfem::view

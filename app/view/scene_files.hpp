@@ -11,7 +11,7 @@ namespace rfem::view {
 /// Writes `scene` as TOML (sceneToToml) to `path`. Throws std::runtime_error naming the path.
 void writeSceneFile(const std::string& path, const Scene& scene);
 
-/// The results as a RunResult for app::traceCsv (states are not included).
+/// The results as a RunResult for studies::traceCsv (states are not included).
 RunResult toRunResult(const ResultsView& results);
 
 /// Writes the current GL framebuffer (width×height pixels, the whole window including the UI)

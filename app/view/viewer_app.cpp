@@ -8,10 +8,10 @@
 #include <exception>
 #include <thread>
 
-#include "atomic_file.hpp"
+#include "rfem/studies/atomic_file.hpp"
 #include "render/camera_framing.hpp"
 #include "render/manipulator_draw_list.hpp"
-#include "trace_csv.hpp"
+#include "rfem/studies/trace_csv.hpp"
 #include "view/model_panel.hpp"
 #include "view/orbit_camera_input.hpp"
 #include "view/profile_editor.hpp"
@@ -207,7 +207,7 @@ void ViewerApp::saveScene() {
 void ViewerApp::exportCsv() {
     try {
         if (state_.csvPath.empty()) throw std::runtime_error("no path given");
-        app::writeFileAtomically(state_.csvPath, app::traceCsv(toRunResult(state_.results)));
+        studies::writeFileAtomically(state_.csvPath, studies::traceCsv(toRunResult(state_.results)));
         state_.lastMessage = "wrote " + state_.csvPath + " (" + std::to_string(state_.results.samples.size()) + " rows)";
     } catch (const std::exception& e) {
         state_.lastMessage = std::string("export failed: ") + e.what();

@@ -12,6 +12,7 @@
 
 #include "bindings.hpp"
 #include "numpy_views.hpp"
+#include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::python {
 namespace {
@@ -193,6 +194,11 @@ void bindRuns(py::module_& m) {
         .def_property_readonly("method", [](const PyResult& r) { return methodName(r.run.method); })
         .def_property_readonly("stats", [](const PyResult& r) { return r.run.stats; }, "Counters (RunStats).")
         .def_property_readonly("scene", [](const PyResult& r) { return r.scene; }, "The scene that ran.")
+        .def(
+            "to_csv", [](const PyResult& r, const std::string& path) { studies::writeFileAtomically(path, studies::traceCsv(r.run)); },
+            py::arg("path"),
+            "Writes the traces to `path` exactly as `rfem run -o` does (the same bytes; a run that stopped early "
+            "ends with a '# status:' line). Written to a temporary and renamed: never half a file.")
         .def(
             "to_pandas",
             [](const PyResult& r) {

@@ -21,11 +21,6 @@ if(TARGET rfem_draw AND RFEM_TEST_GL)
 endif()
 
 # The CSV and its number formatting (the app's output library).
-if(TARGET rfem_app_io)
-  rfem_test(decimal_format_test LIBS rfem_app_io)
-  rfem_test(trace_csv_test LIBS rfem_app_io)
-  rfem_test(preflight_test LIBS rfem_app_io)  # the pre-flight estimate, measured against runs and their CSV
-endif()
 
 # rfem bench: the log axis of its charts, the command end to end (its engine: tests/studies).
 if(TARGET rfem_plot)

@@ -3,3 +3,7 @@
 rfem_test(studies_record_test LIBS rfem_studies)
 rfem_test(studies_executor_test LIBS rfem_studies)
 rfem_test(studies_work_precision_test LIBS rfem_studies)
+# the outputs: the trace CSV, its number formatting, and the pre-flight estimate measured against runs and their CSV
+rfem_test(decimal_format_test LIBS rfem_studies)
+rfem_test(trace_csv_test LIBS rfem_studies)
+rfem_test(preflight_test LIBS rfem_studies)

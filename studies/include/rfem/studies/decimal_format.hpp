@@ -3,7 +3,7 @@
 // spent ~2 ms of a ~10 ms run on them.
 #pragma once
 
-namespace rfem::app {
+namespace rfem::studies {
 
 /// Writes x as printf("%.*e", significant − 1, x) would, from `out` on; returns the end (no
 /// terminating zero). significant in 1..17; up to 25 characters.
@@ -12,4 +12,4 @@ char* formatScientific(char* out, double x, int significant);
 /// Writes x as printf("%.*g", significant, x) would; significant in 1..17; up to 25 characters.
 char* formatGeneral(char* out, double x, int significant);
 
-}  // namespace rfem::app
+}  // namespace rfem::studies

@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-#include "decimal_format.hpp"
+#include "rfem/studies/decimal_format.hpp"
 
 namespace rfem::app {
 namespace {
@@ -25,7 +25,7 @@ std::string viaPrintf(double x, int significant, bool general) {
 
 std::string viaFormat(double x, int significant, bool general) {
     char buffer[64];
-    char* end = general ? formatGeneral(buffer, x, significant) : formatScientific(buffer, x, significant);
+    char* end = general ? studies::formatGeneral(buffer, x, significant) : studies::formatScientific(buffer, x, significant);
     return std::string(buffer, end);
 }
 

@@ -5,14 +5,14 @@
 // unless y is within 1e-6 of the half-integer. That case, and every
 // magnitude out of reach (|x| below ~1e-15 or at least 10^significant), go to std::to_chars,
 // which is exact. Either way the result is printf's.
-#include "decimal_format.hpp"
+#include "rfem/studies/decimal_format.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
-namespace rfem::app {
+namespace rfem::studies {
 namespace {
 
 constexpr int kMaxExactPower = 27;
@@ -197,4 +197,4 @@ char* formatGeneral(char* out, double x, int significant) {
     return p;
 }
 
-}  // namespace rfem::app
+}  // namespace rfem::studies

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rfem::app {
+namespace rfem::studies {
 
 /// Writes `contents` to `path` atomically. Throws std::runtime_error naming the path on failure;
 /// an existing file at `path` is then left untouched.
@@ -60,4 +60,4 @@ private:
     char buffer_[1 << 15];
 };
 
-}  // namespace rfem::app
+}  // namespace rfem::studies

@@ -1,4 +1,4 @@
-// The trace CSV: streamed (TraceCsvWriter, as rfem run writes it) equals the text of traceCsv,
+// The trace CSV: streamed (studies::TraceCsvWriter, as rfem run writes it) equals the text of studies::traceCsv,
 // reads back, and a writer that does not finish leaves no file.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "trace_csv.hpp"
+#include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::app {
 namespace {
@@ -48,30 +48,30 @@ TEST(TraceCsv, StreamedEqualsTextAndReadsBack) {
         const RunResult r = smallResult(failed);
         const std::string path = (dir / "traces.csv").string();
         {
-            TraceCsvWriter writer(path);
+            studies::TraceCsvWriter writer(path);
             for (const Sample& s : r.samples) writer.add(s);
             writer.finish(r);
         }
         const std::string text = readFile(path);
-        EXPECT_EQ(text, traceCsv(r));
+        EXPECT_EQ(text, studies::traceCsv(r));
         EXPECT_EQ(text.find("# status: ") != std::string::npos, failed);
-        const std::vector<Sample> back = parseTraceCsv(text, path);
+        const std::vector<Sample> back = studies::parseTraceCsv(text, path);
         ASSERT_EQ(back.size(), r.samples.size());
         EXPECT_NEAR(back[1234].tip.U2, r.samples[1234].tip.U2, 1e-13);
     }
     // unfinished: the old file stays, and no temporary is left
     {
-        TraceCsvWriter writer((dir / "traces.csv").string());
+        studies::TraceCsvWriter writer((dir / "traces.csv").string());
         writer.add(smallResult(false).samples[0]);
     }
-    EXPECT_EQ(readFile(dir / "traces.csv"), traceCsv(smallResult(true)));
+    EXPECT_EQ(readFile(dir / "traces.csv"), studies::traceCsv(smallResult(true)));
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
     std::filesystem::remove_all(dir);
 }
 
 // A file system that holds `capacity` bytes of the file: writes beyond it are short, then fail
 // with ENOSPC; truncating the file frees its space.
-WriteCall diskOf(std::size_t capacity) {
+studies::WriteCall diskOf(std::size_t capacity) {
     return [capacity](int fd, const void* data, std::size_t size) -> ssize_t {
         struct stat st {};
         ::fstat(fd, &st);
@@ -91,7 +91,7 @@ TEST(TraceCsvDiskFull, KeepsTheCompleteRowsAndAStatusLine) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rfem_disk_full_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const RunResult r = smallResult(false);
-    const std::string full = traceCsv(r);
+    const std::string full = studies::traceCsv(r);
     for (std::size_t capacity : {std::size_t{20}, std::size_t{5000}, std::size_t{40000}, std::size_t{100000},
                                  std::size_t{40000 + 50}}) {
         SCOPED_TRACE(capacity);
@@ -99,7 +99,7 @@ TEST(TraceCsvDiskFull, KeepsTheCompleteRowsAndAStatusLine) {
         std::filesystem::remove(path);
         std::string error;
         {
-            TraceCsvWriter writer(path, diskOf(capacity));
+            studies::TraceCsvWriter writer(path, diskOf(capacity));
             bool accepted = true;
             for (const Sample& s : r.samples) accepted = writer.add(s) && accepted;
             EXPECT_FALSE(accepted);
@@ -130,7 +130,7 @@ TEST(TraceCsvDiskFull, KeepsTheCompleteRowsAndAStatusLine) {
             EXPECT_NE(status, std::string::npos);
             EXPECT_GT(text.size() + 2 * 130 + 200, capacity);
             if (!rows.empty()) {
-                EXPECT_NO_THROW(parseTraceCsv(text, path));
+                EXPECT_NO_THROW(studies::parseTraceCsv(text, path));
             }
         }
         EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);

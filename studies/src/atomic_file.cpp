@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "rfem/studies/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace rfem::app {
+namespace rfem::studies {
 
 AtomicFileWriter::AtomicFileWriter(const std::string& path, WriteCall writeCall)
     : path_(path), temporary_(path + ".tmp-" + std::to_string(::getpid())), writeCall_(std::move(writeCall)) {
@@ -120,4 +120,4 @@ void writeFileAtomically(const std::string& path, const std::string& contents) {
     file.commit();
 }
 
-}  // namespace rfem::app
+}  // namespace rfem::studies

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "rfem/studies/atomic_file.hpp"
 #include "rfem/integrators.hpp"
 
-namespace rfem::app {
+namespace rfem::studies {
 
 /// CSV text of a run. A run that did not reach its end time gets a final comment line
 /// `# status: <status>: <message>` so that a reader sees the traces stop early and why.
@@ -37,4 +37,4 @@ private:
 /// `sourceName` and the line of the first malformed row.
 std::vector<Sample> parseTraceCsv(const std::string& text, const std::string& sourceName);
 
-}  // namespace rfem::app
+}  // namespace rfem::studies

@@ -1,4 +1,4 @@
-#include "trace_csv.hpp"
+#include "rfem/studies/trace_csv.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -6,9 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "decimal_format.hpp"
+#include "rfem/studies/decimal_format.hpp"
 
-namespace rfem::app {
+namespace rfem::studies {
 
 namespace {
 
@@ -125,4 +125,4 @@ std::vector<Sample> parseTraceCsv(const std::string& text, const std::string& so
     return samples;
 }
 
-}  // namespace rfem::app
+}  // namespace rfem::studies

@@ -14,7 +14,7 @@
 #include "rfem/simulation.hpp"
 #include "rfem/validation.hpp"
 #include "test_support.hpp"
-#include "trace_csv.hpp"
+#include "rfem/studies/trace_csv.hpp"
 
 namespace rfem {
 namespace {
@@ -125,7 +125,7 @@ TEST(PreflightEstimate, RowsBytesAndStepsMatchMeasuredRuns) {
         ASSERT_EQ(r.status, RunStatus::Ok) << r.message;
         EXPECT_EQ(e.outputRows, static_cast<double>(r.samples.size()));
         EXPECT_EQ(e.steps, static_cast<double>(r.stats.steps));
-        const double bytes = static_cast<double>(app::traceCsv(r).size());
+        const double bytes = static_cast<double>(studies::traceCsv(r).size());
         EXPECT_NEAR(e.csvBytes, bytes, 0.02 * bytes) << "measured " << bytes;
     }
 }
