@@ -9,6 +9,7 @@
 
 #include "rfem/studies/atomic_file.hpp"
 #include "bench/bench_charts.hpp"
+#include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/plan.hpp"
 #include "rfem/studies/report.hpp"
@@ -90,6 +91,28 @@ int benchCommand(const BenchCommandOptions& options) {
     } catch (const std::exception& e) {  // BadInput or SceneError
         std::cerr << "rfem bench: " << e.what() << "\n";
         return 2;
+    }
+    // the largest run of the study: the convergence reference, Newmark at the reference step and
+    // twice the largest n, its samples kept; --jobs of them may run at once
+    {
+        Scene largest = scene;
+        largest.model.n = 2 * ns.back();
+        largest.solver.method = Method::Newmark;
+        largest.solver.dt = referenceStep(scene.time.outputInterval);
+        PreflightRequest request;
+        request.bytesPerKeptSample = sampleBytes(largest.model.n, false);
+        PreflightReport report = preflight(largest.model, largest.solver, largest.time, request);
+        report.estimate.workspaceBytes *= options.jobs;
+        report.estimate.keptSampleBytes *= options.jobs;
+        const std::optional<std::uint64_t> memory = thisMachine().physicalMemoryBytes();
+        if (memory && report.estimate.memoryBytes() > static_cast<double>(*memory)) {
+            std::cerr << "rfem bench: the study's largest runs (Newmark at n = " << largest.model.n << ", dt = "
+                      << largest.solver.dt << " s, " << options.jobs << " at a time) would need "
+                      << formatBytes(report.estimate.memoryBytes()) << ", more than the "
+                      << formatBytes(static_cast<double>(*memory))
+                      << " of memory: give smaller --n, fewer --jobs or a shorter time.end\n";
+            return 2;
+        }
     }
 
     WorkPrecisionResult study;

@@ -117,8 +117,11 @@ class Result:
     def to_pandas(self) -> Any: ...
     def __len__(self) -> int: ...
 
+def estimate(scene: Scene, *, keep_states: bool = False) -> dict[str, Any]:
+    """The pre-flight estimate: rows, csv_bytes [B], steps, step_size [s], memory_bytes [B], refusals, warnings."""
+
 def run(scene: Scene, *, progress: bool = False, keep_states: bool = False,
-        cancel: Optional[CancelToken] = None, check: bool = False) -> Result:
+        cancel: Optional[CancelToken] = None, check: bool = False, force: bool = False) -> Result:
     """Integrates `scene` from rest over [0, time.end]; releases the GIL; Ctrl-C cancels."""
 
 def run_many(scenes: Sequence[Scene], *, jobs: Optional[int] = None, keep_states: bool = False) -> list[Result]:

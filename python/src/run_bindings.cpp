@@ -12,6 +12,7 @@
 
 #include "bindings.hpp"
 #include "numpy_views.hpp"
+#include "rfem/preflight.hpp"
 #include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::python {
@@ -216,8 +217,41 @@ void bindRuns(py::module_& m) {
         });
 
     m.def(
+        "estimate",
+        [](const PyScene& scene, bool keepStates) {
+            const Scene& s = scene.scene;
+            PreflightRequest request;
+            request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
+            const PreflightReport report = preflight(s.model, s.solver, s.time, request);
+            py::dict out;
+            out["rows"] = report.estimate.outputRows;
+            out["csv_bytes"] = estimateRun(s.model, s.solver, s.time, {"-", 0.0}).csvBytes;
+            out["steps"] = report.estimate.steps;
+            out["step_size"] = report.estimate.stepSize;
+            out["memory_bytes"] = report.estimate.memoryBytes();
+            std::vector<std::string> refusals, warnings;
+            for (const PreflightFinding& f : report.refusals) refusals.push_back(f.key + ": " + f.message);
+            for (const PreflightFinding& f : report.warnings) warnings.push_back(f.key + ": " + f.message);
+            out["refusals"] = refusals;
+            out["warnings"] = warnings;
+            return out;
+        },
+        py::arg("scene"), py::kw_only(), py::arg("keep_states") = false,
+        "The pre-flight estimate of run(scene), as `rfem run --dry-run` prints it: a dict with rows (output "
+        "samples), csv_bytes (of to_csv) [B], steps (0: adaptive, not known before the run), step_size [s], "
+        "memory_bytes (the run and its kept samples) [B], and the refusals and warnings on this machine.");
+
+    m.def(
         "run",
-        [](const PyScene& scene, bool progress, bool keepStates, const CancelToken* cancel, bool check) {
+        [](const PyScene& scene, bool progress, bool keepStates, const CancelToken* cancel, bool check, bool force) {
+            // the same pre-flight check as the command line: a run beyond the memory is refused
+            const Scene& s = scene.scene;
+            PreflightRequest request;
+            request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
+            const PreflightReport report = preflight(s.model, s.solver, s.time, request);
+            if (!report.refusals.empty() && !force)
+                throw py::value_error(report.refusals.front().key + ": " + report.refusals.front().message +
+                                      " (run(..., force=True) tries anyway)");
             PyResult r = runInterruptibly(scene, keepStates, progress, cancel);
             if (check && r.run.status != RunStatus::Ok) {
                 py::object error = py::handle(runError.ptr())(statusName(r.run.status) + ": " + r.run.message);
@@ -228,7 +262,7 @@ void bindRuns(py::module_& m) {
             return r;
         },
         py::arg("scene"), py::kw_only(), py::arg("progress") = false, py::arg("keep_states") = false,
-        py::arg("cancel") = nullptr, py::arg("check") = false,
+        py::arg("cancel") = nullptr, py::arg("check") = false, py::arg("force") = false,
         R"(Integrates `scene` from rest over [0, time.end] and returns a Result.
 
 scene:       an rfem.Scene (rfem.load or Scene.from_toml).
@@ -239,6 +273,8 @@ cancel:      an rfem.CancelToken; token.cancel() from another thread stops the r
 check:       raise rfem.RunError (with the partial result as .result) when the run does not reach
              its end; by default a diverged or failed run returns its traces up to the failure
              with .status and .message, as the command line does.
+force:       run even when the pre-flight estimate (rfem.estimate) says the run and its samples
+             exceed the machine's memory; without it such a run raises ValueError before it starts.
 
 The GIL is released while it integrates. Ctrl-C stops the run; the KeyboardInterrupt raised then
 carries the partial result as its `result` attribute.)");
@@ -249,6 +285,15 @@ carries the partial result as its `result` attribute.)");
             const int threads = jobs.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                                                : jobs.cast<int>();
             if (threads < 1) throw py::value_error("jobs must be >= 1");
+            for (size_t k = 0; k < scenes.size(); ++k) {  // the pre-flight check of each, before any runs
+                const Scene& s = scenes[k].scene;
+                PreflightRequest request;
+                request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
+                const PreflightReport report = preflight(s.model, s.solver, s.time, request);
+                if (!report.refusals.empty())
+                    throw py::value_error("scenes[" + std::to_string(k) + "]: " + report.refusals.front().key + ": " +
+                                          report.refusals.front().message);
+            }
             return runMany(scenes, threads, keepStates);
         },
         py::arg("scenes"), py::kw_only(), py::arg("jobs") = py::none(), py::arg("keep_states") = false,

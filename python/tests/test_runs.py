@@ -93,3 +93,20 @@ def test_to_pandas_when_installed(scenes):
     r = rfem.run(rfem.load(str(scenes / "spinup.toml"), {"time.end": 0.5}))
     df = r.to_pandas()
     assert isinstance(df, pandas.DataFrame) and list(df.columns) == ["t", "U2", "U3", "theta", "U", "kinetic", "elastic"]
+
+
+def test_estimate_matches_the_run_and_refuses_what_cannot_fit(scenes, tmp_path):
+    scene = rfem.load(str(scenes / "spinup.toml"), {"time.end": 3})
+    e = rfem.estimate(scene)
+    r = rfem.run(scene)
+    out = tmp_path / "t.csv"
+    r.to_csv(str(out))
+    assert e["rows"] == len(r)
+    assert abs(e["csv_bytes"] - out.stat().st_size) < 0.02 * out.stat().st_size
+    assert e["steps"] == r.stats.steps and e["step_size"] == pytest.approx(0.05)
+    huge = rfem.load(str(scenes / "spinup.toml"), {"beam.n": 1000000})
+    assert rfem.estimate(huge, keep_states=True)["refusals"], "288 GB of kept states"
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match="memory"):
+        rfem.run(huge, keep_states=True)
+    assert time.perf_counter() - t0 < 1.0, "refused before it starts"
