@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Residual vibration of the WI deployment against its duration T: the amplitude of the tip's
 U2 after the joints have come to rest, for T = 2 ... 30 s (all three joints' cycloidal
-profiles take T). Its minima fall where T is near a whole number of periods of the link's first
-bending mode.
+profiles take T). The minima lie one period of the link's first bending mode apart (1.32 s at
+n = 6), and fall as T grows; the fastest deployments diverge (the small-angle model beyond its
+range).
 
     PYTHONPATH=build/python python3 examples/deployment_residual.py [scenes/deployment.toml] [-o residual.png]
 
@@ -21,7 +22,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scene", nargs="?", default="scenes/deployment.toml")
     parser.add_argument("-o", "--output", default="residual.png")
-    parser.add_argument("--points", type=int, default=57)
+    # 0.1 s apart: the minima are 1.3 s apart, and 0.5 s would alias them
+    parser.add_argument("--points", type=int, default=281)
     args = parser.parse_args()
     try:
         import matplotlib
@@ -45,13 +47,17 @@ def main():
     period = 2 * math.pi / omega1
 
     fig, ax = plt.subplots(figsize=(9, 5))
-    ax.semilogy(durations, residual, "o-", ms=3)
+    ax.semilogy(durations, residual, "o-", ms=2, lw=1)
+    failed = [T for T, r in zip(durations, results) if not r.ok]
+    if failed:  # the small-angle model diverges on the fastest deployments
+        ax.axvspan(min(failed), max(failed), color="red", alpha=0.12, label="diverged")
+        ax.legend()
     for k in range(1, int(durations[-1] / period) + 1):
         ax.axvline(k * period, color="grey", lw=0.6, ls="--")
     ax.set_xlabel("maneuver duration T [s]")
     ax.set_ylabel("residual |U2| after the maneuver [m]")
-    ax.set_title(f"{base.title}\nresidual vibration; dashed: whole periods of the first mode "
-                 f"(clamped link at rest, {period:.2f} s)")
+    ax.set_title(f"{args.scene}: residual vibration against the duration T of all three joint profiles\n"
+                 f"dashed: whole periods of the first mode of the clamped link at rest ({period:.2f} s)", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
     fig.savefig(args.output, dpi=120)
