@@ -48,6 +48,14 @@ struct PyResult {
     }
 };
 
+// The pre-flight check of run(scene) with its samples kept (preflight.hpp), on this machine.
+PreflightReport preflightOf(const PyScene& scene, bool keepStates) {
+    const Scene& s = scene.scene;
+    PreflightRequest request;
+    request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
+    return preflight(s.model, s.solver, s.time, request);
+}
+
 RunControl controlFor(bool keepStates, const std::atomic<bool>* cancel) {
     RunControl control;
     control.keepStates = keepStates;
@@ -220,9 +228,7 @@ void bindRuns(py::module_& m) {
         "estimate",
         [](const PyScene& scene, bool keepStates) {
             const Scene& s = scene.scene;
-            PreflightRequest request;
-            request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
-            const PreflightReport report = preflight(s.model, s.solver, s.time, request);
+            const PreflightReport report = preflightOf(scene, keepStates);
             py::dict out;
             out["rows"] = report.estimate.outputRows;
             out["csv_bytes"] = estimateRun(s.model, s.solver, s.time, {"-", 0.0}).csvBytes;
@@ -245,10 +251,7 @@ void bindRuns(py::module_& m) {
         "run",
         [](const PyScene& scene, bool progress, bool keepStates, const CancelToken* cancel, bool check, bool force) {
             // the same pre-flight check as the command line: a run beyond the memory is refused
-            const Scene& s = scene.scene;
-            PreflightRequest request;
-            request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
-            const PreflightReport report = preflight(s.model, s.solver, s.time, request);
+            const PreflightReport report = preflightOf(scene, keepStates);
             if (!report.refusals.empty() && !force)
                 throw py::value_error(report.refusals.front().key + ": " + report.refusals.front().message +
                                       " (run(..., force=True) tries anyway)");
@@ -286,10 +289,7 @@ carries the partial result as its `result` attribute.)");
                                                : jobs.cast<int>();
             if (threads < 1) throw py::value_error("jobs must be >= 1");
             for (size_t k = 0; k < scenes.size(); ++k) {  // the pre-flight check of each, before any runs
-                const Scene& s = scenes[k].scene;
-                PreflightRequest request;
-                request.bytesPerKeptSample = sampleBytes(s.model.n, keepStates);
-                const PreflightReport report = preflight(s.model, s.solver, s.time, request);
+                const PreflightReport report = preflightOf(scenes[k], keepStates);
                 if (!report.refusals.empty())
                     throw py::value_error("scenes[" + std::to_string(k) + "]: " + report.refusals.front().key + ": " +
                                           report.refusals.front().message);

@@ -94,26 +94,13 @@ double toDouble(const toml::node& n) {
     return n.value_exact<double>().value();
 }
 
-// The shortest decimal that reads back as v (0.1, not 0.10000000000000001).
-std::string formatNumber(double v) {
-    std::string s;
-    for (int digits = 15; digits <= 17; ++digits) {
-        std::ostringstream out;
-        out.precision(digits);
-        out << v;
-        s = out.str();
-        if (!std::isfinite(v) || std::strtod(s.c_str(), nullptr) == v) break;
-    }
-    return s;
-}
-
 // A value as shown in a message: on one line, short, numbers in their shortest form.
 std::string printed(const toml::node& node) {
     if (node.is_table()) return "a table";
     if (node.is_array_of_tables()) return "an array of tables";
     std::string s;
     if (node.is_floating_point()) {
-        s = formatNumber(node.value_exact<double>().value());
+        s = shortestDecimal(node.value_exact<double>().value());
     } else if (const toml::array* a = node.as_array()) {
         s = "[";
         for (size_t i = 0; i < a->size(); ++i) s += (i ? ", " : "") + printed(*a->get(i));

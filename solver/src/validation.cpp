@@ -13,19 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The shortest decimal that reads back as v (0.1, not 0.10000000000000001).
-std::string shortest(double v) {
-    std::string s;
-    for (int digits = 15; digits <= 17; ++digits) {
-        std::ostringstream out;
-        out.precision(digits);
-        out << v;
-        s = out.str();
-        if (!std::isfinite(v) || std::strtod(s.c_str(), nullptr) == v) break;
-    }
-    return s;
-}
-
 ValueRange positive(const char* unit) { return {0.0, kInf, true, false, unit}; }
 ValueRange nonNegative(const char* unit) { return {0.0, kInf, false, false, unit}; }
 ValueRange anyValue(const char* unit) { return {-kInf, kInf, false, false, unit}; }
@@ -158,25 +145,37 @@ void checkTimeRatios(Checker& c, const SolverOptions& solver, const TimeGrid& ti
     if (!endRange.contains(time.end) || !intervalRange.contains(time.outputInterval)) return;
     const double intervals = time.end / time.outputInterval;
     if (!(intervals <= kMaxOutputIntervals)) {
-        c.add("time.output_dt", "time.end / time.output_dt = " + shortest(intervals) +
+        c.add("time.output_dt", "time.end / time.output_dt = " + shortestDecimal(intervals) +
                                     " output intervals, more than the 2^52 ≈ 4.5e15 a run can count: with time.end = " +
-                                    shortest(time.end) + " s, time.output_dt ≥ " +
-                                    shortest(time.end / kMaxOutputIntervals) + " s; with time.output_dt = " +
-                                    shortest(time.outputInterval) + " s, time.end ≤ " +
-                                    shortest(time.outputInterval * kMaxOutputIntervals) + " s");
+                                    shortestDecimal(time.end) + " s, time.output_dt ≥ " +
+                                    shortestDecimal(time.end / kMaxOutputIntervals) + " s; with time.output_dt = " +
+                                    shortestDecimal(time.outputInterval) + " s, time.end ≤ " +
+                                    shortestDecimal(time.outputInterval * kMaxOutputIntervals) + " s");
         return;
     }
     if (stepUse(solver) == StepUse::Adaptive || !std::isfinite(solver.dt) || !(solver.dt > 0.0)) return;
     const double steps = time.end / solver.dt;
     if (!(steps <= kMaxFixedSteps))
-        c.add("solver.dt", methodName(solver.method) + " would take time.end / solver.dt = " + shortest(steps) +
+        c.add("solver.dt", methodName(solver.method) + " would take time.end / solver.dt = " + shortestDecimal(steps) +
                                " steps, more than the 2^51 ≈ 2.3e15 a run can count: with time.end = " +
-                               shortest(time.end) + " s, solver.dt ≥ " + shortest(time.end / kMaxFixedSteps) +
-                               " s; with solver.dt = " + shortest(solver.dt) + " s, time.end ≤ " +
-                               shortest(solver.dt * kMaxFixedSteps) + " s");
+                               shortestDecimal(time.end) + " s, solver.dt ≥ " + shortestDecimal(time.end / kMaxFixedSteps) +
+                               " s; with solver.dt = " + shortestDecimal(solver.dt) + " s, time.end ≤ " +
+                               shortestDecimal(solver.dt * kMaxFixedSteps) + " s");
 }
 
 }  // namespace
+
+std::string shortestDecimal(double v) {
+    std::string s;
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::ostringstream out;
+        out.precision(digits);
+        out << v;
+        s = out.str();
+        if (!std::isfinite(v) || std::strtod(s.c_str(), nullptr) == v) break;
+    }
+    return s;
+}
 
 bool ValueRange::contains(double v) const {
     return std::isfinite(v) && (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi) &&
@@ -184,12 +183,12 @@ bool ValueRange::contains(double v) const {
 }
 
 std::string ValueRange::describe() const {
-    if (integer) return "an integer in [" + shortest(lo) + ", " + shortest(hi) + "]";
+    if (integer) return "an integer in [" + shortestDecimal(lo) + ", " + shortestDecimal(hi) + "]";
     const std::string u = unit.empty() ? "" : " " + unit;
     if (std::isinf(lo) && std::isinf(hi)) return "a finite number" + u;
-    if (std::isinf(hi)) return std::string("a finite number ") + (loOpen ? "> " : "≥ ") + shortest(lo) + u;
-    if (std::isinf(lo)) return std::string("a finite number ") + (hiOpen ? "< " : "≤ ") + shortest(hi) + u;
-    return std::string("a number in ") + (loOpen ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + (hiOpen ? ")" : "]") + u;
+    if (std::isinf(hi)) return std::string("a finite number ") + (loOpen ? "> " : "≥ ") + shortestDecimal(lo) + u;
+    if (std::isinf(lo)) return std::string("a finite number ") + (hiOpen ? "< " : "≤ ") + shortestDecimal(hi) + u;
+    return std::string("a number in ") + (loOpen ? "(" : "[") + shortestDecimal(lo) + ", " + shortestDecimal(hi) + (hiOpen ? ")" : "]") + u;
 }
 
 ValueRange parameterRange(const std::string& key, const ModelDefinition& model, const SolverOptions& solver,

@@ -44,6 +44,10 @@ constexpr double kMaxOutputIntervals = 4503599627370496.0;  // 2^52
 /// divide the output interval at most doubles the count, which then stays within 2^52.
 constexpr double kMaxFixedSteps = 2251799813685248.0;  // 2^51
 
+/// The shortest decimal that reads back as v ("0.1", not "0.10000000000000001"), as messages
+/// show numbers.
+std::string shortestDecimal(double v);
+
 /// What is wrong with one key.
 struct ValidationProblem {
     std::string key;      ///< Dotted scene path, e.g. "beam.segments[0].E".
