@@ -268,6 +268,10 @@ void bindRuns(py::module_& m) {
         py::arg("cancel") = nullptr, py::arg("check") = false, py::arg("force") = false,
         R"(Integrates `scene` from rest over [0, time.end] and returns a Result.
 
+Returns a Result whose arrays hold one value per output time (every time.output_dt): t [s],
+U2, U3 [m] (tip deflections), theta [rad] (tip twist), U [m] (longitudinal), kinetic and elastic
+[J], and with keep_states q [m, rad] and qdot [m/s, rad/s] (samples x 6n).
+
 scene:       an rfem.Scene (rfem.load or Scene.from_toml).
 progress:    print the simulated time to stderr as the run goes.
 keep_states: keep the full coordinates: Result.q and Result.qdot (samples x 6n) [m, rad, m/s, rad/s].

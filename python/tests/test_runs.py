@@ -1,6 +1,7 @@
 # Runs from Python: the same traces as the command line, partial results of failed runs,
 # many runs on threads, cancelling.
 import os
+import sys
 import subprocess
 import threading
 import time
@@ -110,3 +111,21 @@ def test_estimate_matches_the_run_and_refuses_what_cannot_fit(scenes, tmp_path):
     with pytest.raises(ValueError, match="memory"):
         rfem.run(huge, keep_states=True)
     assert time.perf_counter() - t0 < 1.0, "refused before it starts"
+
+
+def test_ctrl_c_cancels_the_run_and_keeps_its_samples(scenes):
+    script = f"""
+import os, signal, threading, rfem
+scene = rfem.load({str(scenes / 'spinup.toml')!r}, {{"solver.method": "newmark", "solver.dt": 1e-4}})
+threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+try:
+    rfem.run(scene)
+    print("not interrupted")
+except KeyboardInterrupt as e:
+    print("interrupted", e.result.status, len(e.result))
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60,
+                         env=dict(os.environ))
+    words = out.stdout.split()
+    assert words[:2] == ["interrupted", "cancelled"], out.stdout + out.stderr
+    assert 0 < int(words[2]) < 3001
