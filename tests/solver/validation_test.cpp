@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <regex>
+#include <cstdlib>
 #include <sstream>
 
 #include "rfem/simulation.hpp"
@@ -78,13 +78,18 @@ TEST(Validation, TheLoaderRefusesWhatTheRangesExclude) {
     std::vector<std::string> keys;
     std::string table;
     std::map<std::string, int> arrays;
-    const std::regex header(R"(^\[\[?([a-z._]+)\]\]?$)"), number(R"(^([a-z_0-9A-Z]+) = (-?[0-9.e+-]+)$)");
+    // (plain string handling: std::regex trips GCC 12's maybe-uninitialized at -O1 with ASan)
+    const auto isNumber = [](const std::string& v) {
+        char* end = nullptr;
+        std::strtod(v.c_str(), &end);
+        return !v.empty() && end == v.c_str() + v.size();
+    };
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
-        std::smatch m;
-        if (std::regex_match(line, m, header)) {
-            const std::string name = m[1];
-            if (line.rfind("[[", 0) == 0) {
+        if (line.size() > 2 && line.front() == '[' && line.back() == ']') {
+            const bool isArray = line.rfind("[[", 0) == 0;
+            const std::string name = line.substr(isArray ? 2 : 1, line.size() - (isArray ? 4 : 2));
+            if (isArray) {
                 table = name + "[" + std::to_string(arrays[name]++) + "]";
             } else {
                 table = name;  // a sub-table of the latest element of an array: [base.joints.profile]
@@ -92,9 +97,10 @@ TEST(Validation, TheLoaderRefusesWhatTheRangesExclude) {
                     if (name.rfind(array + ".", 0) == 0)
                         table = array + "[" + std::to_string(count - 1) + "]" + name.substr(array.size());
             }
-        } else if (std::regex_match(line, m, number)) {
-            keys.push_back(table + "." + std::string(m[1]));
+            continue;
         }
+        const size_t eq = line.find(" = ");
+        if (eq != std::string::npos && isNumber(line.substr(eq + 3))) keys.push_back(table + "." + line.substr(0, eq));
     }
     ASSERT_GT(keys.size(), 30u);
     int refused = 0;
