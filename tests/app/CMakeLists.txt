@@ -2,7 +2,8 @@
 # number formatting, plot axes, drawing, rendering, rfem bench.
 if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
   # the modal truncation report: two stiff DOPRI5 runs
-  rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$")
+  # the memory estimate against the peak resident set: a measurement, which ASan inflates ("timed")
+  rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$" TIMED "^Cli\\.PreflightMemoryMatchesThePeakResidentSet$")
   add_dependencies(cli_test rfem)
 endif()
 
