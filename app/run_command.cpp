@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "modal_truncation.hpp"
+#include "real_time_ratio.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/trace_csv.hpp"
@@ -112,8 +113,8 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
     if (r.stats.reparametrizations > 0)
         std::printf("rotation  vectors of elements turned past 5π/4 re-expressed %ld times (exact variant)\n",
                     r.stats.reparametrizations);
-    std::printf("cpu       %.4f s (%.0f× faster than real time)\n", r.stats.cpuSeconds,
-                r.stats.cpuSeconds > 0 ? simulated / r.stats.cpuSeconds : 0.0);
+    const std::string ratio = realTimeRatio(simulated, r.stats.cpuSeconds);
+    std::printf("cpu       %.4f s%s\n", r.stats.cpuSeconds, ratio.empty() ? "" : (" (" + ratio + ")").c_str());
     std::printf("peak |U2| %.6e m at t = %.4g s\n", u2.value, u2.time);
     std::printf("peak |U3| %.6e m at t = %.4g s\n", u3.value, u3.time);
     std::printf("peak |θ|  %.6e rad at t = %.4g s\n", th.value, th.time);

@@ -1,8 +1,9 @@
 # The executables and their libraries (app/): the command line end to end, the CSV and its
 # number formatting, plot axes, drawing, rendering, rfem bench.
 if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
-  # the modal truncation report: two stiff DOPRI5 runs
-  # the memory estimate against the peak resident set: a measurement, which ASan inflates ("timed")
+  rfem_test(real_time_ratio_test LIBS rfem_cli)  # the run summary's speed in words
+  # long: the modal truncation report (two stiff DOPRI5 runs); timed: the memory estimate against
+  # the peak resident set (a measurement, which ASan inflates)
   rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$" TIMED "^Cli\\.PreflightMemoryMatchesThePeakResidentSet$")
   add_dependencies(cli_test rfem)
 endif()
