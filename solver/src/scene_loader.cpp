@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -593,8 +595,17 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
             if (!t) bad("'" + walked + "' is " + kindOf(*node) + ", not a table: it has no key '" + p + "'");
             walked += (walked.empty() ? "" : ".") + p;
             if (!t->contains(p)) {
-                if (parts[i + 1].front() == '[')
-                    bad("no element " + parts[i + 1] + " to set: '" + walked + "' is not in the scene");
+                if (parts[i + 1].front() == '[') {
+                    // the nearest key of that table, as a typo in a file gets
+                    std::string best;
+                    size_t bestDistance = 4;
+                    for (auto&& [k, v] : *t)
+                        if (v.is_array() && editDistance(p, std::string(k.str())) < bestDistance)
+                            bestDistance = editDistance(p, std::string(k.str())), best = std::string(k.str());
+                    const std::string parent = walked.substr(0, walked.size() - p.size());
+                    bad("no element " + parts[i + 1] + " to set: '" + walked + "' is not in the scene" +
+                        (best.empty() ? "" : "; did you mean '" + parent + best + "'?"));
+                }
                 t->insert(p, toml::table{});
             }
             node = t->get(p);
@@ -679,7 +690,10 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& overrid
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw SceneError(path, 0, 0, "", "is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path, 0, 0, "", "cannot open the scene file");
+    if (!in) {
+        const int reason = errno;  // the system's reason: missing, a permission, ...
+        throw SceneError(path, 0, 0, "", "cannot open the scene file: " + std::string(std::strerror(reason)));
+    }
     std::ostringstream text;
     text << in.rdbuf();
     return parseScene(text.str(), path, overrides);

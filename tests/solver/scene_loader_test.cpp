@@ -495,6 +495,8 @@ TEST(SceneErrors, MissingFile) {
         FAIL() << "no exception";
     } catch (const SceneError& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scene.toml"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos)
+            << "the system's reason: " << e.what();
     }
 }
 
@@ -742,6 +744,8 @@ const std::vector<BadCase>& badCases() {
         {"--set into a value", "", "", {"beam.n.x=1"}, "beam.n.x", "", "not a table"},
         {"--set empty segments", "", "", {"beam.segments=[]"}, "beam.segments", "", "non-empty array of tables"},
         {"--set in a missing array", "", "", {"links[0].x=1"}, "links[0].x", "", "'links' is not in the scene"},
+        {"--set in a misspelt array", "", "", {"beam.segment[0].E=1e11"}, "beam.segment[0].E", "",
+         "'beam.segment' is not in the scene; did you mean 'beam.segments'?"},
         {"--set a whole element", "", "", {"beam.segments[0]=1"}, "beam.segments[0]", "", "key of a table"},
         {"--set element entry nan", "", "", {"model.gravity=[0, 0, nan]"}, "model.gravity[2]", "", "a finite number"},
         {"--set profile missing key", "", "", {"base.joints[1].profile={kind = \"spin-up\", duration = 1.0}"},
