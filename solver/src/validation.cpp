@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <sstream>
@@ -225,6 +226,19 @@ std::vector<ValidationProblem> validate(const ModelDefinition& model, const Solv
         c.number(p + "rho", s.rho), c.number(p + "F", s.F), c.number(p + "J1", s.J1);
         c.number(p + "J2", s.J2), c.number(p + "kappa", s.kappa), c.number(p + "a1", s.a1);
         c.number(p + "a2", s.a2), c.number(p + "e", s.e), c.number(p + "retardation", s.retardation);
+        // plausibility: a shear centre lies within a few section sizes of the centroid (a thin
+        // channel's at about its width, ~2√F); far beyond, the value was meant for another key
+        const double size = std::sqrt(s.F);
+        const auto brief = [](double v) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.3g", v);
+            return std::string(text);
+        };
+        if (std::isfinite(s.e) && size > 0.0 && std::abs(s.e) > kMaxShearOffsetSizes * size)
+            c.add(p + "e", "the shear-centre offset is " + brief(std::abs(s.e) / size) + " times the section's size √F = " +
+                               brief(size) + " m; it must be within " + brief(kMaxShearOffsetSizes) +
+                               " √F = " + brief(kMaxShearOffsetSizes * size) + " m" +
+                               (std::abs(s.e) > 1e6 ? " (a value like this is a modulus: was it meant for E or G?)" : ""));
     }
     c.vector3("model.gravity", model.gravity);
     c.number("damping.alpha", model.rayleigh.alpha);

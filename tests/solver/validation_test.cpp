@@ -142,6 +142,22 @@ TEST(Validation, ReportsEveryProblemByItsKey) {
     EXPECT_EQ(problems.size(), 7u) << describeProblems(problems);
 }
 
+// e = 2.1e11 (meant as E) was taken as an offset 1.4 times the distance to the Sun
+TEST(Validation, AnOffsetFarOutsideTheSectionIsNamedAsAMixUp) {
+    const std::string scene = test::scenePath("deployment.toml");
+    try {
+        loadScene(scene, {"beam.segments[1].e=2.1e11"});
+        ADD_FAILURE() << "accepted";
+    } catch (const SceneError& e) {
+        EXPECT_EQ(e.key(), "beam.segments[1].e");
+        EXPECT_NE(std::string(e.what()).find("was it meant for E or G?"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(loadScene(scene, {"beam.segments[1].e=0.05"})) << "a few section sizes are plausible";
+    Scene s = loadScene(scene);
+    s.model.segments[1].e = 0.9;  // 106 √F of segment 2 (√F = 8.5 mm)
+    EXPECT_TRUE(hasProblem(validate(s.model, s.solver, s.time), "beam.segments[1].e"));
+}
+
 TEST(Validation, RangesThatDependOnOtherKeys) {
     Scene s = spinUp();
     s.solver.method = Method::Newmark;

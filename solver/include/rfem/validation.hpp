@@ -33,6 +33,9 @@ struct ValueRange {
 ValueRange parameterRange(const std::string& key, const ModelDefinition& model, const SolverOptions& solver,
                           const TimeGrid& time);
 
+/// A shear-centre offset beyond this many section sizes √F is refused as a likely mix-up of keys.
+constexpr double kMaxShearOffsetSizes = 100.0;
+
 /// The largest n a scene may give (12n states): beyond it the run does not fit in memory.
 constexpr long kMaxRfes = 1'000'000;
 
