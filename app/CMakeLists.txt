@@ -37,6 +37,27 @@ target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plo
 add_library(rfem_bench_charts STATIC bench/bench_charts.cpp)
 target_link_libraries(rfem_bench_charts PUBLIC rfem_studies rfem_offscreen PRIVATE rfem_warnings)
 
+# rfem sweep: its chart, and its spread over MPI ranks when CMake finds MPI (Debian:
+# libopenmpi-dev); only rfem-graphics links it, so `rfem run` never loads MPI.
+option(RFEM_WITH_MPI "rfem sweep across MPI ranks, when MPI is found" ON)
+if(RFEM_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(MPI_C_FOUND)
+  add_library(rfem_sweep_mpi STATIC sweep/sweep_mpi.cpp)
+  target_link_libraries(rfem_sweep_mpi PUBLIC rfem_studies MPI::MPI_C PRIVATE rfem_warnings)
+  # the C API from C++: without the deprecated C++ bindings its header would pull in
+  target_compile_definitions(rfem_sweep_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  message(STATUS "rfem sweep: with MPI (${MPI_C_LIBRARIES})")
+else()
+  add_library(rfem_sweep_mpi STATIC sweep/sweep_mpi_absent.cpp)
+  target_link_libraries(rfem_sweep_mpi PUBLIC rfem_studies PRIVATE rfem_warnings)
+  message(STATUS "rfem sweep: without MPI (libopenmpi-dev not found)")
+endif()
+target_include_directories(rfem_sweep_mpi PUBLIC .)
+add_library(rfem_sweep_charts STATIC sweep/sweep_charts.cpp)
+target_link_libraries(rfem_sweep_charts PUBLIC rfem_studies rfem_offscreen PRIVATE rfem_warnings)
+
 # The interactive viewer (rfem view): GLFW window + Dear ImGui over the shared renderer and
 # plot widget. Its GL-free logic, rfem_view_logic, lives in view/CMakeLists.txt.
 find_package(glfw3 CONFIG QUIET)
@@ -59,6 +80,7 @@ target_link_libraries(rfem_view_ui
   PRIVATE rfem_draw rfem_warnings)
 
 # rfem-graphics: the subcommands that draw, with the GL libraries.
-add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
-target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_warnings)
+add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp sweep_command.cpp)
+target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_sweep_charts
+                                            rfem_sweep_mpi rfem_warnings)
 add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half

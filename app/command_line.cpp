@@ -81,6 +81,23 @@ CommandLine::CommandLine() {
     benchCmd->add_option("--jobs", bench.jobs, "Runs at a time (each on its own thread)")->capture_default_str();
     benchCmd->add_option("--set", bench.overrides, "Override a scene key: dotted.key=value (repeatable)");
     benchCmd->add_flag("-q,--quiet", bench.quiet, "No progress lines");
+
+    sweepCmd = app.add_subcommand(
+        "sweep", "Run a scene over a grid of values of its keys, on all cores or under mpirun: one CSV row per point");
+    sweepCmd->add_option("scene", sweep.scenePath, "Scene file (TOML)")->required();
+    sweepCmd->add_option("--vary", sweep.varies,
+                         "KEY=SPEC: a scene key as --set takes it ([*]: every element, e.g. "
+                         "base.joints[*].profile.duration) and its values [a,b,c], a:b:count or log:a:b:count "
+                         "(repeatable: the product of all)")
+        ->required();
+    sweepCmd->add_option("-o,--output", sweep.outputDir, "Directory for sweep.csv and sweep.png")->required();
+    sweepCmd->add_flag("--zip", sweep.zip, "Pair the values of the --vary options (all of one length) instead of their product");
+    sweepCmd->add_option("--jobs", sweep.jobs, "Runs at a time, each on its own thread (0: every core)")->capture_default_str();
+    sweepCmd->add_option("--metrics", sweep.metrics, "Metric columns, comma separated, or all")->capture_default_str();
+    sweepCmd->add_option("--plot", sweep.plot, "The metric of the chart")->capture_default_str();
+    sweepCmd->add_option("--set", sweep.overrides, "Override a scene key for every point: dotted.key=value (repeatable)");
+    sweepCmd->add_flag("-q,--quiet", sweep.quiet, "No summary, no progress bar");
+    sweepCmd->add_option("--stop-after", sweep.stopAfter, "For tests: stop as if killed after K points")->group("");
 }
 
 bool CommandLine::parse(int argc, char** argv, int& status) {

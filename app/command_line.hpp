@@ -1,5 +1,6 @@
 // The command line of rfem, shared by its two executables: `rfem` runs `run` itself and hands
-// the subcommands that draw (snapshot, view, bench with its charts) to `rfem-graphics`, so that
+// the subcommands that draw (snapshot, view, bench and sweep with their charts; sweep also
+// links MPI) to `rfem-graphics`, so that
 // `rfem run` never loads the GL libraries (main.cpp). Both parse the same options.
 #pragma once
 
@@ -8,6 +9,7 @@
 #include "bench_command.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
+#include "sweep_command.hpp"
 #include "view_command.hpp"
 
 namespace rfem::app {
@@ -26,10 +28,12 @@ struct CommandLine {
     SnapshotCommandOptions snapshot;
     ViewCommandOptions view;
     BenchCommandOptions bench;
+    SweepCommandOptions sweep;
     CLI::App* runCmd = nullptr;
     CLI::App* snapshotCmd = nullptr;
     CLI::App* viewCmd = nullptr;
     CLI::App* benchCmd = nullptr;
+    CLI::App* sweepCmd = nullptr;
 };
 
 }  // namespace rfem::app

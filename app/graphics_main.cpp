@@ -1,4 +1,4 @@
-// rfem-graphics: the subcommands of rfem that draw (snapshot, view, bench and its charts), with
+// rfem-graphics: the subcommands of rfem that draw (snapshot, view, bench and sweep with their charts; sweep under MPI), with
 // the GL libraries linked in. `rfem` execs it with its own arguments, so it parses the same
 // command line (command_line.hpp); it also runs `run`, like rfem.
 #include "command_line.hpp"
@@ -11,5 +11,6 @@ int main(int argc, char** argv) {
     if (*cli.snapshotCmd) return rfem::app::snapshotCommand(cli.snapshot);
     if (*cli.viewCmd) return rfem::app::viewCommand(cli.view);
     if (*cli.benchCmd) return rfem::app::benchCommand(cli.bench);
+    if (*cli.sweepCmd) return rfem::app::sweepCommand(cli.sweep);
     return 1;
 }

@@ -19,6 +19,12 @@ add_library(rfem_studies STATIC
   src/progress.cpp
   src/family_run.cpp
   src/work_precision.cpp
+  src/sweep_plan.cpp
+  src/sweep_metrics.cpp
+  src/sweep_csv.cpp
+  src/sweep_study.cpp
+  src/sweep_store.cpp
+  src/sweep_local.cpp
 )
 target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -555,6 +555,34 @@ void applyOverride(toml::table& root, const std::string& assignment, const std::
         throw SceneError(file + " (--set " + key + ")", 0, 0, key,
                          message + " (--set takes key=value, e.g. --set beam.n=12 or --set beam.segments[0].E=7e10)");
     };
+    // [*] sets the key in every element of the array before it (base.joints[*].profile.duration:
+    // all joints' durations at once): one override per element, each checked as if written out.
+    if (const size_t star = key.find("[*]"); star != std::string::npos) {
+        std::vector<std::string> prefix;
+        const std::string problem = star == 0 ? "[*] must follow a key, as in base.joints[*].profile.duration"
+                                              : splitPath(key.substr(0, star), prefix);
+        if (!problem.empty()) bad("--set needs a key path: " + problem);
+        if (star + 3 == key.size()) bad("can only set a key of the elements [*], not whole elements");
+        const toml::node* node = &root;
+        for (const std::string& p : prefix) {
+            const toml::node* next = nullptr;
+            if (p.front() == '[') {
+                if (const toml::array* a = node->as_array()) next = a->get(std::stoul(p.substr(1)));
+            } else if (const toml::table* t = node->as_table()) {
+                next = t->get(p);
+            }
+            if (!next) bad("no elements [*] to set: '" + key.substr(0, star) + "' is not in the scene");
+            node = next;
+        }
+        const toml::array* array = node->as_array();
+        if (!array) bad("'" + key.substr(0, star) + "' is " + kindOf(*node) + ", not an array: no elements [*] to set");
+        if (array->empty()) bad("no elements [*] to set: '" + key.substr(0, star) + "' is empty");
+        const size_t count = array->size();  // the elements may be replaced as they are set
+        for (size_t k = 0; k < count; ++k)
+            applyOverride(root, key.substr(0, star) + "[" + std::to_string(k) + "]" + key.substr(star + 3) + "=" + text,
+                          file, overridden);
+        return;
+    }
     // a bare word (a method, a variant) is a string; anything else is read as TOML, and taken as
     // a string if it is not TOML. Bare words skip the parser's exception, whose first throw in a
     // static executable costs about a millisecond (the unwinder sorts its tables).
