@@ -7,3 +7,5 @@ rfem_test(studies_work_precision_test LIBS rfem_studies)
 rfem_test(decimal_format_test LIBS rfem_studies)
 rfem_test(trace_csv_test LIBS rfem_studies)
 rfem_test(preflight_test LIBS rfem_studies)
+# rfem sweep's engine: specs, the [*] key, metrics, resuming
+rfem_test(sweep_test LIBS rfem_studies)
