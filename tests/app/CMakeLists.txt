@@ -22,6 +22,16 @@ if(TARGET rfem_draw AND RFEM_TEST_GL)
   add_dependencies(snapshot_cli_test rfem)
 endif()
 
+# rfem sweep end to end: rows against single runs, bad specs, MPI ranks against one thread (it
+# draws its chart: gl)
+if(TARGET rfem AND RFEM_TEST_GL)
+  rfem_test(sweep_cli_test LABELS gl)
+  add_dependencies(sweep_cli_test rfem)
+  if(RFEM_SWEEP_WITH_MPI)
+    target_compile_definitions(sweep_cli_test PRIVATE RFEM_SWEEP_MPI)
+  endif()
+endif()
+
 # The CSV and its number formatting (the app's output library).
 
 # rfem bench: the log axis of its charts, the command end to end (its engine: tests/studies).
