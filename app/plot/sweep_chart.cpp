@@ -163,7 +163,7 @@ void drawSweepHeatMap(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const S
             if (std::isfinite(v) && (!chart.logValues || v > 0)) d->AddRectFilled(a, b, heatColor(values.fraction(v)));
             else d->AddRectFilled(a, b, IM_COL32(45, 45, 48, 255));
             if (k < chart.failed.size() && chart.failed[k])
-                drawCross(d, ImVec2(0.5f * (a.x + b.x), 0.5f * (a.y + b.y)), 0.35f * std::min(cw, ch), kFailed,
+                drawCross(d, ImVec2(0.5f * (a.x + b.x), 0.5f * (a.y + b.y)), 0.25f * std::min(cw, ch), kFailed,
                           std::max(1.0f, 0.08f * std::min(cw, ch)));
         }
     d->AddRect(min, max, kFrame);
@@ -204,6 +204,11 @@ void drawSweepHeatMap(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const S
     const ImVec2 valueSize = ImGui::CalcTextSize(chart.valueLabel.c_str());
     d->AddText(ImVec2(std::min(barMin.x, bottomRight.x - valueSize.x - 0.4f * font), bottomRight.y - 1.4f * font), kText,
                chart.valueLabel.c_str());
+    if (std::find(chart.failed.begin(), chart.failed.end(), true) != chart.failed.end()) {
+        const char* legend = "x: not ok (diverged, failed, invalid)";
+        const ImVec2 size = ImGui::CalcTextSize(legend);
+        d->AddText(ImVec2(max.x - size.x, topLeft.y + 1.7f * font), kFailed, legend);
+    }
     const ImVec2 titleSize = ImGui::CalcTextSize(chart.title.c_str());
     d->AddText(ImVec2(0.5f * (min.x + max.x - titleSize.x), topLeft.y + 0.4f * font), kText, chart.title.c_str());
     d->AddText(ImVec2(topLeft.x + 0.4f * font, topLeft.y + 1.7f * font), kText, chart.yLabel.c_str());

@@ -115,7 +115,11 @@ SweepAxis parseSweepAxis(const std::string& vary) {
         if (k == 0) v = a;
         else if (k + 1 < count) {
             const double f = static_cast<double>(k) / static_cast<double>(count - 1);
-            v = axis.logarithmic ? std::exp(std::log(a) + f * (std::log(b) - std::log(a))) : a + f * (b - a);
+            v = axis.logarithmic ? a * std::pow(b / a, f) : a + f * (b - a);
+            // to 15 significant digits: log:1:100:3 gives 10, not 10.000000000000002
+            char text[32];
+            std::snprintf(text, sizeof text, "%.15g", v);
+            v = std::strtod(text, nullptr);
         }
         axis.numbers.push_back(v);
         axis.values.push_back(shortestDecimal(v));

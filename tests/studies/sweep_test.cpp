@@ -50,6 +50,8 @@ TEST(SweepPlan, RangesListsAndLogRanges) {
     // every value's shortest text reads back to the double it stands for
     const SweepAxis odd = parseSweepAxis("beam.segments[0].E=0.1:0.7:7");
     for (size_t k = 0; k < 7; ++k) EXPECT_EQ(std::stod(odd.values[k]), odd.numbers[k]);
+    EXPECT_EQ(odd.values[2], "0.3");  // rounded to 15 digits, not 0.30000000000000004
+    EXPECT_EQ(parseSweepAxis("x=log:0.5:8:5").values, (std::vector<std::string>{"0.5", "1", "2", "4", "8"}));
 }
 
 TEST(SweepPlan, ProductVariesTheLastKeyFastestAndZipPairs) {

@@ -30,7 +30,8 @@ struct SweepAxis {
 ///   a:b:count      count ≥ 1 values evenly spaced from a to b (both included);
 ///   log:a:b:count  count values evenly spaced in log from a > 0 to b > 0.
 /// Range values are written in the shortest decimal that reads back to the same double (whole
-/// numbers without a point, so 2:12:6 suits an integer key). Throws SweepSpecError.
+/// numbers without a point, so 2:12:6 suits an integer key); the values between the ends are
+/// rounded to 15 significant digits (0.1:0.7:7 gives 0.3, not 0.30000000000000004). Throws SweepSpecError.
 SweepAxis parseSweepAxis(const std::string& vary);
 
 /// The whole study: the product of the axes (the first varies slowest), or with `zip` their
