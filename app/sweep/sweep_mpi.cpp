@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <stdexcept>
@@ -59,9 +60,25 @@ int MpiSession::agree(int status) const {
     return status;
 }
 
+size_t serve(const MpiSession& session, const studies::SweepStudy& study, studies::SweepStore& store,
+             const studies::SweepRunOptions& options);
+
 size_t runSweepMpi(const MpiSession& session, const studies::SweepStudy& study, studies::SweepStore& store,
                    const studies::SweepRunOptions& options) {
     if (session.rank() != 0) return work(study, options.interrupt);
+    try {
+        return serve(session, study, store, options);
+    } catch (const std::exception& e) {
+        // the other ranks wait for points: end the whole job rather than leave them waiting
+        std::fprintf(stderr, "rfem sweep: %s\n", e.what());
+        MPI_Abort(MPI_COMM_WORLD, 2);
+        throw;
+    }
+}
+
+// Rank 0: hands out the points, runs some itself, stores every row.
+size_t serve(const MpiSession& session, const studies::SweepStudy& study, studies::SweepStore& store,
+             const studies::SweepRunOptions& options) {
 
     std::deque<size_t> pending;
     for (size_t p : store.pending()) pending.push_back(p);
