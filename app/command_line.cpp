@@ -99,9 +99,11 @@ CommandLine::CommandLine() {
     sweepCmd->add_option("--set", sweep.overrides, "Override a scene key for every point: dotted.key=value (repeatable)");
     sweepCmd->add_flag("-q,--quiet", sweep.quiet, "No summary, no progress bar");
     sweepCmd->add_option("--stop-after", sweep.stopAfter, "For tests: stop as if killed after K points")->group("");
-    std::string metricsHelp = "metrics (columns of sweep.csv, README.md \"Sweeps\"):\n ";
-    for (const std::string& m : studies::sweepMetricNames()) metricsHelp += " " + m;
-    sweepCmd->footer(metricsHelp + "\nUnder mpirun or srun the points are spread over the ranks (rank 0 writes).");
+    sweepCmd->footer([] {  // made only for --help: every start of `rfem run` parses this command line
+        std::string help = "metrics (columns of sweep.csv, README.md \"Sweeps\"):\n ";
+        for (const std::string& m : studies::sweepMetricNames()) help += " " + m;
+        return help + "\nUnder mpirun or srun the points are spread over the ranks (rank 0 writes).";
+    });
 }
 
 bool CommandLine::parse(int argc, char** argv, int& status) {
