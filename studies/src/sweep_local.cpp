@@ -1,6 +1,8 @@
 #include "rfem/studies/sweep_local.hpp"
 
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 #include "rfem/studies/thread_executor.hpp"
 
@@ -10,7 +12,8 @@ size_t runSweepLocal(const SweepStudy& study, SweepStore& store, const SweepRunO
     const std::vector<size_t> pending = store.pending();
     std::atomic<bool> stop{false};
     std::atomic<size_t> started{0}, ran{0};
-    std::mutex progressMutex;
+    std::mutex progressMutex, errorMutex;
+    std::string error;  // the first failure to write the CSV (a task must not throw)
     std::vector<BudgetedTask> tasks;
     tasks.reserve(pending.size());
     for (const size_t point : pending)
@@ -22,7 +25,14 @@ size_t runSweepLocal(const SweepStudy& study, SweepStore& store, const SweepRunO
                              }
                              const std::string line = study.runPoint(point, options.interrupt);
                              if (options.interrupt && *options.interrupt) return {};  // cancelled: not a row
-                             store.record(point, line);
+                             try {
+                                 store.record(point, line);
+                             } catch (const std::exception& e) {  // the CSV cannot be written: stop
+                                 std::lock_guard<std::mutex> lock(errorMutex);
+                                 if (error.empty()) error = e.what();
+                                 stop = true;
+                                 return {};
+                             }
                              ++ran;
                              if (options.progress) {
                                  std::lock_guard<std::mutex> lock(progressMutex);
@@ -31,6 +41,7 @@ size_t runSweepLocal(const SweepStudy& study, SweepStore& store, const SweepRunO
                              return {};
                          }});
     ThreadExecutor(options.jobs).run(tasks);
+    if (!error.empty()) throw std::runtime_error(error);
     store.flush();
     return ran;
 }

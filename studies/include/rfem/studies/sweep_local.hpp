@@ -22,6 +22,7 @@ struct SweepRunOptions {
 };
 
 /// Runs the points `store` lacks and flushes it at the end. Returns how many points were run.
+/// Throws std::runtime_error when the CSV cannot be written (the runs stop at once).
 size_t runSweepLocal(const SweepStudy& study, SweepStore& store, const SweepRunOptions& options);
 
 }  // namespace rfem::studies
