@@ -38,7 +38,7 @@ add_library(rfem_bench_charts STATIC bench/bench_charts.cpp)
 target_link_libraries(rfem_bench_charts PUBLIC rfem_studies rfem_offscreen PRIVATE rfem_warnings)
 
 # rfem sweep: its chart, and its spread over MPI ranks when CMake finds MPI (Debian:
-# libopenmpi-dev); only rfem-graphics links it, so `rfem run` never loads MPI.
+# libopenmpi-dev); only rfem-sweep (below) links it, so `rfem run` never loads MPI.
 option(RFEM_WITH_MPI "rfem sweep across MPI ranks, when MPI is found" ON)
 if(RFEM_WITH_MPI)
   find_package(MPI COMPONENTS C QUIET)
@@ -82,7 +82,13 @@ target_link_libraries(rfem_view_ui
   PRIVATE rfem_draw rfem_warnings)
 
 # rfem-graphics: the subcommands that draw, with the GL libraries.
-add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp sweep_command.cpp)
-target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_sweep_charts
-                                            rfem_sweep_mpi rfem_warnings)
+add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
+target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_warnings)
 add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half
+
+# rfem-sweep: `rfem sweep`, which draws its chart offscreen and links MPI when built with it. An
+# executable of its own, so that neither `rfem run` nor rfem-graphics (snapshot, view, bench)
+# loads MPI's libraries at start (they add ~4 M instructions, 13 %, to rfem-graphics' start).
+add_executable(rfem-sweep sweep_main.cpp sweep_command.cpp)
+target_link_libraries(rfem-sweep PRIVATE rfem_cli rfem_sweep_charts rfem_sweep_mpi rfem_warnings)
+add_dependencies(rfem rfem-sweep)

@@ -1,7 +1,7 @@
-// The command line of rfem, shared by its two executables: `rfem` runs `run` itself and hands
-// the subcommands that draw (snapshot, view, bench and sweep with their charts; sweep also
-// links MPI) to `rfem-graphics`, so that
-// `rfem run` never loads the GL libraries (main.cpp). Both parse the same options.
+// The command line of rfem, shared by its three executables: `rfem` runs `run` itself, hands
+// the subcommands that draw (snapshot, view, bench with its charts) to `rfem-graphics` and
+// `sweep` (it draws its chart and links MPI) to `rfem-sweep`, so that `rfem run` never loads
+// the GL or MPI libraries (main.cpp). All parse the same options.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,6 +1,8 @@
-// rfem-graphics: the subcommands of rfem that draw (snapshot, view, bench and sweep with their charts; sweep under MPI), with
+// rfem-graphics: the subcommands of rfem that draw (snapshot, view, bench and its charts), with
 // the GL libraries linked in. `rfem` execs it with its own arguments, so it parses the same
 // command line (command_line.hpp); it also runs `run`, like rfem.
+#include <cstdio>
+
 #include "command_line.hpp"
 
 int main(int argc, char** argv) {
@@ -11,6 +13,9 @@ int main(int argc, char** argv) {
     if (*cli.snapshotCmd) return rfem::app::snapshotCommand(cli.snapshot);
     if (*cli.viewCmd) return rfem::app::viewCommand(cli.view);
     if (*cli.benchCmd) return rfem::app::benchCommand(cli.bench);
-    if (*cli.sweepCmd) return rfem::app::sweepCommand(cli.sweep);
+    if (*cli.sweepCmd) {
+        std::fprintf(stderr, "rfem-graphics: sweep is run by rfem-sweep (start it as rfem sweep)\n");
+        return 1;
+    }
     return 1;
 }

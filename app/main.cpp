@@ -7,8 +7,8 @@
 // Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
 //
 // This executable has no GL in it (and is linked statically where possible): `rfem run` starts in
-// about a millisecond. The subcommands that draw (and sweep, which links MPI) are run by rfem-graphics, beside it, with the
-// same arguments (graphics_main.cpp).
+// about a millisecond. The subcommands that draw are run by rfem-graphics, beside it, with the same arguments
+// (graphics_main.cpp); sweep, which draws and links MPI, by rfem-sweep (sweep_main.cpp).
 #include <unistd.h>
 
 #include <cerrno>
@@ -30,11 +30,11 @@ std::string executableDirectory() {
     return exe.substr(0, exe.rfind('/') + 1);
 }
 
-// Replaces this process by rfem-graphics with the same arguments; returns only on failure.
-int runInGraphicsExecutable(const char* command, char** argv) {
-    const std::string graphics = executableDirectory() + "rfem-graphics";
-    ::execv(graphics.c_str(), argv);
-    std::fprintf(stderr, "rfem %s: cannot start %s: %s\n", command, graphics.c_str(), std::strerror(errno));
+// Replaces this process by `executable` beside it with the same arguments; returns only on failure.
+int runInExecutable(const char* executable, const char* command, char** argv) {
+    const std::string path = executableDirectory() + executable;
+    ::execv(path.c_str(), argv);
+    std::fprintf(stderr, "rfem %s: cannot start %s: %s\n", command, path.c_str(), std::strerror(errno));
     return 4;
 }
 
@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
     int status = 0;
     if (!cli.parse(argc, argv, status)) return status;
     if (*cli.runCmd) return rfem::app::runCommand(cli.run);
-    for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd, cli.sweepCmd})
-        if (*drawing) return runInGraphicsExecutable(drawing->get_name().c_str(), argv);
+    for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd})
+        if (*drawing) return runInExecutable("rfem-graphics", drawing->get_name().c_str(), argv);
+    if (*cli.sweepCmd) return runInExecutable("rfem-sweep", "sweep", argv);  // draws, and links MPI
     return 1;
 }

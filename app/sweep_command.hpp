@@ -1,8 +1,8 @@
 // `rfem sweep SCENE --vary KEY=SPEC ... -o DIR`: one scene run over a grid of values of its keys,
 // on all cores (threads) or across the ranks of an MPI job; writes DIR/sweep.csv (one row per
 // point, resumable) and DIR/sweep.png (README.md, "Sweeps"). The engine is studies/ (sweep_*);
-// this parses, prints, draws and writes. Runs in rfem-graphics (it draws the chart, and links
-// MPI when built with it), so `rfem run` loads neither.
+// this parses, prints, draws and writes. Runs in rfem-sweep (it draws the chart, and links MPI
+// when built with it), so neither `rfem run` nor rfem-graphics loads MPI.
 #pragma once
 
 #include <cstddef>

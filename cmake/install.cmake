@@ -2,7 +2,7 @@
 #   P/include/rfem/*.hpp            the solver's public headers
 #   P/lib/librfem_{core,scene,solver}.a (and librfem_studies.a when there is one)
 #   P/lib/cmake/rfem/               the CMake package: find_package(rfem 0.1) gives rfem::solver
-#   P/bin/rfem, P/bin/rfem-graphics the executables (rfem execs rfem-graphics beside it)
+#   P/bin/rfem, P/bin/rfem-graphics, P/bin/rfem-sweep the executables (rfem execs the other two beside it)
 #   P/share/rfem/scenes/*.toml      the scenes
 # Included at the end of CMakeLists.txt, when every target exists.
 include(CMakePackageConfigHelpers)
@@ -34,7 +34,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/rfemConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/rfemConfig.cmake ${PROJECT_BINARY_DIR}/rfemConfigVersion.cmake
         DESTINATION ${RFEM_INSTALL_CMAKEDIR})
 
-foreach(_exe rfem rfem-graphics)
+foreach(_exe rfem rfem-graphics rfem-sweep)
   if(TARGET ${_exe})
     install(TARGETS ${_exe} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
