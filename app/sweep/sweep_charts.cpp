@@ -33,12 +33,13 @@ PointValues pointValues(const studies::SweepPlan& plan, const studies::CsvTable&
     return out;
 }
 
-// A logarithmic value axis when the positive values span more than two decades.
+// A logarithmic value axis when no value is negative and the positive ones span more than two
+// decades (zeros, e.g. a residual with a single sample after the rest time, are then not drawn).
 bool spansDecades(const std::vector<double>& values) {
     double lo = INFINITY, hi = 0.0;
     for (double v : values) {
-        if (!std::isfinite(v)) continue;
-        if (v <= 0) return false;
+        if (!std::isfinite(v) || v == 0.0) continue;
+        if (v < 0) return false;
         lo = std::min(lo, v), hi = std::max(hi, v);
     }
     return hi > 0 && hi / lo > 100.0;
