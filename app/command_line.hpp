@@ -1,6 +1,7 @@
-// The command line of rfem, shared by its two executables: `rfem` runs `run` itself and hands
-// the subcommands that draw (snapshot, view, bench with its charts) to `rfem-graphics`, so that
-// `rfem run` never loads the GL libraries (main.cpp). Both parse the same options.
+// The command line of rfem, shared by its three executables: `rfem` runs `run` itself, hands
+// the subcommands that draw (snapshot, view, bench with its charts) to `rfem-graphics` and
+// `sweep` (it draws its chart and links MPI) to `rfem-sweep`, so that `rfem run` never loads
+// the GL or MPI libraries (main.cpp). All parse the same options.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,7 @@
 #include "bench_command.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
+#include "sweep_command.hpp"
 #include "view_command.hpp"
 
 namespace rfem::app {
@@ -26,10 +28,12 @@ struct CommandLine {
     SnapshotCommandOptions snapshot;
     ViewCommandOptions view;
     BenchCommandOptions bench;
+    SweepCommandOptions sweep;
     CLI::App* runCmd = nullptr;
     CLI::App* snapshotCmd = nullptr;
     CLI::App* viewCmd = nullptr;
     CLI::App* benchCmd = nullptr;
+    CLI::App* sweepCmd = nullptr;
 };
 
 }  // namespace rfem::app

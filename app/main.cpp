@@ -3,11 +3,12 @@
 //   rfem snapshot SCENE --time T -o out.png [--plot] [--camera iso] [--magnify 10] ...
 //   rfem view [SCENE] [--set key=value ...] [--frames N --screenshot out.png]
 //   rfem bench SCENE -o DIR [--methods m1,m2] [--n 6,12,24] [--budget S] [--set key=value ...]
+//   rfem sweep SCENE --vary KEY=SPEC [--vary ...] -o DIR [--zip] [--jobs N] [--metrics ...] [--plot M]
 // Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
 //
 // This executable has no GL in it (and is linked statically where possible): `rfem run` starts in
-// about a millisecond. The subcommands that draw are run by rfem-graphics, beside it, with the
-// same arguments (graphics_main.cpp).
+// about a millisecond. The subcommands that draw are run by rfem-graphics, beside it, with the same arguments
+// (graphics_main.cpp); sweep, which draws and links MPI, by rfem-sweep (sweep_main.cpp).
 #include <unistd.h>
 
 #include <cerrno>
@@ -29,11 +30,11 @@ std::string executableDirectory() {
     return exe.substr(0, exe.rfind('/') + 1);
 }
 
-// Replaces this process by rfem-graphics with the same arguments; returns only on failure.
-int runInGraphicsExecutable(const char* command, char** argv) {
-    const std::string graphics = executableDirectory() + "rfem-graphics";
-    ::execv(graphics.c_str(), argv);
-    std::fprintf(stderr, "rfem %s: cannot start %s: %s\n", command, graphics.c_str(), std::strerror(errno));
+// Replaces this process by `executable` beside it with the same arguments; returns only on failure.
+int runInExecutable(const char* executable, const char* command, char** argv) {
+    const std::string path = executableDirectory() + executable;
+    ::execv(path.c_str(), argv);
+    std::fprintf(stderr, "rfem %s: cannot start %s: %s\n", command, path.c_str(), std::strerror(errno));
     return 4;
 }
 
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv, status)) return status;
     if (*cli.runCmd) return rfem::app::runCommand(cli.run);
     for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd})
-        if (*drawing) return runInGraphicsExecutable(drawing->get_name().c_str(), argv);
+        if (*drawing) return runInExecutable("rfem-graphics", drawing->get_name().c_str(), argv);
+    if (*cli.sweepCmd) return runInExecutable("rfem-sweep", "sweep", argv);  // draws, and links MPI
     return 1;
 }
