@@ -7,7 +7,7 @@ add_subdirectory(plot)
 
 
 # The command line of both executables, and `rfem run`.
-add_library(rfem_cli STATIC command_line.cpp run_command.cpp modal_truncation.cpp real_time_ratio.cpp)
+add_library(rfem_cli STATIC command_line.cpp run_command.cpp adequacy_report.cpp advise_command.cpp modal_truncation.cpp real_time_ratio.cpp)
 target_include_directories(rfem_cli PUBLIC .)
 target_link_libraries(rfem_cli PUBLIC CLI11::CLI11 rfem_solver rfem_draw rfem_studies PRIVATE rfem_warnings)
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "rfem/studies/atomic_file.hpp"
+#include "adequacy_report.hpp"
 #include "bench/bench_charts.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
@@ -149,6 +150,7 @@ int benchCommand(const BenchCommandOptions& options) {
     }
 
     std::printf("\n%s\n", summaryTable(study.records, study.ns).c_str());
+    printAdequacyWarnings("bench", scene, Model(scene.model), study.peakRotation);
     std::printf("%s\nwrote %s, %s, %s\n", convergenceSummary(study.convergence).c_str(),
                 (dir / "work_precision.csv").c_str(), (dir / "work_precision.png").c_str(),
                 (dir / "convergence.png").c_str());

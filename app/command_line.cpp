@@ -81,6 +81,17 @@ CommandLine::CommandLine() {
     benchCmd->add_option("--jobs", bench.jobs, "Runs at a time (each on its own thread)")->capture_default_str();
     benchCmd->add_option("--set", bench.overrides, "Override a scene key: dotted.key=value (repeatable)");
     benchCmd->add_flag("-q,--quiet", bench.quiet, "No progress lines");
+
+    adviseCmd = app.add_subcommand(
+        "advise", "The cheapest model (variant, n, method, dt) within --tol of the physical link; exit 5 if none is");
+    adviseCmd->add_option("scene", advise.scenePath, "Scene file (TOML)")->required();
+    adviseCmd->add_option("--tol", advise.tolerance, "Tolerance, relative to each trace's peak")->capture_default_str();
+    adviseCmd->add_option("--traces", advise.traces, "Traces judged, comma separated")->capture_default_str();
+    adviseCmd->add_option("--budget", advise.budgetSeconds, "CPU seconds per probe run before it is cancelled")
+        ->capture_default_str();
+    adviseCmd->add_option("--jobs", advise.jobs, "Probe runs at a time (each on its own thread)")->capture_default_str();
+    adviseCmd->add_option("--write", advise.writePath, "Write the recommended scene here (the original, keys changed, commented)");
+    adviseCmd->add_option("--set", advise.overrides, "Override a scene key: dotted.key=value (repeatable)");
 }
 
 bool CommandLine::parse(int argc, char** argv, int& status) {

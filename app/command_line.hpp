@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "advise_command.hpp"
 #include "bench_command.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
@@ -26,10 +27,12 @@ struct CommandLine {
     SnapshotCommandOptions snapshot;
     ViewCommandOptions view;
     BenchCommandOptions bench;
+    AdviseCommandOptions advise;
     CLI::App* runCmd = nullptr;
     CLI::App* snapshotCmd = nullptr;
     CLI::App* viewCmd = nullptr;
     CLI::App* benchCmd = nullptr;
+    CLI::App* adviseCmd = nullptr;
 };
 
 }  // namespace rfem::app

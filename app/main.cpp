@@ -3,7 +3,9 @@
 //   rfem snapshot SCENE --time T -o out.png [--plot] [--camera iso] [--magnify 10] ...
 //   rfem view [SCENE] [--set key=value ...] [--frames N --screenshot out.png]
 //   rfem bench SCENE -o DIR [--methods m1,m2] [--n 6,12,24] [--budget S] [--set key=value ...]
-// Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
+//   rfem advise SCENE [--tol 0.01] [--traces U2,U3,theta,U] [--budget S] [--write OUT.toml]
+// Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render, 5 (advise) no
+// model in reach meets the tolerance.
 //
 // This executable has no GL in it (and is linked statically where possible): `rfem run` starts in
 // about a millisecond. The subcommands that draw are run by rfem-graphics, beside it, with the
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     int status = 0;
     if (!cli.parse(argc, argv, status)) return status;
     if (*cli.runCmd) return rfem::app::runCommand(cli.run);
+    if (*cli.adviseCmd) return rfem::app::adviseCommand(cli.advise);
     for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd})
         if (*drawing) return runInGraphicsExecutable(drawing->get_name().c_str(), argv);
     return 1;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +10,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "adequacy_report.hpp"
 #include "modal_truncation.hpp"
 #include "real_time_ratio.hpp"
+#include "rfem/adequacy.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/trace_csv.hpp"
@@ -30,6 +33,7 @@ struct Peak {
 struct TraceSummary {
     Peak u2, u3, th, u;
     double simulated = 0.0;
+    double peakRotation = 0.0;  // of any element, for the adequacy warnings [rad]
     bool keep = false;
     studies::TipSeries traces;
     void add(const Sample& s) {
@@ -38,6 +42,7 @@ struct TraceSummary {
         th.update(s.tip.theta, s.t);
         u.update(s.tip.U, s.t);
         simulated = s.t;
+        if (!s.y.empty()) peakRotation = std::max(peakRotation, peakElementRotation(s.y));
         if (keep) traces.t.push_back(s.t), traces.tip.push_back(s.tip);
     }
 };
@@ -158,6 +163,7 @@ int runCommand(const RunCommandOptions& options) {
         std::atomic<bool> stop{false};  // the disk is full: no point in going on
         RunControl control;
         control.keepSamples = false;
+        control.keepStates = warningsNeedRotations(scene);  // only onSample sees them
         control.cancel = &stop;
         control.onSample = [&](const Sample& s) {
             traces.add(s);
@@ -180,6 +186,7 @@ int runCommand(const RunCommandOptions& options) {
         return 3;
     }
     if (!options.quiet) printSummary(scene, model, result, traces);
+    printAdequacyWarnings("run", scene, model, traces.peakRotation);
     if (traces.keep && result.status == RunStatus::Ok)
         printTruncation(measureModalTruncation(model, scene, traces.traces), scene.solver.modes);
     if (result.status != RunStatus::Ok) {

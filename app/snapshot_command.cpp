@@ -11,9 +11,11 @@
 #include <sstream>
 
 #include "rfem/studies/atomic_file.hpp"
+#include "adequacy_report.hpp"
 #include "offscreen_images.hpp"
 #include "render/camera_framing.hpp"
 #include "render/manipulator_draw_list.hpp"
+#include "rfem/adequacy.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/trace_csv.hpp"
@@ -138,8 +140,11 @@ std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& sc
     grid.end = lastTime;
     grid.outputInterval = std::min(grid.outputInterval, lastTime);
     RunControl control;
-    control.keepStates = !o.plot;
+    control.keepStates = !o.plot || warningsNeedRotations(scene);
     RunResult result = integrate(model, scene.solver, grid, control);
+    double peakRotation = 0.0;
+    for (const Sample& s : result.samples) peakRotation = std::max(peakRotation, peakElementRotation(s.y));
+    printAdequacyWarnings("snapshot", scene, model, peakRotation);
     if (result.status != RunStatus::Ok)
         throw std::runtime_error("the integration stopped before t = " + formatSeconds(lastTime) + ": " +
                                  statusName(result.status) + ": " + result.message);
@@ -153,7 +158,7 @@ bool fitsThisMachine(const SnapshotCommandOptions& o, const Scene& scene, double
     grid.end = lastTime;
     grid.outputInterval = std::min(grid.outputInterval, lastTime);
     PreflightRequest request;
-    request.bytesPerKeptSample = sampleBytes(scene.model.n, !o.plot);
+    request.bytesPerKeptSample = sampleBytes(scene.model.n, !o.plot || warningsNeedRotations(scene));
     const PreflightReport report = preflight(scene.model, scene.solver, grid, request);
     for (const PreflightFinding& w : report.warnings) std::cerr << "rfem snapshot: warning: " << w.key << ": " << w.message << "\n";
     for (const PreflightFinding& r : report.refusals) std::cerr << "rfem snapshot: refused: " << r.key << ": " << r.message << "\n";

@@ -56,6 +56,7 @@ add_library(rfem_solver STATIC
   src/integrate.cpp
   src/machine_facts.cpp
   src/preflight.cpp
+  src/adequacy.cpp
 )
 target_include_directories(rfem_solver PRIVATE src)
 # SUNDIALS from its archives: the solver needs no shared library, so that the rfem executable

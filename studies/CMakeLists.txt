@@ -19,6 +19,9 @@ add_library(rfem_studies STATIC
   src/progress.cpp
   src/family_run.cpp
   src/work_precision.cpp
+  src/error_budget.cpp
+  src/advisor.cpp
+  src/scene_edit.cpp
 )
 target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

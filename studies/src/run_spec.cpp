@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rfem/adequacy.hpp"
+
 namespace rfem::studies {
 namespace {
 
@@ -48,9 +50,12 @@ RunOutcome runSpec(const RunSpec& spec, RunBudget& budget) {
     const Model model(runScene.model);
     RunControl control;
     control.cancel = budget.start(spec.budgeted);
+    control.keepSamples = false;  // the traces are gathered here
+    control.keepStates = warningsNeedRotations(runScene);  // for the adequacy warnings
     control.onSample = [&](const Sample& s) {
         out.traces.t.push_back(s.t);
         out.traces.tip.push_back(s.tip);
+        if (!s.y.empty()) out.peakRotation = std::max(out.peakRotation, peakElementRotation(s.y));
     };
     const RunResult result = integrate(model, runScene.solver, runScene.time, control);
     budget.finish();

@@ -119,6 +119,9 @@ WorkPrecisionResult runWorkPrecision(const Scene& scene, const WorkPrecisionOpti
                                      " did not succeed (" + benchStatusName(r.status) + "): " + r.message);
     }
 
+    for (const RunOutcome& o : referenceOutcomes)
+        if (o.record.status == BenchStatus::Ok) result.peakRotation = std::max(result.peakRotation, o.peakRotation);
+
     // references, their error estimates and the check against a second method
     result.referenceReport = referenceHeader(h);
     std::vector<TipSeries> referenceTraces;

@@ -26,6 +26,7 @@ struct RunSpec {
 struct RunOutcome {
     BenchRecord record;  ///< Errors not yet measured.
     TipSeries traces;
+    double peakRotation = 0.0;  ///< Largest |φ| of any element [rad] (small-angle variants; else 0).
 };
 
 /// Runs `spec`. A method not in methodNames() is "unavailable" without running; overrides the

@@ -33,6 +33,7 @@ struct WorkPrecisionResult {
     std::vector<double> floors;      ///< Per n: 100 × the reference's relative error (the chart's floor).
     std::string referenceReport;     ///< Lines: the references' error estimates and checks.
     ConvergenceStudy convergence;
+    double peakRotation = 0.0;       ///< Largest |φ| of an element in the references [rad] (adequacy warnings).
 };
 
 /// A reference run did not succeed: no run can be judged. what() says which and why.

@@ -1,0 +1,15 @@
+#include "adequacy_report.hpp"
+
+#include <cstdio>
+
+#include "rfem/adequacy.hpp"
+
+namespace rfem::app {
+
+int printAdequacyWarnings(const char* command, const Scene& scene, const Model& model, double peakRotationRad) {
+    const std::vector<std::string> warnings = adequacyWarnings(scene, warningFigures(model, scene), peakRotationRad);
+    for (const std::string& w : warnings) std::fprintf(stderr, "rfem %s: warning: %s\n", command, w.c_str());
+    return static_cast<int>(warnings.size());
+}
+
+}  // namespace rfem::app
