@@ -98,7 +98,9 @@ int adviseCommand(const AdviseCommandOptions& options) {
 
     std::printf("scene     %s\n", scene.title.c_str());
     std::printf("%s\n", advice.truthNote.c_str());
-    std::printf("errors: max over time of |X - X_true|, relative to the peak |X_true| (absolute in m or rad)\n\n");
+    std::printf("models against the truth (max over time of |X - X_true| / peak |X_true|):\n");
+    for (const std::string& line : advice.modelTable) std::printf("%s\n", line.c_str());
+    std::printf("\nerrors: max over time of |X - X_true|, relative to the peak |X_true| (absolute in m or rad)\n\n");
     printRow("as given", advice.given, traces);
     std::printf("\n");
     printRow(advice.meetsTolerance ? "recommended" : "closest (does not meet --tol)", advice.recommended, traces);

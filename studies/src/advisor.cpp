@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -18,6 +19,21 @@ constexpr double kProbeRtol = 1e-8, kProbeAtol = 1e-10;
 constexpr double kOfferedRtol = 1e-7, kOfferedAtol = 1e-9;
 // the share of the tolerance the model (variant and n) may take; the rest is the integration's
 constexpr double kModelShare = 0.8;
+// CPU times within this factor are taken as equal (a shared machine's noise)
+constexpr double kCostNoise = 1.25;
+
+// The fewer terms, the simpler the model (the order the advisor prefers at equal cost).
+int simplicity(Variant v) {
+    switch (v) {
+        case Variant::Rigid: return 0;
+        case Variant::StaticLinear: return 1;
+        case Variant::StaticNonlinear: return 2;
+        case Variant::Linear: return 3;
+        case Variant::Nonlinear: return 4;
+        case Variant::Exact: return 5;
+    }
+    return 5;
+}
 
 std::string number(double v) {
     char text[40];
@@ -243,9 +259,32 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
 
     // --- phase 2: the model candidates within the model's share, cheapest first, on offered settings
     std::vector<const ModelProbe*> withinModel;
+    {
+        std::snprintf(text, sizeof text, "  %-20s", "model");
+        std::string header = text;
+        for (int k = 0; k < 4; ++k)
+            if (o.traces[k]) {
+                std::snprintf(text, sizeof text, " %9s", kTraceNames[k]);
+                header += text;
+            }
+        advice.modelTable.push_back(header + "   CPU [s]  (" + probeSetting.label + ")");
+    }
     for (const ModelProbe& mp : models) {
-        if (!mp.probe.ok()) continue;
+        std::snprintf(text, sizeof text, "  %-20s", modelLabel(mp.variant, mp.n).c_str());
+        std::string line = text;
+        if (!mp.probe.ok()) {
+            advice.modelTable.push_back(line + " " + benchStatusName(mp.probe.outcome.record.status) + ": " +
+                                        mp.probe.outcome.record.message.substr(0, 80));
+            continue;
+        }
         const TraceErrors e = errorsOf(seriesDifference(mp.probe.outcome.traces, truth), peaks);
+        for (int k = 0; k < 4; ++k)
+            if (o.traces[k]) {
+                std::snprintf(text, sizeof text, " %9s", std::isnan(e.rel[k]) ? "stays 0" : percent(e.rel[k]).c_str());
+                line += text;
+            }
+        std::snprintf(text, sizeof text, "  %8.3g", mp.probe.outcome.record.cpuSeconds);
+        advice.modelTable.push_back(line + text);
         if (e.worst(o.traces) <= kModelShare * o.tolerance) withinModel.push_back(&mp);
     }
     std::sort(withinModel.begin(), withinModel.end(), [](const ModelProbe* a, const ModelProbe* b) {
@@ -302,9 +341,18 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         const double total = c.row.total.worst(o.traces), integration = c.row.integration.worst(o.traces);
         return !std::isnan(total) && total <= o.tolerance && !std::isnan(integration) && integration <= 0.5 * o.tolerance;
     };
+    // the cheapest; of those within kCostNoise of it (timing noise on a shared machine), the
+    // simplest model: no more model than the scene needs
     const Candidate* best = nullptr;
+    double cheapest = std::numeric_limits<double>::infinity();
     for (const Candidate& c : candidates)
-        if (meets(c) && (!best || c.row.cpuSeconds < best->row.cpuSeconds)) best = &c;
+        if (meets(c)) cheapest = std::min(cheapest, c.row.cpuSeconds);
+    for (const Candidate& c : candidates) {
+        if (!meets(c) || c.row.cpuSeconds > kCostNoise * cheapest) continue;
+        if (!best || simplicity(c.variant) < simplicity(best->variant) ||
+            (simplicity(c.variant) == simplicity(best->variant) && c.row.cpuSeconds < best->row.cpuSeconds))
+            best = &c;
+    }
 
     // --- phase 3: the reductions of the best, through the scene's own keys (refused: not applicable)
     std::vector<std::string> reductionLines;
@@ -379,6 +427,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         if (best) chosen = *best;
     }
     advice.recommended = chosen.row;
+    advice.variant = chosen.variant, advice.n = chosen.n;
 
     // --- the keys to change, and why
     const bool asGiven = chosen.setting.method.empty();
@@ -399,12 +448,12 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             if (scene->model.variant == Variant::Exact) {
                 line += "the small-angle model is within " + worstText(chosen.row.variant, o.traces) + " of exact";
             } else {
-                line += "the " + from + " model is " + worstText(var, o.traces) + " off";
+                line += "the " + from + " model is off by " + worstText(var, o.traces);
                 if (modelProbe(scene->model.variant, n0) == nullptr) line += " (its run failed: unstable or diverged)";
                 if (chosen.variant == Variant::Exact && o.traces[3] && !std::isnan(var.rel[3]) && var.rel[3] > 0.5)
                     line += " and cannot shorten (U)";
             }
-            change("model.variant", to, "\"" + to + "\"", from + " -> " + to + ": " + worstText(var, o.traces) + " off at n = " + std::to_string(n0));
+            change("model.variant", to, "\"" + to + "\"", line);
         } else {
             line = to + " kept: " + text + "; against exact " + worstText(chosen.row.variant, o.traces);
         }
@@ -426,11 +475,14 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             line += (chosen.n == n0 ? " kept: " : chosen.n < n0 ? " suffices: " : " needed: ") + std::string("n = ") +
                     std::to_string(2 * chosen.n) + " moves " + worstText(moved, o.traces);
         } else {
-            line += ": discretisation error " + worstText(chosen.row.discretisation, o.traces) + " (Richardson)";
+            line += " needed: its discretisation error is " + worstText(chosen.row.discretisation, o.traces) +
+                    " (Richardson, observed order)";
         }
         if (chosen.n != n0) {
-            line += "; at n = " + std::to_string(n0) + " exact is " + worstText(advice.given.discretisation, o.traces) +
-                    " from its limit";
+            line += "; at n = " + std::to_string(n0) + " it is " + worstText(advice.given.discretisation, o.traces);
+            if (const ModelProbe* half = modelProbe(Variant::Exact, chosen.n / 2); half && chosen.n / 2 != n0)
+                line += ", at n = " + std::to_string(chosen.n / 2) + " " +
+                        worstText(errorsOf(seriesDifference(half->probe.outcome.traces, truth), peaks), o.traces);
             change("beam.n", std::to_string(chosen.n), std::to_string(chosen.n), line);
         }
         advice.reasoning.push_back(line);

@@ -38,9 +38,12 @@ struct BudgetRow {
 struct Advice {
     BudgetRow given, recommended;
     bool meetsTolerance = false;   ///< The recommendation's predicted total ≤ tolerance.
+    Variant variant = Variant::Nonlinear;  ///< The recommendation's model.variant ...
+    int n = 0;                     ///< ... and beam.n.
     std::vector<std::string> overrides;  ///< "key=value" of the recommendation over the scene.
     std::vector<KeyEdit> edits;    ///< The same, for --write.
     std::vector<std::string> reasoning;  ///< One line per choice.
+    std::vector<std::string> modelTable;  ///< Lines: each variant and n on the probe setting, its error and CPU.
     std::string truthNote;         ///< How the truth was obtained (runs, orders, asymptotic or not).
     int probes = 0;                ///< Solver runs made.
     double probeCpuSeconds = 0.0;  ///< Their CPU in all.

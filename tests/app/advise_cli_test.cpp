@@ -1,0 +1,110 @@
+// `rfem advise` end to end (its exit statuses, --write) and the adequacy warnings that `rfem run`
+// prints after a run (rfem/adequacy.hpp).
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "rfem/scene.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Process {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+class AdviseCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string templ = (fs::temp_directory_path() / "rfem-advise-test-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(templ.data()), nullptr);
+        dir_ = templ;
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+    Process rfem(const std::string& args) const {
+        const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+        const std::string command = std::string(RFEM_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
+        const int raw = std::system(command.c_str());
+        Process r;
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        r.out = readFile(out), r.err = readFile(err);
+        return r;
+    }
+    static std::string scene(const std::string& name) { return rfem::test::scenePath(name); }
+    fs::path dir_;
+};
+
+TEST_F(AdviseCli, BadOptionsExitTwoNamingTheOption) {
+    Process p = rfem("advise " + scene("spinup.toml") + " --tol 2");
+    EXPECT_EQ(p.status, 2);
+    EXPECT_NE(p.err.find("--tol: must be in (0, 1)"), std::string::npos) << p.err;
+    p = rfem("advise " + scene("spinup.toml") + " --traces U2,phi");
+    EXPECT_EQ(p.status, 2);
+    EXPECT_NE(p.err.find("--traces: unknown trace 'phi'"), std::string::npos) << p.err;
+    p = rfem("advise " + scene("spinup.toml") + " --budget 0");
+    EXPECT_EQ(p.status, 2);
+    p = rfem("advise " + (dir_ / "missing.toml").string());
+    EXPECT_EQ(p.status, 2);
+    EXPECT_NE(p.err.find("missing.toml"), std::string::npos) << p.err;
+}
+
+TEST_F(AdviseCli, NoModelInReachExitsFiveAndSaysWhatDominates) {
+    const Process p = rfem("advise " + scene("spinup.toml") + " --set time.end=2 --tol 1e-7");
+    EXPECT_EQ(p.status, 5) << p.out << p.err;
+    EXPECT_NE(p.out.find("no model in reach meets"), std::string::npos) << p.out;
+    EXPECT_NE(p.out.find("dominates"), std::string::npos) << p.out;
+}
+
+TEST_F(AdviseCli, WritesTheRecommendedSceneWithItsReasonsAndTheUsersComments) {
+    const fs::path rec = dir_ / "rec.toml";
+    const Process p = rfem("advise " + scene("spinup.toml") + " --set time.end=3 --tol 0.05 --write " + rec.string());
+    ASSERT_EQ(p.status, 0) << p.out << p.err;
+    for (const char* part : {"as given:", "recommended:", "predicted total", "CPU of one run", "speed-up", "reasoning"})
+        EXPECT_NE(p.out.find(part), std::string::npos) << part << "\n" << p.out;
+    const std::string text = readFile(rec);
+    EXPECT_NE(text.find("# WII — spin-up"), std::string::npos) << "the user's comments are kept";
+    EXPECT_NE(text.find("# rfem advise: "), std::string::npos) << text;
+    // it reads back, and with the time of the probes it is the recommendation
+    const rfem::Scene s = rfem::loadScene(rec.string(), {"time.end=3"});
+    EXPECT_EQ(s.model.variant, rfem::Variant::Exact) << "θ: the small-angle model is ~10 % off within 3 s";
+}
+
+// The deployment under gravity: the paper's small-angle model turns its elements by radians,
+// far past its range; rfem run said "status ok" and nothing else before.
+TEST_F(AdviseCli, RunWarnsWhenTheSmallAngleModelLeavesItsRange) {
+    Process p = rfem("run " + scene("deployment.toml") + " -q --set time.end=10 --set 'model.gravity=[0.0, 0.0, -9.81]'");
+    EXPECT_EQ(p.status, 0) << p.err;
+    EXPECT_NE(p.err.find("rfem run: warning: element rotations reach"), std::string::npos) << p.err;
+    EXPECT_NE(p.err.find("model.variant = exact"), std::string::npos) << p.err;
+    p = rfem("run " + scene("deployment.toml") + " -q --set time.end=10 --set 'model.gravity=[0.0, 0.0, -9.81]' --set model.variant=exact");
+    EXPECT_EQ(p.status, 0) << p.err;
+    EXPECT_EQ(p.err.find("warning: element rotations"), std::string::npos) << "exact has no small-angle range: " << p.err;
+    p = rfem("run " + scene("deployment.toml") + " -q");
+    EXPECT_EQ(p.err.find("warning"), std::string::npos) << "WI keeps its rotations small: " << p.err;
+    // the linear variant spun past its first frequency diverges (exit 3), and says why
+    p = rfem("run " + scene("spinup.toml") + " -q --set model.variant=linear");
+    EXPECT_EQ(p.status, 3);
+    EXPECT_NE(p.err.find("warning: linear variant: the joints spin at up to 6"), std::string::npos) << p.err;
+}
+
+}  // namespace
