@@ -8,7 +8,9 @@
 namespace rfem::app {
 
 /// Prints the warnings of `scene` (compiled as `model`) whose run reached element rotations up
-/// to `peakRotationRad` [rad]; returns how many.
-int printAdequacyWarnings(const char* command, const Scene& scene, const Model& model, double peakRotationRad);
+/// to `peakRotationRad` [rad] and found `omegaMax` [rad/s] (0: not computed; not computed here
+/// either). Returns how many.
+int printAdequacyWarnings(const char* command, const Scene& scene, const Model& model, double peakRotationRad,
+                          double omegaMax = 0.0);
 
 }  // namespace rfem::app

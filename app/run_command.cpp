@@ -141,7 +141,9 @@ int runCommand(const RunCommandOptions& options) {
     PreflightRequest request;
     request.csvPath = options.outputPath;
     if (modal && !options.quiet) request.bytesPerKeptSample = sizeof(double) + sizeof(TipDisplacement);
-    const PreflightReport preflightReport = preflight(scene.model, scene.solver, scene.time, request);
+    PreflightReport preflightReport = preflight(scene.model, scene.solver, scene.time, request);
+    // the samples then carry their states for the rotation check: the latest and the one being made
+    if (warningsNeedRotations(scene)) preflightReport.estimate.workspaceBytes += 2.0 * 12.0 * 8.0 * scene.model.n;
     if (options.dryRun) std::fputs(describeEstimate(preflightReport.estimate, scene.solver, "estimate  ").c_str(), stdout);
     for (const PreflightFinding& w : preflightReport.warnings) std::cerr << "rfem run: warning: " << w.key << ": " << w.message << "\n";
     for (const PreflightFinding& r : preflightReport.refusals)
@@ -186,7 +188,7 @@ int runCommand(const RunCommandOptions& options) {
         return 3;
     }
     if (!options.quiet) printSummary(scene, model, result, traces);
-    printAdequacyWarnings("run", scene, model, traces.peakRotation);
+    printAdequacyWarnings("run", scene, model, traces.peakRotation, result.omegaMax);
     if (traces.keep && result.status == RunStatus::Ok)
         printTruncation(measureModalTruncation(model, scene, traces.traces), scene.solver.modes);
     if (result.status != RunStatus::Ok) {

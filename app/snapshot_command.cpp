@@ -144,7 +144,7 @@ std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& sc
     RunResult result = integrate(model, scene.solver, grid, control);
     double peakRotation = 0.0;
     for (const Sample& s : result.samples) peakRotation = std::max(peakRotation, peakElementRotation(s.y));
-    printAdequacyWarnings("snapshot", scene, model, peakRotation);
+    printAdequacyWarnings("snapshot", scene, model, peakRotation, result.omegaMax);
     if (result.status != RunStatus::Ok)
         throw std::runtime_error("the integration stopped before t = " + formatSeconds(lastTime) + ": " +
                                  statusName(result.status) + ": " + result.message);

@@ -34,12 +34,12 @@ ModelFigures computeModelFigures(const Model& model, const Scene& scene) {
     return f;
 }
 
-ModelFigures warningFigures(const Model& model, const Scene& scene) {
+ModelFigures warningFigures(const Model& model, const Scene& scene, double knownOmegaMax, bool afterRun) {
     ModelFigures f;
     f.dofs = model.dofs();
     if (f.dofs == 0) return f;
-    if (scene.solver.method == Method::Rk4) {
-        f.omegaMax = highestFrequency(model);
+    if (scene.solver.method == Method::Rk4 && (knownOmegaMax > 0.0 || !afterRun)) {
+        f.omegaMax = knownOmegaMax > 0.0 ? knownOmegaMax : highestFrequency(model);
         f.rk4Limit = f.omegaMax > 0.0 ? rk4StabilityLimit(f.omegaMax) : 0.0;
     }
     if (scene.model.variant == Variant::Linear) {

@@ -26,7 +26,10 @@ ModelFigures computeModelFigures(const Model& model, const Scene& scene);
 
 /// The figures adequacyWarnings() reads for this scene, and only those: ω_1 and the joint
 /// rates for the linear variant, ω_max for rk4 (a run's warnings cost nothing otherwise).
-ModelFigures warningFigures(const Model& model, const Scene& scene);
+/// After a run, pass its RunResult::omegaMax as `knownOmegaMax` [rad/s] (0 when it did not check
+/// stability) and afterRun = true: ω_max is then not computed again (at n = 30 000 that would
+/// double the run's memory), and an rk4 run that skipped its check has shown its stability itself.
+ModelFigures warningFigures(const Model& model, const Scene& scene, double knownOmegaMax = 0.0, bool afterRun = false);
 
 /// Largest |ψ̇| of a joint profile over [0, horizon], sampled at 400 points [rad/s or m/s].
 double peakProfileRate(const JointProfile& profile, double horizon);
