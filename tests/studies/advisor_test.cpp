@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "rfem/scene.hpp"
 #include "rfem/studies/advisor.hpp"
@@ -133,6 +134,7 @@ void expectWithinFactorThree(const TraceErrors& predicted, const TraceErrors& me
     for (int k = 0; k < 4; ++k) {
         if (std::isnan(measured.rel[k]) || measured.rel[k] < 1e-7) continue;
         const double ratio = predicted.abs[k] / measured.abs[k];
+        std::cout << "[ ratio    ] " << what << " " << kTraceNames[k] << ": predicted / measured = " << ratio << "\n";
         EXPECT_TRUE(ratio > 1.0 / 3.0 && ratio < 3.0)
             << what << " " << kTraceNames[k] << ": predicted " << predicted.abs[k] << ", measured " << measured.abs[k];
     }
