@@ -51,6 +51,7 @@ add_library(rfem_view_ui STATIC
   view/traces_panel.cpp
   view/profile_editor.cpp
   view/model_panel.cpp
+  view/advisor_panel.cpp
   view/scene_files.cpp
 )
 target_include_directories(rfem_view_ui PUBLIC .)

@@ -102,6 +102,9 @@ void ViewerApp::buildUi(float width, float height) {
     drawRunEstimate();
     ImGui::Separator();
     drawFilesSection();
+    ImGui::Separator();
+    if (ImGui::CollapsingHeader("Model advisor", advisorOpen_ ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+        edited |= advisor_.draw(state_.editedScene);
     ImGui::End();
 
     placeWindow(leftWidth, modelHeight, width - leftWidth, usable - modelHeight);

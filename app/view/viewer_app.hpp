@@ -6,6 +6,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/renderer.hpp"
+#include "view/advisor_panel.hpp"
 #include "view/viewer_state.hpp"
 
 namespace rfem::view {
@@ -47,6 +48,8 @@ private:
     void exportCsv();
 
     ViewerState state_;
+    AdvisorPanel advisor_;
+    bool advisorOpen_ = false;  // the "Model advisor" section of the model panel, at start
     SceneArea area_;
     bool cameraDragging_ = false;  // a drag that began in the 3D area
 };
