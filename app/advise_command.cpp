@@ -120,6 +120,9 @@ int adviseCommand(const AdviseCommandOptions& options) {
             parseScene(text, options.writePath, options.overrides);  // it must read back
             studies::writeFileAtomically(options.writePath, text);
             std::printf("wrote     %s\n", options.writePath.c_str());
+            if (!options.overrides.empty())
+                std::printf("note      it is the scene file with the advised keys: the --set options given here are "
+                            "not in it (pass them again)\n");
         } catch (const std::exception& e) {
             std::cerr << "rfem advise: --write: " << e.what() << "\n";
             return 2;
