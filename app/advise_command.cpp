@@ -109,7 +109,9 @@ int adviseCommand(const AdviseCommandOptions& options) {
     std::printf("\nreasoning\n");
     for (const std::string& line : advice.reasoning) std::printf("  %s\n", line.c_str());
     std::printf("\nchanges  ");
-    if (advice.overrides.empty()) std::printf(" none: the scene as given meets the tolerance at the lowest cost found");
+    if (advice.overrides.empty())
+        std::printf(advice.meetsTolerance ? " none: the scene as given meets the tolerance at the lowest cost found"
+                                          : " none: the scene as given is the closest");
     for (const std::string& ov : advice.overrides) std::printf(" --set %s", ov.c_str());
     std::printf("\nadvise    %d probe runs, %.1f s CPU in them; %.1f s CPU and %.1f s wall in all (%d jobs)\n", advice.probes,
                 advice.probeCpuSeconds, processCpuSeconds() - cpuStart, wall, options.jobs);

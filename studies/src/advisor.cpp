@@ -421,10 +421,32 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         }
         advice.meetsTolerance = true;
     } else {
-        // nothing in reach: the closest, and what dominates it
+        // nothing in reach: the closest, also among the models on the probe setting, and what dominates it
+        for (const ModelProbe& mp : models) {
+            if (!mp.probe.ok()) continue;
+            Candidate c;
+            c.variant = mp.variant, c.n = mp.n, c.setting = probeSetting;
+            c.row.label = modelLabel(c.variant, c.n) + ", " + probeSetting.label;
+            c.row.cpuSeconds = mp.probe.outcome.record.cpuSeconds;
+            c.row.total = errorsOf(seriesDifference(mp.probe.outcome.traces, truth), peaks);
+            modelCauses(c.variant, c.n, c.row);
+            c.peakRotation = mp.probe.outcome.peakRotation;
+            candidates.push_back(c);
+        }
         for (const Candidate& c : candidates)
-            if (!best || c.row.total.worst(o.traces) < best->row.total.worst(o.traces)) best = &c;
-        if (best) chosen = *best;
+            if (!std::isnan(c.row.total.worst(o.traces)) &&
+                (!best || c.row.total.worst(o.traces) < best->row.total.worst(o.traces)))
+                best = &c;
+        if (!best) {  // nothing ran that could be judged: no recommendation, no change
+            advice.recommended.label = "none";
+            advice.reasoning.push_back("no model in reach meets " + percent(o.tolerance) +
+                                       ": neither the scene as given nor any model within " +
+                                       percent(kModelShare * o.tolerance) + " on the probe setting ran to the end");
+            advice.probes = runner.count;
+            advice.probeCpuSeconds = runner.cpu;
+            return advice;
+        }
+        chosen = *best;
     }
     advice.recommended = chosen.row;
     advice.variant = chosen.variant, advice.n = chosen.n;
@@ -494,6 +516,8 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                    worstText(chosen.row.integration, o.traces) + " of peak";
         } else if (chosen.setting.method == "modal") {
             line = chosen.setting.label + ": reduction error " + worstText(chosen.row.reduction, o.traces);
+        } else if (std::isnan(chosen.row.integration.worst(o.traces))) {
+            line = chosen.setting.label + ": the probes' setting (1/60 of the first period), integration error not estimated";
         } else {
             line = chosen.setting.label + ": integration error " + worstText(chosen.row.integration, o.traces) +
                    " of peak (from dt and dt/2, order 6)";
@@ -524,10 +548,14 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         if (best) {
             const TraceErrors* causes[] = {&chosen.row.integration, &chosen.row.discretisation, &chosen.row.variant};
             const char* names[] = {"integration", "discretisation in n", "variant"};
+            auto size = [&](int c) {  // unknown counts as none
+                const double w = causes[c]->worst(o.traces);
+                return std::isnan(w) ? -1.0 : w;
+            };
             int dominant = 0;
             for (int c = 1; c < 3; ++c)
-                if (causes[c]->worst(o.traces) > causes[dominant]->worst(o.traces)) dominant = c;
-            line += ": the closest, " + chosen.row.label + ", is " + worstText(chosen.row.total, o.traces) + " off (" +
+                if (size(c) > size(dominant)) dominant = c;
+            line += ": the closest, " + chosen.row.label + ", is off by " + worstText(chosen.row.total, o.traces) + " (" +
                     names[dominant] + " dominates); a tolerance of " + percent(1.05 * chosen.row.total.worst(o.traces)) +
                     " would cost " + number(chosen.row.cpuSeconds) + " s of CPU a run";
         }
