@@ -235,7 +235,6 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         advice.truthNote = text;
     }
     const std::array<double, 4> peaks = tracePeaks(truth);
-    const TipSeries zero = seriesDifference(truth, truth);
 
     auto modelCauses = [&](Variant v, int m, BudgetRow& row) {
         const ModelProbe* self = modelProbe(v, m);
