@@ -104,6 +104,16 @@ CommandLine::CommandLine() {
         for (const std::string& m : studies::sweepMetricNames()) help += " " + m;
         return help + "\nUnder mpirun or srun the points are spread over the ranks (rank 0 writes).";
     });
+    adviseCmd = app.add_subcommand(
+        "advise", "The cheapest model (variant, n, method, dt) within --tol of the physical link; exit 5 if none is");
+    adviseCmd->add_option("scene", advise.scenePath, "Scene file (TOML)")->required();
+    adviseCmd->add_option("--tol", advise.tolerance, "Tolerance, relative to each trace's peak")->capture_default_str();
+    adviseCmd->add_option("--traces", advise.traces, "Traces judged, comma separated")->capture_default_str();
+    adviseCmd->add_option("--budget", advise.budgetSeconds, "CPU seconds per probe run before it is cancelled")
+        ->capture_default_str();
+    adviseCmd->add_option("--jobs", advise.jobs, "Probe runs at a time (each on its own thread)")->capture_default_str();
+    adviseCmd->add_option("--write", advise.writePath, "Write the recommended scene here (the original, keys changed, commented)");
+    adviseCmd->add_option("--set", advise.overrides, "Override a scene key: dotted.key=value (repeatable)");
 }
 
 bool CommandLine::parse(int argc, char** argv, int& status) {

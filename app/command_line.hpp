@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "advise_command.hpp"
 #include "bench_command.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
@@ -29,11 +30,13 @@ struct CommandLine {
     ViewCommandOptions view;
     BenchCommandOptions bench;
     SweepCommandOptions sweep;
+    AdviseCommandOptions advise;
     CLI::App* runCmd = nullptr;
     CLI::App* snapshotCmd = nullptr;
     CLI::App* viewCmd = nullptr;
     CLI::App* benchCmd = nullptr;
     CLI::App* sweepCmd = nullptr;
+    CLI::App* adviseCmd = nullptr;
 };
 
 }  // namespace rfem::app

@@ -17,5 +17,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "rfem-graphics: sweep is run by rfem-sweep (start it as rfem sweep)\n");
         return 1;
     }
+    if (*cli.adviseCmd) return rfem::app::adviseCommand(cli.advise);
     return 1;
 }

@@ -25,6 +25,9 @@ add_library(rfem_studies STATIC
   src/sweep_study.cpp
   src/sweep_store.cpp
   src/sweep_local.cpp
+  src/error_budget.cpp
+  src/advisor.cpp
+  src/scene_edit.cpp
 )
 target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -9,3 +9,5 @@ rfem_test(trace_csv_test LIBS rfem_studies)
 rfem_test(preflight_test LIBS rfem_studies)
 # rfem sweep's engine: specs, the [*] key, metrics, resuming
 rfem_test(sweep_test LIBS rfem_studies)
+# the error budget and rfem advise (its long cases: the paper's maneuvers over 30-60 s)
+rfem_test(advisor_test LIBS rfem_studies LONG "^AdvisorLong\\.")
