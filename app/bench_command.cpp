@@ -11,7 +11,9 @@
 #include "bench/bench_charts.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
+#include "render/png_text.hpp"
 #include "rfem/studies/plan.hpp"
+#include "rfem/studies/provenance.hpp"
 #include "rfem/studies/report.hpp"
 #include "rfem/studies/thread_executor.hpp"
 #include "rfem/studies/work_precision.hpp"
@@ -131,24 +133,33 @@ int benchCommand(const BenchCommandOptions& options) {
     std::printf("\n%s%s", study.referenceReport.c_str(), study.convergence.note.c_str());
 
     const std::filesystem::path dir(options.outputDir);
+    // the scene as given and overridden; each row's method, n and setting are its own columns
+    const Provenance provenance = provenanceOf(options.scenePath, options.overrides, scene);
     try {
-        studies::writeFileAtomically((dir / "work_precision.csv").string(), benchCsv(study.records));
+        studies::writeFileAtomically((dir / "work_precision.csv").string(), benchCsv(study.records, csvComments(provenance)));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: " << e.what() << "\n";
         return 2;
     }
     try {
         const std::string title = scene.title.empty() ? "Work precision" : scene.title;
-        studies::writeFileAtomically((dir / "work_precision.png").string(),
-                            render::encodePng(workPrecisionChart(study.records, study.ns, study.floors, title)));
-        studies::writeFileAtomically((dir / "convergence.png").string(),
-                            render::encodePng(convergenceChart(study.convergence.points, study.convergence.title)));
+        const render::PngText text = pngText(provenance);
+        studies::writeFileAtomically(
+            (dir / "work_precision.png").string(),
+            render::withPngText(render::encodePng(workPrecisionChart(study.records, study.ns, study.floors, title,
+                                                                     caption(provenance))),
+                                text));
+        studies::writeFileAtomically(
+            (dir / "convergence.png").string(),
+            render::withPngText(render::encodePng(convergenceChart(study.convergence.points, study.convergence.title,
+                                                                   caption(provenance))),
+                                text));
     } catch (const std::exception& e) {
         std::cerr << "rfem bench: cannot render the charts: " << e.what() << "\n";
         return 4;
     }
 
-    std::printf("\n%s\n", summaryTable(study.records, study.ns).c_str());
+    std::printf("\n%s\n", summaryTable(study.records, study.ns, study.floors).c_str());
     std::printf("%s\nwrote %s, %s, %s\n", convergenceSummary(study.convergence).c_str(),
                 (dir / "work_precision.csv").c_str(), (dir / "work_precision.png").c_str(),
                 (dir / "convergence.png").c_str());

@@ -13,6 +13,7 @@
 #include "real_time_ratio.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
+#include "rfem/studies/provenance.hpp"
 #include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::app {
@@ -80,10 +81,14 @@ private:
     int last_ = -1;
 };
 
-void printSummary(const Scene& scene, const Model& model, const RunResult& r, const TraceSummary& traces) {
+void printSummary(const Scene& scene, const studies::Provenance& provenance, const Model& model, const RunResult& r,
+                  const TraceSummary& traces) {
     const Peak &u2 = traces.u2, &u3 = traces.u3, &th = traces.th, &u = traces.u;
     const double simulated = traces.simulated;
     std::printf("scene     %s\n", scene.title.c_str());
+    std::string overrides;
+    for (const std::string& o : provenance.overrides) overrides += (overrides.empty() ? "" : "; ") + o;
+    std::printf("overrides %s\n", overrides.empty() ? "none" : overrides.c_str());
     std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
                 model.rfeCount(), model.dofs(), model.division().length);
     std::printf("method    %s", methodName(r.method).c_str());
@@ -133,8 +138,11 @@ int runCommand(const RunCommandOptions& options) {
     }
     const bool modal = scene.solver.method == Method::Modal;
     // before the model is built: its memory is part of the estimate
+    const studies::Provenance provenance = studies::provenanceOf(options.scenePath, options.overrides, scene);
+    const std::string csvComments = studies::csvComments(provenance);
     PreflightRequest request;
     request.csvPath = options.outputPath;
+    request.csvCommentBytes = csvComments.size();
     if (modal && !options.quiet) request.bytesPerKeptSample = sizeof(double) + sizeof(TipDisplacement);
     const PreflightReport preflightReport = preflight(scene.model, scene.solver, scene.time, request);
     if (options.dryRun) std::fputs(describeEstimate(preflightReport.estimate, scene.solver, "estimate  ").c_str(), stdout);
@@ -153,7 +161,7 @@ int runCommand(const RunCommandOptions& options) {
     std::string writeError;
     try {
         std::unique_ptr<studies::TraceCsvWriter> csv;
-        if (!options.outputPath.empty()) csv = std::make_unique<studies::TraceCsvWriter>(options.outputPath);
+        if (!options.outputPath.empty()) csv = std::make_unique<studies::TraceCsvWriter>(options.outputPath, studies::WriteCall{}, csvComments);
         ProgressBar bar(scene.time.end);
         std::atomic<bool> stop{false};  // the disk is full: no point in going on
         RunControl control;
@@ -174,12 +182,12 @@ int runCommand(const RunCommandOptions& options) {
         return 2;
     }
     if (!writeError.empty()) {
-        if (!options.quiet) printSummary(scene, model, result, traces);
+        if (!options.quiet) printSummary(scene, provenance, model, result, traces);
         std::cerr << "rfem run: " << writeError << ": the run stopped at t = " << traces.simulated
                   << " s; " << options.outputPath << " keeps the rows written whole before it\n";
         return 3;
     }
-    if (!options.quiet) printSummary(scene, model, result, traces);
+    if (!options.quiet) printSummary(scene, provenance, model, result, traces);
     if (traces.keep && result.status == RunStatus::Ok)
         printTruncation(measureModalTruncation(model, scene, traces.traces), scene.solver.modes);
     if (result.status != RunStatus::Ok) {

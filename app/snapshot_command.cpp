@@ -14,8 +14,10 @@
 #include "offscreen_images.hpp"
 #include "render/camera_framing.hpp"
 #include "render/manipulator_draw_list.hpp"
+#include "render/png_text.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
+#include "rfem/studies/provenance.hpp"
 #include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::app {
@@ -300,10 +302,11 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
 
     const double drawSeconds = secondsSince(renderStart) - contextSeconds;
     const auto writeStart = std::chrono::steady_clock::now();
+    const render::PngText provenance = studies::pngText(studies::provenanceOf(options.scenePath, options.overrides, scene));
     for (size_t k = 0; k < images.size(); ++k) {
         const std::string path = sequence ? sequenceFileName(options.outputPath, static_cast<int>(k)) : options.outputPath;
         try {
-            studies::writeFileAtomically(path, render::encodePng(images[k]));
+            studies::writeFileAtomically(path, render::withPngText(render::encodePng(images[k]), provenance));
         } catch (const std::exception& e) {
             std::cerr << "rfem snapshot: " << e.what() << "\n";
             return 2;

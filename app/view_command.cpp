@@ -165,7 +165,8 @@ int viewCommand(const ViewCommandOptions& options) {
                 const std::string path = state.screenshotRequested ? state.screenshotPath : options.screenshotPath;
                 state.screenshotRequested = false;
                 try {
-                    view::writeFramebufferPng(path, fbWidth, fbHeight);
+                    view::writeFramebufferPng(path, fbWidth, fbHeight,
+                                              studies::pngText(view::viewerProvenance(state.scenePath, state.results)));
                     state.lastMessage = "wrote " + path;
                 } catch (const std::exception& e) {
                     state.lastMessage = std::string("screenshot failed: ") + e.what();

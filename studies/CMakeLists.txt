@@ -8,6 +8,8 @@ add_library(rfem_studies STATIC
   src/atomic_file.cpp
   src/decimal_format.cpp
   src/trace_csv.cpp
+  src/sha256.cpp
+  src/provenance.cpp
   src/record.cpp
   src/plan.cpp
   src/tip_series.cpp
@@ -23,4 +25,5 @@ add_library(rfem_studies STATIC
 target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rfem_studies PUBLIC rfem_solver Threads::Threads PRIVATE $<BUILD_INTERFACE:rfem_warnings>)
+target_compile_definitions(rfem_studies PRIVATE RFEM_VERSION="${PROJECT_VERSION}")
 add_library(rfem::studies ALIAS rfem_studies)

@@ -16,6 +16,7 @@ const ImU32 kMinorGrid = IM_COL32(36, 39, 45, 255);
 const ImU32 kText = IM_COL32(220, 222, 228, 255);
 const ImU32 kFailed = IM_COL32(235, 60, 50, 255);
 const ImU32 kFloor = IM_COL32(200, 200, 205, 255);
+const ImU32 kPredicted = IM_COL32(240, 180, 40, 255);
 
 struct Range {
     double lo = INFINITY, hi = -INFINITY;
@@ -31,7 +32,61 @@ void drawCross(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
     d->AddLine(ImVec2(c.x - r, c.y + r), ImVec2(c.x + r, c.y - r), color, 2.2f);
 }
 
+void drawDiamond(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
+    d->AddQuad(ImVec2(c.x, c.y - r), ImVec2(c.x + r, c.y), ImVec2(c.x, c.y + r), ImVec2(c.x - r, c.y), color, 2.2f);
+}
+
+// pointing down: the error is somewhere below
+void drawFloorTriangle(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
+    d->AddTriangleFilled(ImVec2(c.x - r, c.y - 0.6f * r), ImVec2(c.x + r, c.y - 0.6f * r), ImVec2(c.x, c.y + r), kBackground);
+    d->AddTriangle(ImVec2(c.x - r, c.y - 0.6f * r), ImVec2(c.x + r, c.y - 0.6f * r), ImVec2(c.x, c.y + r), color, 2.0f);
+}
+
+void drawMarker(ImDrawList* d, Marker m, ImVec2 c, float font) {
+    switch (m) {
+        case Marker::FailedCross: drawCross(d, c, 0.3f * font, kFailed); break;
+        case Marker::FloorTriangle: drawFloorTriangle(d, c, 0.4f * font, kFloor); break;
+        case Marker::PredictedDiamond: drawDiamond(d, c, 0.4f * font, kPredicted); break;
+    }
+}
+
+struct LegendLayout {
+    float column = 0.0f, height = 0.0f;
+    size_t entries = 0, rows = 0;
+};
+
+LegendLayout legendLayout(float width, const std::vector<LogSeries>& series, const std::vector<MarkerEntry>& markers) {
+    const float font = ImGui::GetFontSize(), swatch = 1.6f * font;
+    LegendLayout l;
+    for (const LogSeries& s : series) l.column = std::max(l.column, ImGui::CalcTextSize(s.label.c_str()).x);
+    for (const MarkerEntry& m : markers) l.column = std::max(l.column, ImGui::CalcTextSize(m.label.c_str()).x);
+    l.column += swatch + 2.0f * font;
+    l.entries = series.size() + markers.size();
+    const size_t columns = std::max<size_t>(1, std::min(l.entries, static_cast<size_t>(width / l.column)));
+    l.rows = (l.entries + columns - 1) / columns;
+    l.height = legendHeight(l.rows, font);
+    return l;
+}
+
 }  // namespace
+
+std::vector<MarkerEntry> markersUsed(const LogChartSpec& chart) {
+    bool failed = false, predicted = false, floor = false;
+    for (const LogSeries& s : chart.series) {
+        failed |= !s.failedX.empty();
+        predicted |= !s.predictedX.empty();
+        for (bool f : s.atFloor) floor |= f;
+    }
+    std::vector<MarkerEntry> out;
+    if (failed) out.push_back({Marker::FailedCross, chart.failedLabel});
+    if (predicted) out.push_back({Marker::PredictedDiamond, chart.predictedLabel});
+    if (floor && chart.floorY > 0) out.push_back({Marker::FloorTriangle, chart.atFloorLabel});
+    return out;
+}
+
+float legendStripHeight(float width, const std::vector<LogSeries>& series, const std::vector<MarkerEntry>& markers) {
+    return legendLayout(width, series, markers).height;
+}
 
 ImU32 seriesColor(size_t index) {
     static const ImU32 palette[] = {
@@ -104,22 +159,39 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
         d->AddText(ImVec2(max.x - size.x - 0.4f * font, y - size.y - 0.1f * font), kFloor, chart.floorLabel.c_str());
     }
     d->AddRect(min, max, kFrame);
-    bool anyFailed = false;
-    for (const LogSeries& s : chart.series) anyFailed |= !s.failedX.empty();
-    if (anyFailed) {
-        const ImVec2 size = ImGui::CalcTextSize("failed");
-        d->AddText(ImVec2(min.x - 0.4f * font - size.x, bandY - 0.5f * size.y), kFailed, "failed");
+    bool anyFailed = false, anyPredicted = false;
+    for (const LogSeries& s : chart.series) anyFailed |= !s.failedX.empty(), anyPredicted |= !s.predictedX.empty();
+    if (anyFailed || anyPredicted) {  // the band's name: a run there has no error to plot
+        const char* name = anyFailed ? "no result" : "unstable";
+        const ImVec2 size = ImGui::CalcTextSize(name);
+        d->AddText(ImVec2(min.x - 0.4f * font - size.x, bandY - 0.5f * size.y), anyFailed ? kFailed : kPredicted, name);
     }
 
     // lines and markers, clipped to the data area (and the band for the crosses)
     d->PushClipRect(ImVec2(min.x - 6, bandY - 0.8f * font), ImVec2(max.x + 6, max.y + 6), true);
     for (const LogSeries& s : chart.series) {
         std::vector<ImVec2> points;
-        for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
-            if (s.x[i] > 0 && s.y[i] > 0 && std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
-                points.emplace_back(toX(s.x[i]), toY(s.y[i]));
+        std::vector<bool> onFloor;
+        for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+            const bool floor = i < s.atFloor.size() && s.atFloor[i] && chart.floorY > 0;
+            const double y = floor ? chart.floorY : s.y[i];
+            if (s.x[i] > 0 && y > 0 && std::isfinite(s.x[i]) && std::isfinite(y))
+                points.emplace_back(toX(s.x[i]), toY(y)), onFloor.push_back(floor);
+        }
         if (points.size() >= 2) d->AddPolyline(points.data(), static_cast<int>(points.size()), s.color, 0, 1.8f);
-        for (const ImVec2& p : points) d->AddCircleFilled(p, 0.28f * font, s.color);
+        for (size_t i = 0; i < points.size(); ++i) {
+            if (!onFloor[i]) {
+                d->AddCircleFilled(points[i], 0.28f * font, s.color);
+                continue;
+            }
+            drawFloorTriangle(d, points[i], 0.4f * font, kFloor);
+            d->AddCircleFilled(points[i], 0.14f * font, s.color);  // whose triangle
+        }
+        for (double x : s.predictedX)
+            if (x > 0 && std::isfinite(x)) {
+                drawDiamond(d, ImVec2(toX(x), bandY), 0.4f * font, kPredicted);
+                d->AddCircleFilled(ImVec2(toX(x), bandY + 0.65f * font), 0.14f * font, s.color);  // whose diamond
+            }
         for (double x : s.failedX)
             if (x > 0 && std::isfinite(x)) {
                 drawCross(d, ImVec2(toX(x), bandY), 0.3f * font, kFailed);
@@ -136,27 +208,24 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
     d->AddText(ImVec2(0.5f * (min.x + max.x - xLabelSize.x), max.y + 1.8f * font), kText, chart.xLabel.c_str());
 
     if (chart.legend == LegendPlace::None) return;
-    const std::string failed = anyFailed ? chart.failedLabel : "";
-    float width = failed.empty() ? 0.0f : ImGui::CalcTextSize(failed.c_str()).x;
+    const std::vector<MarkerEntry> markers = markersUsed(chart);
+    float width = 0.0f;
+    for (const MarkerEntry& m : markers) width = std::max(width, ImGui::CalcTextSize(m.label.c_str()).x);
     for (const LogSeries& s : chart.series) width = std::max(width, ImGui::CalcTextSize(s.label.c_str()).x);
     width += 3.6f * font;
-    const float height = legendHeight(chart.series.size() + (failed.empty() ? 0 : 1), font);
+    const float height = legendHeight(chart.series.size() + markers.size(), font);
     const ImVec2 at = chart.legend == LegendPlace::LowerLeft
                           ? ImVec2(min.x + 0.5f * font, max.y - 0.5f * font - height)
                           : ImVec2(max.x - 0.5f * font - width, min.y + 0.5f * font);
-    drawLegendStrip(d, at, width, chart.series, failed);
+    drawLegendStrip(d, at, width, chart.series, markers);
 }
 
 float drawLegendStrip(ImDrawList* d, ImVec2 topLeft, float width, const std::vector<LogSeries>& series,
-                      const std::string& failedLabel) {
+                      const std::vector<MarkerEntry>& markers) {
     const float font = ImGui::GetFontSize(), swatch = 1.6f * font;
-    float column = failedLabel.empty() ? 0.0f : ImGui::CalcTextSize(failedLabel.c_str()).x;
-    for (const LogSeries& s : series) column = std::max(column, ImGui::CalcTextSize(s.label.c_str()).x);
-    column += swatch + 2.0f * font;
-    const size_t entries = series.size() + (failedLabel.empty() ? 0 : 1);
-    const size_t columns = std::max<size_t>(1, std::min(entries, static_cast<size_t>(width / column)));
-    const size_t rows = (entries + columns - 1) / columns;
-    const float height = legendHeight(rows, font);
+    const LegendLayout layout = legendLayout(width, series, markers);
+    const float column = layout.column, height = layout.height;
+    const size_t entries = layout.entries, rows = layout.rows;
     d->AddRectFilled(topLeft, ImVec2(topLeft.x + width, topLeft.y + height), IM_COL32(10, 11, 14, 220));
     d->AddRect(topLeft, ImVec2(topLeft.x + width, topLeft.y + height), kGrid);
     for (size_t k = 0; k < entries; ++k) {
@@ -168,8 +237,9 @@ float drawLegendStrip(ImDrawList* d, ImVec2 topLeft, float width, const std::vec
             d->AddCircleFilled(mid, 0.25f * font, series[k].color);
             d->AddText(ImVec2(x + swatch + 0.5f * font, y), kText, series[k].label.c_str());
         } else {
-            drawCross(d, mid, 0.3f * font, kFailed);
-            d->AddText(ImVec2(x + swatch + 0.5f * font, y), kText, failedLabel.c_str());
+            const MarkerEntry& m = markers[k - series.size()];
+            drawMarker(d, m.marker, mid, font);
+            d->AddText(ImVec2(x + swatch + 0.5f * font, y), kText, m.label.c_str());
         }
     }
     return height;

@@ -63,6 +63,6 @@ target_include_directories(rfem_imgui_opengl3 PUBLIC /usr/include/imgui/backends
 target_link_libraries(rfem_imgui_opengl3 PUBLIC PkgConfig::IMGUI rfem_gl)
 
 # --- rfem_headless: OSMesa, offscreen
-add_library(rfem_headless STATIC headless_context.cpp png_image.cpp)
+add_library(rfem_headless STATIC headless_context.cpp png_image.cpp png_text.cpp)
 target_include_directories(rfem_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rfem_headless PUBLIC rfem_gl PRIVATE PkgConfig::OSMESA stb rfem_warnings)

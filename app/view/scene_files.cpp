@@ -31,7 +31,11 @@ RunResult toRunResult(const ResultsView& results) {
     return out;
 }
 
-void writeFramebufferPng(const std::string& path, int width, int height) {
+studies::Provenance viewerProvenance(const std::string& scenePath, const ResultsView& results) {
+    return studies::provenanceOf(scenePath, {}, results.scene);
+}
+
+void writeFramebufferPng(const std::string& path, int width, int height, const render::PngText& text) {
     if (width <= 0 || height <= 0) throw std::runtime_error("cannot capture an empty window to " + path);
     render::RgbaImage image;
     image.width = width, image.height = height;
@@ -46,7 +50,7 @@ void writeFramebufferPng(const std::string& path, int width, int height) {
         std::memcpy(&image.pixels[static_cast<std::size_t>(y) * rowBytes],
                     &glRows[static_cast<std::size_t>(height - 1 - y) * rowBytes], rowBytes);
     for (std::size_t k = 3; k < image.pixels.size(); k += 4) image.pixels[k] = 255;  // opaque window
-    studies::writeFileAtomically(path, render::encodePng(image));
+    studies::writeFileAtomically(path, render::withPngText(render::encodePng(image), text));
 }
 
 }  // namespace rfem::view

@@ -3,7 +3,9 @@
 
 #include <string>
 
+#include "render/png_text.hpp"
 #include "rfem/scene.hpp"
+#include "rfem/studies/provenance.hpp"
 #include "view/solver_handoff.hpp"
 
 namespace rfem::view {
@@ -15,7 +17,11 @@ void writeSceneFile(const std::string& path, const Scene& scene);
 RunResult toRunResult(const ResultsView& results);
 
 /// Writes the current GL framebuffer (width×height pixels, the whole window including the UI)
-/// as a PNG to `path`. Needs a current GL context. Throws std::runtime_error on failure.
-void writeFramebufferPng(const std::string& path, int width, int height);
+/// as a PNG to `path`, with `text` chunks. Needs a current GL context. Throws std::runtime_error on failure.
+void writeFramebufferPng(const std::string& path, int width, int height, const render::PngText& text = {});
+
+/// The provenance of the viewer's outputs: the scene file it was opened from (path, hash) and
+/// the settings of the run shown, the viewer's edits included (its `--set` overrides among them).
+studies::Provenance viewerProvenance(const std::string& scenePath, const ResultsView& results);
 
 }  // namespace rfem::view

@@ -207,7 +207,8 @@ void ViewerApp::saveScene() {
 void ViewerApp::exportCsv() {
     try {
         if (state_.csvPath.empty()) throw std::runtime_error("no path given");
-        studies::writeFileAtomically(state_.csvPath, studies::traceCsv(toRunResult(state_.results)));
+        studies::writeFileAtomically(state_.csvPath, studies::traceCsv(toRunResult(state_.results),
+                                                                        studies::csvComments(viewerProvenance(state_.scenePath, state_.results))));
         state_.lastMessage = "wrote " + state_.csvPath + " (" + std::to_string(state_.results.samples.size()) + " rows)";
     } catch (const std::exception& e) {
         state_.lastMessage = std::string("export failed: ") + e.what();

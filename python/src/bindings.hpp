@@ -3,6 +3,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <string>
+#include <vector>
+
 #include "rfem/scene.hpp"
 
 namespace rfem::python {
@@ -20,6 +23,7 @@ void bindModel(py::module_& m);
 struct PyScene {
     Scene scene;
     std::string source;  ///< File path or "<string>".
+    std::vector<std::string> overrides;  ///< "key=value" applied since it was read: the provenance of its outputs.
 };
 
 }  // namespace rfem::python

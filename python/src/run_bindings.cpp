@@ -13,6 +13,7 @@
 #include "bindings.hpp"
 #include "numpy_views.hpp"
 #include "rfem/preflight.hpp"
+#include "rfem/studies/provenance.hpp"
 #include "rfem/studies/trace_csv.hpp"
 
 namespace rfem::python {
@@ -24,6 +25,12 @@ struct CancelToken {
 };
 
 /// One finished (or stopped) run and the scene it ran.
+// The provenance lines of the CSV that Result.to_csv writes for a run of `scene`.
+std::string csvCommentsOf(const PyScene& scene) {
+    const std::string file = scene.source == "<string>" ? "" : scene.source;
+    return studies::csvComments(studies::provenanceOf(file, scene.overrides, scene.scene));
+}
+
 struct PyResult {
     PyScene scene;
     RunResult run;
@@ -204,10 +211,14 @@ void bindRuns(py::module_& m) {
         .def_property_readonly("stats", [](const PyResult& r) { return r.run.stats; }, "Counters (RunStats).")
         .def_property_readonly("scene", [](const PyResult& r) { return r.scene; }, "The scene that ran.")
         .def(
-            "to_csv", [](const PyResult& r, const std::string& path) { studies::writeFileAtomically(path, studies::traceCsv(r.run)); },
+            "to_csv",
+            [](const PyResult& r, const std::string& path) {
+                studies::writeFileAtomically(path, studies::traceCsv(r.run, csvCommentsOf(r.scene)));
+            },
             py::arg("path"),
-            "Writes the traces to `path` exactly as `rfem run -o` does (the same bytes; a run that stopped early "
-            "ends with a '# status:' line). Written to a temporary and renamed: never half a file.")
+            "Writes the traces to `path` exactly as `rfem run -o` does (the same bytes: '# ' provenance lines, "
+            "the header, the rows; a run that stopped early ends with a '# status:' line; pandas reads it with "
+            "comment='#'). Written to a temporary and renamed: never half a file.")
         .def(
             "to_pandas",
             [](const PyResult& r) {
@@ -231,7 +242,10 @@ void bindRuns(py::module_& m) {
             const PreflightReport report = preflightOf(scene, keepStates);
             py::dict out;
             out["rows"] = report.estimate.outputRows;
-            out["csv_bytes"] = estimateRun(s.model, s.solver, s.time, {"-", 0.0}).csvBytes;
+            PreflightRequest csv;
+            csv.csvPath = "-";
+            csv.csvCommentBytes = static_cast<double>(csvCommentsOf(scene).size());
+            out["csv_bytes"] = estimateRun(s.model, s.solver, s.time, csv).csvBytes;
             out["steps"] = report.estimate.steps;
             out["step_size"] = report.estimate.stepSize;
             out["memory_bytes"] = report.estimate.memoryBytes();

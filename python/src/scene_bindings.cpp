@@ -45,7 +45,9 @@ std::string tomlValue(const py::handle& v) {
 }
 
 PyScene withOverrides(const PyScene& s, const std::vector<std::string>& overrides) {
-    return {parseScene(sceneToToml(s.scene), s.source, overrides), s.source};
+    std::vector<std::string> all = s.overrides;
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    return {parseScene(sceneToToml(s.scene), s.source, overrides), s.source, all};
 }
 
 std::vector<std::string> overridesOf(const py::dict& values) {
@@ -77,7 +79,7 @@ void bindScenes(py::module_& m) {
 
     py::class_<PyScene>(m, "Scene", "A scene: the link, its base motion, the solver settings and the time grid.")
         .def_static(
-            "from_toml", [](const std::string& text, const std::string& source) { return PyScene{parseScene(text, source), source}; },
+            "from_toml", [](const std::string& text, const std::string& source) { return PyScene{parseScene(text, source), source, {}}; },
             py::arg("text"), py::arg("source") = "<string>",
             "Reads a scene from TOML text (the format of scene files); `source` names it in messages. "
             "Raises SceneError.")
@@ -126,7 +128,7 @@ void bindScenes(py::module_& m) {
         [](const std::string& path, const py::object& overrides) {
             std::vector<std::string> list;
             if (!overrides.is_none()) list = overridesOf(overrides.cast<py::dict>());
-            return PyScene{loadScene(path, list), path};
+            return PyScene{loadScene(path, list), path, list};
         },
         py::arg("path"), py::arg("overrides") = py::none(),
         "Reads and validates a scene file; `overrides` is a dict {'dotted.key': value} applied as `--set`. "

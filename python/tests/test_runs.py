@@ -13,7 +13,9 @@ import rfem
 
 
 def read_csv(path):
-    return np.loadtxt(path, delimiter=",", skiprows=1, comments="#")
+    # the '#' provenance lines, then the header: numpy's skiprows counts comment lines too
+    lines = [l for l in open(path) if not l.startswith("#")]
+    return np.loadtxt(lines[1:], delimiter=",")
 
 
 def test_spinup_peak(scenes):

@@ -73,7 +73,7 @@ RunEstimate estimateRun(const ModelDefinition& model, const SolverOptions& solve
     RunEstimate e;
     const double intervals = std::ceil(time.end / time.outputInterval - 1e-9);  // as integrate() counts them
     e.outputRows = intervals + 1.0;
-    if (!request.csvPath.empty()) e.csvBytes = kHeaderBytes + e.outputRows * meanRowBytes(time, intervals);
+    if (!request.csvPath.empty()) e.csvBytes = request.csvCommentBytes + kHeaderBytes + e.outputRows * meanRowBytes(time, intervals);
 
     switch (stepUse(solver)) {
         case StepUse::FixedExplicit:

@@ -31,6 +31,8 @@ std::vector<RunOutcome> runFamily(const RunSpec& base, int n, const Family& fami
             spec.n = n, spec.method = family.method, spec.family = family.label, spec.setting = point.setting;
             spec.budgeted = true;
             out = runSpec(spec, budget);
+            out.record.predictedUnstable = point.predictedUnstable;
+            if (out.record.unstableAsPredicted()) out.record.message = "unstable, as predicted: " + out.record.message;
             overBudget = out.record.status == BenchStatus::Timeout;
             previousCpu = out.record.cpuSeconds;
         }

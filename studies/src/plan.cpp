@@ -79,7 +79,7 @@ std::vector<Family> familiesOf(const std::string& name, double rk4Limit) {
             for (double k : {1.05, 0.95, 0.5, 0.25}) {
                 f.points.push_back({"dt=" + shortNumber(k) + "*limit",
                                     {"solver.method=rk4", "solver.check_stability=false", setKey("dt", k * rk4Limit)},
-                                    previous > 0.0 ? previous / k : 0.0});
+                                    previous > 0.0 ? previous / k : 0.0, k > 1.0});
                 previous = k;
             }
             return {f};

@@ -34,7 +34,8 @@ std::string number(double v) {
 }
 
 std::string quoted(const std::string& text) {
-    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+    // '#' too: a reader skipping comments (pandas' comment='#') cuts a line at an unquoted one
+    if (text.find_first_of(",\"\n\r#") == std::string::npos) return text;
     std::string out = "\"";
     for (char c : text) {
         if (c == '"') out += '"';
@@ -56,8 +57,8 @@ std::string benchCsvHeader() {
            "abs_err_U2_m,abs_err_U3_m,abs_err_theta_rad,abs_err_U_m,cpu_s,steps,rhs_evals,jacobian_evals,message";
 }
 
-std::string benchCsv(const std::vector<BenchRecord>& records) {
-    std::string csv = benchCsvHeader() + "\n";
+std::string benchCsv(const std::vector<BenchRecord>& records, const std::string& comments) {
+    std::string csv = comments + benchCsvHeader() + "\n";
     for (const BenchRecord& r : records) {
         csv += quoted(r.method) + "," + quoted(r.family) + "," + std::to_string(r.n) + "," + quoted(r.setting) + "," +
                benchStatusName(r.status) + "," + number(r.maxRelativeError());

@@ -40,15 +40,17 @@ std::string statusLine(const RunResult& result) {
 
 }  // namespace
 
-std::string traceCsv(const RunResult& result) {
-    std::string out = kHeader;
+std::string traceCsv(const RunResult& result, const std::string& comments) {
+    std::string out = comments + kHeader;
     out.reserve(out.size() + 140 * result.samples.size());
     char line[256];
     for (const Sample& s : result.samples) out.append(line, formatRow(line, s));
     return out + statusLine(result);
 }
 
-TraceCsvWriter::TraceCsvWriter(const std::string& path, WriteCall writeCall) : file_(path, std::move(writeCall)) {
+TraceCsvWriter::TraceCsvWriter(const std::string& path, WriteCall writeCall, const std::string& comments)
+    : file_(path, std::move(writeCall)) {
+    file_.write(comments);
     file_.write(kHeader, std::strlen(kHeader));
 }
 

@@ -11,6 +11,9 @@ endif()
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
   rfem_test(nice_ticks_test LIBS rfem_plot)
   rfem_test(manipulator_draw_list_test LIBS rfem_draw)
+  # the provenance text chunks of every PNG, checked against zlib's CRC
+  find_package(ZLIB REQUIRED)
+  rfem_test(png_text_test LIBS rfem_headless ZLIB::ZLIB)
 endif()
 if(TARGET rfem_draw AND RFEM_TEST_GL)
   # Rendering: run under OSMesa, so they pass with DISPLAY unset.
@@ -19,6 +22,8 @@ if(TARGET rfem_draw AND RFEM_TEST_GL)
   target_compile_definitions(snapshot_scene_test PRIVATE RFEM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
   add_dependencies(snapshot_scene_test rfem)
   rfem_test(snapshot_cli_test LIBS rfem_headless LABELS gl)
+  # the work-precision chart by its pixels: legend, floor, predicted instability, caption
+  rfem_test(bench_charts_test LIBS rfem_bench_charts LABELS gl)
   add_dependencies(snapshot_cli_test rfem)
 endif()
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "render/png_image.hpp"
+#include "render/png_text.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -47,11 +48,14 @@ std::vector<std::string> csvFields(const std::string& line) {
     return fields;
 }
 
-// Rows of the CSV as column name -> field.
-std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p, std::vector<std::string>& header) {
+// Rows of the CSV as column name -> field; the `#` comment lines (the provenance) before the
+// header go to `comments`.
+std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p, std::vector<std::string>& header,
+                                                        std::vector<std::string>* comments = nullptr) {
     std::istringstream in(readFile(p));
     std::string line;
-    std::getline(in, line);
+    while (std::getline(in, line) && !line.empty() && line[0] == '#')
+        if (comments) comments->push_back(line);
     header = csvFields(line);
     std::vector<std::map<std::string, std::string>> rows;
     while (std::getline(in, line)) {
@@ -95,8 +99,17 @@ TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
     const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) +
                            " --n 3 --methods rk4,newmark,arkode-dirk --set time.end=1 -q");
     ASSERT_EQ(p.status, 0) << p.err << p.out;
-    std::vector<std::string> header;
-    const auto rows = readCsv(out() / "work_precision.csv", header);
+    std::vector<std::string> header, comments;
+    const auto rows = readCsv(out() / "work_precision.csv", header, &comments);
+    // the provenance before the header: version, scene, its hash, the overrides
+    ASSERT_GE(comments.size(), 5u);
+    EXPECT_EQ(comments[0].rfind("# rfem ", 0), 0u) << comments[0];
+    EXPECT_EQ(comments[1], "# scene: " + rfem::test::scenePath("spinup.toml"));
+    EXPECT_EQ(comments[2].rfind("# scene sha256: ", 0), 0u) << comments[2];
+    const std::string sha = comments[2].substr(std::string("# scene sha256: ").size());
+    EXPECT_EQ(sha.size(), 64u);
+    EXPECT_EQ(comments[3], "# overrides: time.end = 1");
+    EXPECT_NE(std::find(comments.begin(), comments.end(), "# setting: time.end = 1.0"), comments.end());
     for (const char* column : {"method", "n", "setting", "status", "rel_err_max", "abs_err_U2_m", "cpu_s", "steps",
                                "rhs_evals", "jacobian_evals"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
@@ -107,6 +120,7 @@ TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
         EXPECT_TRUE(status == "ok" || status == "unstable" || status == "unavailable") << status;
         if (row.at("method") == "rk4" && row.at("setting") == "dt=1.05*limit") {
             EXPECT_EQ(status, "unstable");  // above 2 sqrt(2) / omega_max
+            EXPECT_EQ(row.at("message").rfind("unstable, as predicted: ", 0), 0u) << row.at("message");
             EXPECT_EQ(row.at("rel_err_max"), "");
         }
         if (row.at("method") == "newmark") {
@@ -120,7 +134,17 @@ TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
         const rfem::render::RgbaImage image = rfem::render::readPngFile((out() / png).string());
         EXPECT_GT(image.width, 600) << png;
         EXPECT_GT(image.height, 600) << png;
+        // the same provenance in its text chunks (CRCs checked as they are read)
+        std::map<std::string, std::string> text;
+        for (const auto& [key, value] : rfem::render::readPngText(readFile(out() / png))) text[key] = value;
+        EXPECT_EQ("# " + text["Software"], comments[0]) << png;
+        EXPECT_EQ(text["rfem:scene"], rfem::test::scenePath("spinup.toml")) << png;
+        EXPECT_EQ(text["rfem:scene-sha256"], sha) << png;
+        EXPECT_EQ(text["rfem:overrides"], "time.end = 1") << png;
+        EXPECT_NE(text["rfem:settings"].find("\nsolver.method = "), std::string::npos) << png;
     }
+    // the over-limit rk4 run is reported as the confirmation it is, not as a failure
+    EXPECT_NE(p.out.find("n = 3    rk4 dt=1.05*limit: unstable, as predicted"), std::string::npos) << p.out;
     EXPECT_NE(p.out.find("fastest to a max tip displacement error <= 1e-5 m"), std::string::npos) << p.out;
 }
 

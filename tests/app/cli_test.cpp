@@ -49,8 +49,9 @@ struct Process {
     double seconds = 0.0;
 };
 
-// A CSV of traces: header, numeric rows, and comment lines (starting with '#').
+// A CSV of traces: provenance comments, header, numeric rows, and comment lines (starting with '#').
 struct Csv {
+    std::vector<std::string> provenance;  // the '#' lines before the header
     std::string header;
     std::vector<std::vector<double>> rows;
     std::vector<std::string> comments;
@@ -65,6 +66,10 @@ Csv parseCsv(const std::string& text) {
     size_t columns = 0;
     while (std::getline(in, line)) {
         csv.lastLine = line;
+        if (csv.header.empty() && !line.empty() && line[0] == '#') {
+            csv.provenance.push_back(line);
+            continue;
+        }
         if (csv.header.empty()) {
             csv.header = line;
             columns = 1 + static_cast<size_t>(std::count(line.begin(), line.end(), ','));
@@ -168,6 +173,45 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CliScene, ::testing::Values("deployment.toml", 
                              std::string name = param.param;
                              return name.substr(0, name.find('.'));
                          });
+
+// The CSV says how it was made (README "Outputs"): comment lines before the header with the
+// version, the scene's path and SHA-256 (checked against sha256sum, an independent program),
+// the overrides and every effective setting; the summary lists the overrides.
+TEST_F(Cli, RunCsvRecordsItsProvenance) {
+    const std::string spinup = rfem::test::scenePath("spinup.toml");
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") +
+                           " --set beam.n=12 --set 'time.end = 0.2'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("\noverrides beam.n = 12; time.end = 0.2\n"), std::string::npos) << r.out;
+    const Csv csv = parseCsv(readFile(path("out.csv")));
+    expectCompleteTraces(csv, 0.2, 0.01);
+    ASSERT_GE(csv.provenance.size(), 5u);
+    EXPECT_EQ(csv.provenance[0].rfind("# rfem 0.", 0), 0u) << csv.provenance[0];
+    EXPECT_EQ(csv.provenance[1], "# scene: " + spinup);
+    FILE* pipe = ::popen(("sha256sum " + shellQuoted(spinup)).c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    char digest[65] = {};
+    ASSERT_EQ(std::fread(digest, 1, 64, pipe), 64u);
+    ::pclose(pipe);
+    EXPECT_EQ(csv.provenance[2], std::string("# scene sha256: ") + digest);
+    EXPECT_EQ(csv.provenance[3], "# overrides: beam.n = 12; time.end = 0.2");
+    const auto has = [&](const std::string& line) {
+        return std::find(csv.provenance.begin(), csv.provenance.end(), line) != csv.provenance.end();
+    };
+    EXPECT_TRUE(has("# setting: beam.n = 12"));
+    EXPECT_TRUE(has("# setting: time.end = 0.2"));
+    EXPECT_TRUE(has("# setting: solver.method = \"gauss6\""));
+    EXPECT_TRUE(has("# setting: beam.segments[1].e = 0.01875"));  // the second segment's offset
+    // the settings alone, given back as --set, reproduce the scene that ran (beam.n = 12 among them)
+    std::vector<std::string> overrides;
+    for (const std::string& line : csv.provenance)
+        if (line.rfind("# setting: ", 0) == 0) overrides.push_back(line.substr(11));
+    const rfem::Scene asRun = rfem::loadScene(spinup, {"beam.n=12", "time.end=0.2"});
+    EXPECT_EQ(rfem::sceneToToml(rfem::loadScene(spinup, overrides)),
+              rfem::sceneToToml(asRun));
+    const Process none = rfem("run " + scene("spinup.toml") + " --set time.end=0.1");
+    EXPECT_NE(none.out.find("\noverrides time.end = 0.1\n"), std::string::npos) << none.out;
+}
 
 // --set beam.n=12 changes the run: the summary shows n = 12 and the traces differ from n = 6.
 TEST_F(Cli, BeamNOverrideChangesTheRun) {
@@ -395,7 +439,7 @@ TEST_F(Cli, PreflightDryRunMatchesTheRun) {
         const Process run = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + settings);
         ASSERT_EQ(run.status, 0) << run.err;
         const std::string text = readFile(path("out.csv"));
-        const double rows = static_cast<double>(std::count(text.begin(), text.end(), '\n') - 1);
+        const double rows = static_cast<double>(parseCsv(text).rows.size());
         EXPECT_EQ(numberAfter(dry.out, "estimate  rows "), rows);
         const double bytes = static_cast<double>(text.size());
         EXPECT_NEAR(numberAfter(dry.out, ", CSV "), bytes, 0.1 * bytes);

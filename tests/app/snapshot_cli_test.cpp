@@ -5,9 +5,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "image_compare.hpp"
+#include "render/png_text.hpp"
 #include "test_support.hpp"
 
 namespace rfem {
@@ -104,6 +106,24 @@ TEST(SnapshotCli, TimesWriteANumberedSequence) {
     EXPECT_FALSE(exists(out));
     ASSERT_EQ(snapshot(kSpinUp + " --time 0.5 --every 0.25 --width 64 --height 48 -o " + out), 0);
     EXPECT_TRUE(exists(kDir + "/seq_0002.png"));
+}
+
+// A snapshot records how it was made in its text chunks (README "Outputs").
+TEST(SnapshotCli, PngRecordsItsProvenance) {
+    const std::string out = path("provenance.png");
+    std::remove(out.c_str());
+    ASSERT_EQ(snapshot(kSpinUp + " --time 0 --width 64 --height 48 --set beam.n=3 -o " + out), 0);
+    std::ifstream in(out, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    std::map<std::string, std::string> text;
+    for (const auto& [key, value] : render::readPngText(bytes.str())) text[key] = value;
+    EXPECT_EQ(text["Software"].rfind("rfem 0.", 0), 0u) << text["Software"];
+    EXPECT_EQ(text["rfem:scene"], kSpinUp);
+    EXPECT_EQ(text["rfem:scene-sha256"].size(), 64u);
+    EXPECT_EQ(text["rfem:overrides"], "beam.n = 3");
+    EXPECT_NE(text["rfem:settings"].find("\nbeam.n = 3\n"), std::string::npos) << text["rfem:settings"];
+    EXPECT_EQ(render::readPngFile(out).width, 64);  // still an image
 }
 
 TEST(SnapshotCli, PlotFromTracesOfRfemRun) {

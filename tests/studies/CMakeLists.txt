@@ -7,3 +7,5 @@ rfem_test(studies_work_precision_test LIBS rfem_studies)
 rfem_test(decimal_format_test LIBS rfem_studies)
 rfem_test(trace_csv_test LIBS rfem_studies)
 rfem_test(preflight_test LIBS rfem_studies)
+rfem_test(provenance_test LIBS rfem_studies)  # what made an output: version, scene hash, overrides, settings
+rfem_test(bench_report_test LIBS rfem_studies)  # the summary: the reference floor, predicted instability

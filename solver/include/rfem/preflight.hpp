@@ -17,12 +17,13 @@ namespace rfem {
 struct PreflightRequest {
     std::string csvPath;              ///< The CSV the traces go to (integral rows); empty: none.
     double bytesPerKeptSample = 0.0;  ///< Memory each output sample keeps [B]; 0: streamed.
+    double csvCommentBytes = 0.0;     ///< The `# ` provenance lines before the CSV's header [B].
 };
 
 /// What a run will take.
 struct RunEstimate {
     double outputRows = 0.0;       ///< Output samples, t = 0 included: the CSV's data rows.
-    double csvBytes = 0.0;         ///< Size of the CSV [B] (header and rows); 0 without one.
+    double csvBytes = 0.0;         ///< Size of the CSV [B] (comments, header and rows); 0 without one.
     double steps = 0.0;            ///< Steps of the whole run; 0 for an adaptive method (its steps
                                    ///< follow the solution and are not known before the run).
     double stepSize = 0.0;         ///< The fixed step [s]: solver.dt as the method rounds it; 0: adaptive.

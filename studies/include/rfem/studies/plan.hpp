@@ -15,6 +15,9 @@ struct SweepPoint {
     /// CPU time of this point over the previous one's when known (fixed steps: the step ratio),
     /// else 0: a point predicted over the budget is not run.
     double costOverPrevious = 0.0;
+    /// Meant to be unstable (rk4 at 1.05 × its stability limit): its divergence confirms the
+    /// limit, and is reported as "unstable (as predicted)", not as a failure.
+    bool predictedUnstable = false;
 };
 
 /// Settings of one method that form one line of the chart, e.g. "cvode-bdf order 2".

@@ -29,16 +29,20 @@ struct BenchRecord {
     double cpuSeconds = kNotMeasured;
     long steps = 0, rhsEvaluations = 0, jacobianEvaluations = 0;
     std::string message;  ///< Why a run is not ok.
+    /// Meant to be unstable (SweepPoint::predictedUnstable): an `unstable` status confirms it.
+    bool predictedUnstable = false;
 
     double maxRelativeError() const;      ///< Largest of maxRelError (NaN if not measured).
     double maxDisplacementError() const;  ///< Largest of the U2, U3, U absolute errors [m].
+    bool unstableAsPredicted() const { return predictedUnstable && status == BenchStatus::Unstable; }
 };
 
 /// The CSV header line (no newline).
 std::string benchCsvHeader();
 
 /// The whole file: header and one line per record; NaN fields are empty, text fields quoted
-/// when they hold a comma, quote or newline.
-std::string benchCsv(const std::vector<BenchRecord>& records);
+/// when they hold a comma, quote or newline. `comments` ("# …\n" lines, csvComments of the
+/// provenance) go before the header.
+std::string benchCsv(const std::vector<BenchRecord>& records, const std::string& comments = "");
 
 }  // namespace rfem::studies

@@ -1,4 +1,5 @@
-// Tip traces as CSV: header `t,U2,U3,theta,U,kinetic,elastic`, one row per output sample.
+// Tip traces as CSV: `# ` comment lines (the provenance, provenance.hpp), the header
+// `t,U2,U3,theta,U,kinetic,elastic`, one row per output sample.
 #pragma once
 
 #include <string>
@@ -11,7 +12,8 @@ namespace rfem::studies {
 
 /// CSV text of a run. A run that did not reach its end time gets a final comment line
 /// `# status: <status>: <message>` so that a reader sees the traces stop early and why.
-std::string traceCsv(const RunResult& result);
+/// `comments` ("# …\n" lines, csvComments(provenance)) go before the header.
+std::string traceCsv(const RunResult& result, const std::string& comments = "");
 
 /// The same text streamed to `path` as the samples come (RunControl::onSample), without
 /// keeping them: add() each sample, then finish() with the result (its status line) to put the
@@ -20,7 +22,8 @@ std::string traceCsv(const RunResult& result);
 /// saying why they stop (if it fits); other failures throw std::runtime_error.
 class TraceCsvWriter {
 public:
-    explicit TraceCsvWriter(const std::string& path, WriteCall writeCall = {});
+    /// `comments` ("# …\n" lines, csvComments(provenance)) are written before the header.
+    explicit TraceCsvWriter(const std::string& path, WriteCall writeCall = {}, const std::string& comments = "");
     /// False once a write has failed: the row is not written, nor any after it.
     bool add(const Sample& sample);
     void finish(const RunResult& result);
