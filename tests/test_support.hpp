@@ -22,7 +22,7 @@ inline Method methodNamed(const std::string& name) {
 
 inline std::string scenePath(const std::string& name) { return std::string(RFEM_SCENES_DIR) + "/" + name; }
 
-/// The paper's two-segment link (MODEL.md §6).
+/// The paper's two-segment link (docs/model.md §6).
 inline std::vector<Segment> paperSegments() {
     Segment s1, s2;
     s1.length = 8.0 / 3.0;

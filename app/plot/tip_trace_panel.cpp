@@ -22,7 +22,7 @@ void drawTipTracePanel(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight,
         const std::vector<double>* values;
         ImU32 color;
     };
-    // names as in MODEL.md §5; ASCII only, the default font has no Greek
+    // names as in docs/model.md §5; ASCII only, the default font has no Greek
     const Chart charts[] = {
         {"U2 = -u1", "U2 [m]", "m", &traces.U2, IM_COL32(90, 170, 255, 255)},
         {"U3 = -u2", "U3 [m]", "m", &traces.U3, IM_COL32(255, 140, 70, 255)},

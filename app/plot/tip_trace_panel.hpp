@@ -1,4 +1,4 @@
-// The tip-trace panel: U2, U3, θ and U against t (MODEL.md §5) as four charts of drawTracePlot
+// The tip-trace panel: U2, U3, θ and U against t (docs/model.md §5) as four charts of drawTracePlot
 // (2×2 on wide panels, else stacked), with a title and a time cursor. Used by the viewer and `rfem snapshot --plot`.
 #pragma once
 

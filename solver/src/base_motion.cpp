@@ -1,4 +1,4 @@
-// A0(t) and its exact derivatives from a Denavit–Hartenberg chain (MODEL.md §3).
+// A0(t) and its exact derivatives from a Denavit–Hartenberg chain (docs/model.md §3).
 #include <cmath>
 
 #include "rfem/base_motion.hpp"

@@ -1,4 +1,4 @@
-// Generalised forces of one SDE, (32)–(35) of the paper (MODEL.md §4).
+// Generalised forces of one SDE, (32)–(35) of the paper (docs/model.md §4).
 //
 // The SDE point, as a point of RFE i ∈ {l, p}, is linearised (34): x^e = u + η + x + φ × η, so
 // Δx = (x_p + φ_p × η_p) − (x_l + φ_l × η_l) and Δφ = φ_p − φ_l. The forces use the derivatives

@@ -96,7 +96,7 @@ void diagnoseDivergence(const Model& model, const SolverOptions& options, const 
                    "has no restoring force (try model.variant = \"nonlinear\").";
         result.cause = FailureCause::PhysicalInstability;
     } else if (model.variant() == Variant::Linear) {
-        msg << "Suspected cause: the linear variant omits the stiffening Ω(q) of large deflections.";
+        msg << "Suspected cause: the linear variant omits Ω(q), the coupling of axial (centrifugal) force with rotation that stiffens a spinning link.";
     }
     result.message = msg.str();
 }

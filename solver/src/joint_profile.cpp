@@ -1,4 +1,4 @@
-// Joint profiles ψ(t) of the base chain with exact derivatives (MODEL.md §3 and §6).
+// Joint profiles ψ(t) of the base chain with exact derivatives (docs/model.md §3 and §6).
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Kinetic terms of one RFE by the closed forms (20)–(22) of the paper, which avoid the traces
-// tr(S_pq U), 2 tr(S_pq V), tr(S_pq W), tr(S_p0 W) (MODEL.md §4; tests check the equality).
+// tr(S_pq U), 2 tr(S_pq V), tr(S_pq W), tr(S_p0 W) (docs/model.md §4; tests check the equality).
 #include "rfem/model.hpp"
 
 namespace rfem {

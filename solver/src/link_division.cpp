@@ -1,5 +1,5 @@
 // Primary division (RFEs with half-length end elements) and secondary division (SDE springs),
-// integrated exactly over segments (MODEL.md §2).
+// integrated exactly over segments (docs/model.md §2).
 #include "rfem/link.hpp"
 
 #include <cmath>

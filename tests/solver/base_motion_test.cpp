@@ -1,4 +1,4 @@
-// Base motion (MODEL.md §3): A0, Ȧ0, Ä0 of DH chains against finite differences in time, the
+// Base motion (docs/model.md §3): A0, Ȧ0, Ä0 of DH chains against finite differences in time, the
 // paper's closed form (39), Craig's modified DH transform as a product of elementary motions,
 // and the joint frames used for drawing.
 #include <gtest/gtest.h>
@@ -156,7 +156,7 @@ TEST(BaseMotion, PoseIsProductOfCraigTransforms) {
     }
 }
 
-// The paper's manipulator (Table 1 with ³_rT of MODEL.md §3, L1 = L2 = 2) reproduces (39),
+// The paper's manipulator (Table 1 with ³_rT of docs/model.md §3, L1 = L2 = 2) reproduces (39),
 // with the (3,4) entry sψ2·L2, for random ψ.
 TEST(BaseMotion, PaperManipulatorReproducesEquation39) {
     const double L1 = 2.0, L2 = 2.0;
@@ -225,7 +225,7 @@ TEST(BaseMotion, DhTransformIsCraigModifiedWithDerivatives) {
     }
 }
 
-// MODEL.md §3 writes (1) out entry by entry; check it for one hand-picked rotary joint.
+// docs/model.md §3 writes (1) out entry by entry; check it for one hand-picked rotary joint.
 TEST(BaseMotion, DhTransformMatchesWrittenOutMatrix) {
     DhJoint j;
     j.a = 0.7, j.alpha = 0.4, j.d = -0.3, j.theta = 0.2;

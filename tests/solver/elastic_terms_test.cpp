@@ -1,6 +1,6 @@
 // Elastic terms (31)–(36): the SDE forces against an independent, component-by-component
 // evaluation of (32)–(35) as printed, (35) against finite differences of the exact positions
-// (30) (corrected, MODEL.md §4), the split into K q (symmetric) and Ω(q) (quadratic), and the
+// (30) (corrected, docs/model.md §4), the split into K q (symmetric) and Ω(q) (quadratic), and the
 // analytic tangent against finite differences.
 #include <gtest/gtest.h>
 
@@ -37,7 +37,7 @@ Eigen::Matrix3d printedDerivatives(const double* q, const std::array<double, 3>&
     return d;
 }
 
-// Exact position (30) with the corrections of MODEL.md §4, constant parts dropped.
+// Exact position (30) with the corrections of docs/model.md §4, constant parts dropped.
 Eigen::Vector3d exactPoint(const double* q, const std::array<double, 3>& e) {
     const double c1 = std::cos(q[3]), s1 = std::sin(q[3]), c2 = std::cos(q[4]), s2 = std::sin(q[4]);
     const double c3 = std::cos(q[5]), s3 = std::sin(q[5]);

@@ -1,4 +1,4 @@
-// Natural frequencies (MODEL.md §7): the RFEM cantilever converges to Euler–Bernoulli from
+// Natural frequencies (docs/model.md §7): the RFEM cantilever converges to Euler–Bernoulli from
 // above with order 2 in n; the paper's stepped link has a converging spectrum too.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Joint profiles ψ(t) (MODEL.md §3, §6): derivatives against finite differences, smoothness at
+// Joint profiles ψ(t) (docs/model.md §3, §6): derivatives against finite differences, smoothness at
 // the ends of the maneuver and at knots, the paper's WI and WII formulas, and validation.
 #include <gtest/gtest.h>
 
@@ -101,7 +101,7 @@ TEST(JointProfile, CycloidalAndSpinUpAreC2AtStartAndEnd) {
     }
 }
 
-// WI (MODEL.md §6): ψ = a at t ≤ 0, (a+b)/2 with peak rate 2(b−a)/T at T/2, b at T and after.
+// WI (docs/model.md §6): ψ = a at t ≤ 0, (a+b)/2 with peak rate 2(b−a)/T at T/2, b at T and after.
 TEST(JointProfile, CycloidalDeploymentKeyValues) {
     const double a = kPi, b = kPi / 4, T = 15.0;
     const JointProfile p = cycloidal(a, b, 0.0, T);
@@ -135,7 +135,7 @@ TEST(JointProfile, CycloidalMatchesPaperFormula) {
     }
 }
 
-// WII (MODEL.md §6): ψ = (Ω/T)[t²/2 + (T/2π)²(cos(2πt/T) − 1)] on [0, T], Ωt − ΩT/2 after;
+// WII (docs/model.md §6): ψ = (Ω/T)[t²/2 + (T/2π)²(cos(2πt/T) − 1)] on [0, T], Ωt − ΩT/2 after;
 // so ψ(T) = ΩT/2 and the rate reaches Ω at T and stays there.
 TEST(JointProfile, SpinUpMatchesPaperFormula) {
     const double W = 6.0, T = 15.0;

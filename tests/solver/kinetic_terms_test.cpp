@@ -1,4 +1,4 @@
-// Kinetic terms of one RFE (MODEL.md §4): the closed forms (20)–(22) of kineticBlock against the
+// Kinetic terms of one RFE (docs/model.md §4): the closed forms (20)–(22) of kineticBlock against the
 // trace definitions M_pq = tr(S_pq U), B_pq = 2 tr(S_pq V), C_pq = tr(S_pq W), F_p = tr(S_p0 W),
 // and, independently, against Lagrange's equations of the kinetic energy ½ tr(Ḃ H Ḃᵀ) by
 // finite differences.

@@ -1,4 +1,4 @@
-// Division of the link into RFEs and SDEs (MODEL.md §2): the paper's Tables 2 and 3 (as
+// Division of the link into RFEs and SDEs (docs/model.md §2): the paper's Tables 2 and 3 (as
 // corrected), conservation of mass, centre and second moment for any n, flexibilities that add
 // up in series, SDE offsets η, and rejection of bad input.
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ std::vector<Segment> threeSegments() {
     return segs;
 }
 
-// Table 2 of the paper as corrected in MODEL.md §2, for n = 3k on the paper's link (B2 = 2B1).
+// Table 2 of the paper as corrected in docs/model.md §2, for n = 3k on the paper's link (B2 = 2B1).
 void checkTable2(int k) {
     const std::vector<Segment> segs = test::paperSegments();
     const int n = 3 * k;
@@ -176,7 +176,7 @@ TEST(LinkDivision, ElementSpanningSegmentBoundary) {
     expectRel(el.h2, r * (segs[0].J1 * (b - a) + segs[1].J1 * (c - b)), 1e-12, "h2");
 }
 
-// Table 3 as corrected in MODEL.md §2, n = 6: SDEs 1..k in segment 1, k+1..n in segment 2.
+// Table 3 as corrected in docs/model.md §2, n = 6: SDEs 1..k in segment 1, k+1..n in segment 2.
 TEST(LinkDivision, PaperTable3ForSixElements) {
     const std::vector<Segment> segs = test::paperSegments();
     const int n = 6, k = 2;

@@ -1,7 +1,7 @@
 // A uniform cantilever spinning at a constant rate Ω about an axis through its root,
 // perpendicular to it (hub radius 0), linearised about its steady deformed state:
 // - the nonlinear variant reproduces the flapwise frequencies of Wright et al. / Hodges &
-//   Rutkowski (MODEL.md §7), which rise with Ω through the centrifugal tension;
+//   Rutkowski (docs/model.md §7), which rise with Ω through the centrifugal tension;
 // - the linear variant lacks that stiffening: in the plane of rotation it softens and, once Ω
 //   exceeds the first in-plane frequency, has a positive real eigenvalue (it diverges).
 #include <gtest/gtest.h>
@@ -155,7 +155,7 @@ namespace rfem {
 namespace {
 
 // Centrifugal elongation of a uniform beam spinning about an axis through its root: the tip
-// moves out by ρ Ω² L³ / (3E) as n grows (MODEL.md §7), here within 0.5% at n = 20 and closer
+// moves out by ρ Ω² L³ / (3E) as n grows (docs/model.md §7), here within 0.5% at n = 20 and closer
 // at n = 40.
 TEST(RotatingBeam, CentrifugalElongationApproachesBeamTheory) {
     const Segment s = test::uniformSegment(kLength);

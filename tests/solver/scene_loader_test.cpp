@@ -108,7 +108,7 @@ void expectRoundTrip(const Scene& s) {
     expectSameScene(back, s);
 }
 
-// The paper's link (MODEL.md §6), with the example's material written out.
+// The paper's link (docs/model.md §6), with the example's material written out.
 void expectPaperLink(const ModelDefinition& m) {
     ASSERT_EQ(m.segments.size(), 2u);
     const std::vector<Segment> expected = test::paperSegments();
@@ -129,7 +129,7 @@ void expectPaperLink(const ModelDefinition& m) {
     EXPECT_EQ(m.rayleigh.beta, 0.0);
 }
 
-// The manipulator of MODEL.md §3: (a, α, d) = (0, 0, 0), (2, π/2, 0), (2, 3π/2, 0), rotary, θ = ψ.
+// The manipulator of docs/model.md §3: (a, α, d) = (0, 0, 0), (2, π/2, 0), (2, 3π/2, 0), rotary, θ = ψ.
 void expectPaperManipulator(const BaseChain& b) {
     ASSERT_EQ(b.joints.size(), 3u);
     const double a[3] = {0.0, 2.0, 2.0}, alpha[3] = {0.0, kPi / 2, 3 * kPi / 2};

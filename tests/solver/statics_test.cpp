@@ -1,4 +1,4 @@
-// Statics of a clamped uniform segment (MODEL.md §7): the half-length end RFEs make the RFEM
+// Statics of a clamped uniform segment (docs/model.md §7): the half-length end RFEs make the RFEM
 // answers exact for a tip force (bending + shear), a tip moment, an axial force and a torque.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The prescribed motion of the base frame {r} (MODEL.md §3): a Denavit–Hartenberg chain in
+// The prescribed motion of the base frame {r} (docs/model.md §3): a Denavit–Hartenberg chain in
 // Craig's modified convention whose joint variables follow prescribed profiles ψ_j(t), and a
 // fixed transform from the last joint frame to {r}. A0, Ȧ0, Ä0 are exact (no differencing).
 #pragma once
@@ -67,7 +67,7 @@ struct BasePose {
     Eigen::Matrix4d A0ddot = Eigen::Matrix4d::Zero();    ///< Ä0 [1/s², m/s²].
 };
 
-/// Craig's modified DH transform (MODEL.md §3) and its first two derivatives with respect to
+/// Craig's modified DH transform (docs/model.md §3) and its first two derivatives with respect to
 /// the joint variable (θ for rotary, d for sliding).
 struct DhTransform {
     Eigen::Matrix4d T, dT, ddT;

@@ -1,4 +1,4 @@
-// The flexible link and its division into rigid finite elements (MODEL.md §2).
+// The flexible link and its division into rigid finite elements (docs/model.md §2).
 //
 // A link is a chain of segments along axis 3 of the base frame {r}, from x3 = 0 (the clamped
 // end) to L. It is cut into n + 1 rigid finite elements (RFE 0 is clamped to the base and has
@@ -12,7 +12,7 @@ namespace rfem {
 
 /// One segment of the link: a prismatic beam piece. SI units throughout. The defaults are those
 /// of a scene file; the keys a file must give (length, E, G, rho, F, J1, J2, kappa) hold the
-/// example's values (MODEL.md §6, segment 1).
+/// example's values (docs/model.md §6, segment 1).
 struct Segment {
     double length = 1.0;          ///< B, segment length along axis 3 [m]. Example: 8/3.
     double E = 6.8950e10;         ///< Young's modulus [Pa].
@@ -28,7 +28,7 @@ struct Segment {
     double retardation = 0.0;     ///< Kelvin–Voigt material damping time τ [s]: damper = τ·spring.
 };
 
-/// Mass parameters of one RFE in its principal central frame (MODEL.md §2, paper (14)).
+/// Mass parameters of one RFE in its principal central frame (docs/model.md §2, paper (14)).
 struct RigidElement {
     double x3begin = 0.0;  ///< Start of the element along axis 3 [m].
     double x3end = 0.0;    ///< End of the element along axis 3 [m].
@@ -39,7 +39,7 @@ struct RigidElement {
     double m = 0.0;        ///< Mass h4 [kg].
 };
 
-/// One spring-damping element joining RFE l = i − 1 and RFE p = i (MODEL.md §2).
+/// One spring-damping element joining RFE l = i − 1 and RFE p = i (docs/model.md §2).
 struct SpringDampingElement {
     double x3e = 0.0;                    ///< Position along axis 3 [m].
     std::array<double, 3> etaL{};        ///< SDE point relative to the centre of RFE l [m].
@@ -59,7 +59,7 @@ struct LinkDivision {
     std::vector<SpringDampingElement> springs;  ///< springs[i−1] is SDE i, joining RFE i−1 and i.
 };
 
-/// Cuts the link into RFEs and SDEs by the general rules of MODEL.md §2: mass parameters
+/// Cuts the link into RFEs and SDEs by the general rules of docs/model.md §2: mass parameters
 /// integrated piece by piece over segments, spring pieces spanning segment boundaries combined
 /// in series. Throws std::invalid_argument for n < 0 or an empty or non-physical segment list.
 LinkDivision divideLink(const std::vector<Segment>& segments, int n);

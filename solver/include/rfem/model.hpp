@@ -1,4 +1,4 @@
-// The equations of motion (38) of MODEL.md §4 for a flexible link on a moving base:
+// The equations of motion (38) of docs/model.md §4 for a flexible link on a moving base:
 //   M q̈ + (B(t) + L) q̇ + (C(t) + K) q + F(t) + Ω(q) = Q.
 // A Model is compiled once from a ModelDefinition and never changes; all state (t, q, q̇) is
 // passed in. Every member function is const and thread-safe.
@@ -14,10 +14,10 @@
 
 namespace rfem {
 
-/// The paper's special cases of (38) (MODEL.md §4).
+/// The paper's special cases of (38) (docs/model.md §4).
 enum class Variant {
     StaticLinear,     ///< B = C = 0, F = 0, Ω = 0: vibrations about static equilibrium.
-    StaticNonlinear,  ///< B = C = 0, F = 0: large deflections about static equilibrium.
+    StaticNonlinear,  ///< B = C = 0, F = 0, with Ω: the axial-force coupling (docs/model.md §4), no shortening.
     Linear,           ///< Moving base, Ω = 0.
     Nonlinear,        ///< All terms (the paper's results).
     Rigid,            ///< n = 0: the link moves rigidly with the base.
@@ -54,7 +54,7 @@ bool parseSdeRotation(const std::string& name, SdeRotation& out);
 /// The spellings of every measure, the default first.
 std::vector<std::string> sdeRotationNames();
 
-/// Rayleigh damping αM + βK, added to the SDE dampers of the segments (MODEL.md §4).
+/// Rayleigh damping αM + βK, added to the SDE dampers of the segments (docs/model.md §4).
 struct RayleighDamping {
     double alpha = 0.0;  ///< Mass-proportional coefficient α [1/s]. Typical: 0.
     double beta = 0.0;   ///< Stiffness-proportional coefficient β [s]. Typical: 1e-4.
@@ -120,7 +120,7 @@ Eigen::Matrix<double, 12, 12> sdeTangent(const SpringDampingElement& sde,
                                          const std::array<double, 3>& k, const double* qL,
                                          const double* qP, bool withOmega);
 
-/// Tip displacement reported as in the paper's figures (MODEL.md §5).
+/// Tip displacement reported as in the paper's figures (docs/model.md §5).
 struct TipDisplacement {
     double U2 = 0.0;     ///< −u1 [m].
     double U3 = 0.0;     ///< −u2 [m].
