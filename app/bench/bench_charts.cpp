@@ -18,7 +18,10 @@ const ImU32 kCaption = IM_COL32(150, 155, 165, 255);
 void drawCaption(ImDrawList* d, ImVec2 size, const std::string& caption) {
     if (caption.empty()) return;
     const float font = ImGui::GetFontSize();
-    d->AddText(ImVec2(0.5f * font, size.y - 1.3f * font), kCaption, caption.c_str());
+    // elided at the end when wider than the image (the PNG's text chunks hold it whole)
+    std::string text = caption;
+    while (text.size() > 4 && ImGui::CalcTextSize(text.c_str()).x > size.x - font) text = text.substr(0, text.size() - 4) + "...";
+    d->AddText(ImVec2(0.5f * font, size.y - 1.3f * font), kCaption, text.c_str());
 }
 
 // Families in order of first appearance: their colours stay the same across panels.
@@ -43,7 +46,7 @@ render::RgbaImage workPrecisionChart(const std::vector<BenchRecord>& records, co
         const double floor = k < floors.size() && floors[k] > 0 ? floors[k] : 0.0;
         if (floor > 0) {
             panel.floorY = floors[k];
-            panel.floorLabel = "reference floor (100x its error): below, errors are not resolved";
+            panel.floorLabel = "reference floor (100x its error): smaller errors are not resolved";
             yLo = std::min(yLo, floors[k] / 3);  // room below: the floor line and the runs on it show
         }
         panel.title = title + ", n = " + std::to_string(n);

@@ -156,7 +156,8 @@ void drawLogLogChart(ImDrawList* d, ImVec2 topLeft, ImVec2 bottomRight, const Lo
         for (float x = min.x; x < max.x; x += 2 * dash)
             d->AddLine(ImVec2(x, y), ImVec2(std::min(x + dash, max.x), y), kFloor, 1.5f);
         const ImVec2 size = ImGui::CalcTextSize(chart.floorLabel.c_str());
-        d->AddText(ImVec2(max.x - size.x - 0.4f * font, y - size.y - 0.1f * font), kFloor, chart.floorLabel.c_str());
+        // below the line: nothing is drawn there (runs below the floor sit on it)
+        d->AddText(ImVec2(max.x - size.x - 0.4f * font, y + 0.5f * font), kFloor, chart.floorLabel.c_str());
     }
     d->AddRect(min, max, kFrame);
     bool anyFailed = false, anyPredicted = false;

@@ -112,7 +112,8 @@ std::vector<std::pair<std::string, std::string>> pngText(const Provenance& p) {
 std::string caption(const Provenance& p) {
     std::string out = p.program;
     // ASCII: the charts' font has no other glyphs
-    if (!p.scenePath.empty()) out += " | " + p.scenePath;
+    // the file's name: the caption must fit under a chart (the text chunks hold the whole path)
+    if (!p.scenePath.empty()) out += " | " + p.scenePath.substr(p.scenePath.find_last_of('/') + 1);
     if (!p.sceneSha256.empty()) out += " (sha256 " + p.sceneSha256.substr(0, 12) + ")";
     out += " | " + (p.overrides.empty() ? std::string("no overrides") : joined(p.overrides, ", "));
     return out;

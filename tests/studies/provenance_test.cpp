@@ -70,7 +70,7 @@ TEST(Provenance, RecordsVersionSceneHashOverridesAndSettings) {
     EXPECT_EQ(all[4], "# setting: title = \"" + scene.title + "\"");
 
     const std::string c = caption(p);
-    EXPECT_EQ(c, p.program + " | " + path + " (sha256 " + p.sceneSha256.substr(0, 12) + ") | beam.n = 12, solver.dt = 0.01");
+    EXPECT_EQ(c, p.program + " | spinup.toml (sha256 " + p.sceneSha256.substr(0, 12) + ") | beam.n = 12, solver.dt = 0.01");
     for (char ch : c) EXPECT_LT(static_cast<unsigned char>(ch), 128u) << c;  // the chart font is ASCII
 }
 

@@ -47,8 +47,8 @@ std::string csvComments(const Provenance& provenance);
 /// "rfem:overrides", "rfem:settings" (the settings one per line).
 std::vector<std::pair<std::string, std::string>> pngText(const Provenance& provenance);
 
-/// One short ASCII line for a chart's caption:
-/// "rfem 0.1.0 | scenes/spinup.toml (sha256 5f3c1a2b9d0e) | beam.n = 12" (or "no overrides").
+/// One short ASCII line for a chart's caption, with the scene file's name (not its path):
+/// "rfem 0.1.0 | spinup.toml (sha256 5f3c1a2b9d0e) | beam.n = 12" (or "no overrides").
 std::string caption(const Provenance& provenance);
 
 }  // namespace rfem::studies
