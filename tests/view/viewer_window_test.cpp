@@ -5,9 +5,12 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "render/png_image.hpp"
+#include "render/png_text.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -54,6 +57,13 @@ TEST(ViewerWindow, ScreenshotShowsTheArmTheTracesAndTheEditor) {
     EXPECT_GT(countNear(image, 0, 520, 1120, 860, 90, 170, 255, 40), 200) << "the U2 curve in the traces panel";
     EXPECT_GT(countNear(image, 0, 520, 1120, 860, 255, 140, 70, 40), 200) << "the U3 curve in the traces panel";
     EXPECT_GT(countNear(image, 1120, 500, 1600, 870, 120, 200, 255, 40), 100) << "psi(t) in the profile editor";
+    // the screenshot's provenance text chunks: the scene it was opened from
+    std::ifstream in(shot, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const rfem::render::PngText text = rfem::render::readPngText(bytes);
+    ASSERT_GE(text.size(), 2u);
+    EXPECT_EQ(text[0].first, "Software");
+    EXPECT_EQ(text[1], (std::pair<std::string, std::string>{"rfem:scene", rfem::test::scenePath("spinup.toml")}));
 }
 
 }  // namespace
