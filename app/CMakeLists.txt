@@ -28,7 +28,7 @@ if(NOT RFEM_BUILD_GRAPHICS)
 endif()
 
 # Offscreen pictures (OSMesa): the 3D view and the ImGui tip-trace panel.
-add_library(rfem_offscreen STATIC offscreen_images.cpp)
+add_library(rfem_offscreen STATIC offscreen_images.cpp video/video_encoder.cpp)
 target_include_directories(rfem_offscreen PUBLIC .)
 target_link_libraries(rfem_offscreen PUBLIC rfem_renderer rfem_headless rfem_plot rfem_imgui_opengl3
                                      PRIVATE rfem_warnings)

@@ -33,7 +33,11 @@ CommandLine::CommandLine() {
     snapshotCmd = app.add_subcommand(
         "snapshot", "Render the manipulator (or the tip traces) at a time into a PNG, offscreen (no display)");
     snapshotCmd->add_option("scene", snapshot.scenePath, "Scene file (TOML)")->required();
-    snapshotCmd->add_option("-o,--output", snapshot.outputPath, "PNG file; a sequence writes NAME_0000.png, ...")->required();
+    snapshotCmd->add_option("-o,--output", snapshot.outputPath, "PNG file; a sequence writes NAME_0000.png, ...");
+    snapshotCmd->add_option("--video", snapshot.videoPath,
+                            "Instead of PNGs: a video (.mp4 or .gif) of the frames of --every, encoded by ffmpeg at "
+                            "1/DT frames per second");
+    snapshotCmd->add_option("--size", snapshot.size, "Image size WxH [px], e.g. 640x360 (sets --width and --height)");
     snapshotCmd->add_option("--time", snapshot.time, "Time to show [s]; with --every, the last time");
     snapshotCmd->add_option("--times", snapshot.timesList, "Times to show [s], comma separated: a numbered sequence");
     snapshotCmd->add_option("--every", snapshot.every, "Show every DT [s] from 0 to --time (or the scene's end)");
@@ -43,6 +47,15 @@ CommandLine::CommandLine() {
                         "Preset (" + render::cameraPresetNames() +
                             ") or az,el,dist in degrees, degrees, metres (dist 0: frame the arm)")
         ->capture_default_str();
+    snapshotCmd->add_option("--frame", snapshot.frame,
+                        "Frame the camera rides in: 0 (fixed), r (the base frame {r}, co-rotating: a spinning link "
+                        "stands still) or tip (follows the drawn tip)")
+        ->capture_default_str();
+    snapshotCmd->add_option("--color", snapshot.color,
+                            "Colour the link by a field from the SDE forces: bending (moment), twist, axial (force), "
+                            "energy (SDE strain energy), or none (RFEs in alternating colours)")
+        ->capture_default_str();
+    snapshotCmd->add_option("--trail", snapshot.trail, "Seconds of the tip's fading trail (0: none)")->capture_default_str();
     snapshotCmd->add_option("--magnify", snapshot.magnify, "Deformation scale in the picture: a number (1: true scale) or auto (up to 10, tip moved at most L/10)")
         ->capture_default_str();
     snapshotCmd->add_flag("--plot", snapshot.plot, "Render the tip traces U2, U3, theta, U up to T instead of the 3D view");

@@ -68,13 +68,16 @@ void OffscreenImages::drawImGuiFrame(const std::function<void(ImDrawList*, ImVec
 }
 
 render::RgbaImage OffscreenImages::scene(const render::DrawList& list, const render::Camera& camera,
-                                         const render::RenderOptions& options, const std::string& caption) {
+                                         const render::RenderOptions& options, const std::string& caption,
+                                         const std::function<void(ImDrawList*, ImVec2)>& overlay) {
     State& s = *state_;
     if (!s.renderer) s.renderer = std::make_unique<render::Renderer>();
     s.context.bindRenderTarget();
     s.renderer->draw(list, camera, {0, 0, width(), height()}, options);
-    if (!caption.empty())
-        drawImGuiFrame([&](ImDrawList* drawList, ImVec2) {
+    if (!caption.empty() || overlay)
+        drawImGuiFrame([&](ImDrawList* drawList, ImVec2 displaySize) {
+            if (overlay) overlay(drawList, displaySize);
+            if (caption.empty()) return;
             const float font = ImGui::GetFontSize();
             const ImVec2 at(0.6f * font, 0.4f * font);
             const ImVec2 size = ImGui::CalcTextSize(caption.c_str());

@@ -25,8 +25,10 @@ public:
     int height() const;
 
     /// The 3D view of `list` from `camera`, with `caption` (ASCII) in the top-left corner.
+    /// `overlay(drawList, displaySize)`, if given, draws over it (e.g. a colour bar).
     render::RgbaImage scene(const render::DrawList& list, const render::Camera& camera,
-                            const render::RenderOptions& options = {}, const std::string& caption = "");
+                            const render::RenderOptions& options = {}, const std::string& caption = "",
+                            const std::function<void(ImDrawList*, ImVec2)>& overlay = {});
 
     /// The tip-trace panel through Dear ImGui's OpenGL3 backend (its own ImGui context).
     render::RgbaImage tracePanel(const plot::TipTraces& traces, const plot::TipPanelOptions& options);

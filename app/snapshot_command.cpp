@@ -8,12 +8,18 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "rfem/studies/atomic_file.hpp"
 #include "offscreen_images.hpp"
+#include "video/video_encoder.hpp"
+#include "render/camera_frames.hpp"
 #include "render/camera_framing.hpp"
+#include "render/link_fields.hpp"
+#include "plot/color_bar.hpp"
 #include "render/manipulator_draw_list.hpp"
+#include "rfem/base_motion.hpp"
 #include "rfem/preflight.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/trace_csv.hpp"
@@ -42,11 +48,12 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 // The caption of a 3D picture, as long as fits: ImGui's default font is 7 px a character.
 std::string captionFor(int width, const std::string& title, const std::string& time, double magnify,
-                       double sectionScale) {
-    char details[128], brief[64];
-    std::snprintf(details, sizeof details, "t = %s   deformation x%.3g, sections x%.3g", time.c_str(), magnify,
-                  sectionScale);
-    std::snprintf(brief, sizeof brief, "t = %s  x%.3g", time.c_str(), magnify);
+                       double sectionScale, render::CameraFrame frame) {
+    char details[160], brief[64];
+    std::snprintf(details, sizeof details, "t = %s   deformation x%.3g, sections x%.3g   camera in %s", time.c_str(),
+                  magnify, sectionScale, render::cameraFrameName(frame));
+    std::snprintf(brief, sizeof brief, "t = %s  x%.3g  camera %s", time.c_str(), magnify,
+                  frame == render::CameraFrame::Fixed ? "{0}" : frame == render::CameraFrame::Base ? "{r}" : "tip");
     const auto fits = [&](const std::string& text) { return 7 * static_cast<int>(text.size()) + 20 <= width; };
     const std::string full = title + "   " + details;
     if (fits(full)) return full;
@@ -99,8 +106,26 @@ std::vector<double> requestedTimes(const SnapshotCommandOptions& o, const Scene&
     return times;
 }
 
+// --size WxH into width and height.
+void applySize(SnapshotCommandOptions& o) {
+    if (o.size.empty()) return;
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &tail) != 2)
+        throw BadInput("--size must be WxH in pixels (e.g. 640x360), not '" + o.size + "'");
+    o.width = w, o.height = h;
+}
+
 void validate(const SnapshotCommandOptions& o) {
-    if (!endsWith(o.outputPath, ".png")) throw BadInput("the output must be a .png file, not '" + o.outputPath + "'");
+    if (o.outputPath.empty() == o.videoPath.empty())
+        throw BadInput("give either -o out.png (pictures) or --video out.mp4|out.gif (a video), not both or neither");
+    if (!o.videoPath.empty()) {
+        if (videoFormatOf(o.videoPath).empty())
+            throw BadInput("--video must name a .mp4 or .gif file, not '" + o.videoPath + "'");
+        if (!(o.every > 0.0)) throw BadInput("--video needs --every DT (the time between frames, 1/DT frames per second)");
+    } else if (!endsWith(o.outputPath, ".png")) {
+        throw BadInput("the output must be a .png file, not '" + o.outputPath + "'");
+    }
     if (o.width < 16 || o.width > 8192 || o.height < 16 || o.height > 8192)
         throw BadInput("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192");
     if (o.samples < 0 || o.samples > 16) throw BadInput("--samples must lie in 0..16");
@@ -203,6 +228,31 @@ double autoMagnify(const std::vector<const Sample*>& shown, double linkLength) {
     return largest * 10.0 <= limit ? 10.0 : std::max(1.0, limit / largest);
 }
 
+// The drawn tip over the `seconds` before t (at most some 120 points), as the frame shows it.
+std::vector<Eigen::Vector3d> tipTrail(const Model& model, const std::vector<Sample>& samples, double t, double seconds,
+                                      double magnify, render::CameraFrame frame) {
+    if (seconds <= 0.0) return {};
+    const auto first = std::lower_bound(samples.begin(), samples.end(), t - seconds,
+                                        [](const Sample& a, double time) { return a.t < time; });
+    const auto last = std::upper_bound(samples.begin(), samples.end(), t + 1e-12,
+                                       [](double time, const Sample& a) { return time < a.t; });
+    const long count = last - first;
+    if (count < 2) return {};
+    const long stride = std::max(1L, count / 120);
+    std::vector<render::TipPoint> tips;
+    for (long k = 0; k < count; k += stride) {
+        const Sample& s = first[k];
+        const std::vector<double> q = render::coordinatesOfState(model, s.y);
+        tips.push_back({s.t, render::drawnTip(model, s.t, q.data(), magnify)});
+    }
+    const Sample& end = *(last - 1);  // the trail reaches the tip drawn now
+    if (tips.back().t < end.t) {
+        const std::vector<double> q = render::coordinatesOfState(model, end.y);
+        tips.push_back({end.t, render::drawnTip(model, end.t, q.data(), magnify)});
+    }
+    return render::trailInFrame(frame, model, tips, evaluateBase(model.definition().base, t).A0);
+}
+
 }  // namespace
 
 std::string sequenceFileName(const std::string& outputPath, int index) {
@@ -212,19 +262,29 @@ std::string sequenceFileName(const std::string& outputPath, int index) {
     return stem + number + ".png";
 }
 
-int snapshotCommand(const SnapshotCommandOptions& options) {
+int snapshotCommand(const SnapshotCommandOptions& givenOptions) {
+    SnapshotCommandOptions options = givenOptions;
     Scene scene;
     std::vector<double> times;
     render::CameraSpec cameraSpec;
+    render::CameraFrame cameraFrame = render::CameraFrame::Fixed;
+    render::LinkField field = render::LinkField::None;
     double magnify = -1.0;  // < 0: automatic
     try {
+        applySize(options);
         validate(options);
-        checkOutputDirectory(options.outputPath);
+        checkOutputDirectory(options.videoPath.empty() ? options.outputPath : options.videoPath);
         scene = loadScene(options.scenePath, options.overrides);
         times = requestedTimes(options, scene);
         magnify = parseMagnify(options.magnify);
         const std::string cameraError = render::parseCameraSpec(options.camera, cameraSpec);
         if (!cameraError.empty()) throw BadInput(cameraError);
+        const std::string frameError = render::parseCameraFrame(options.frame, cameraFrame);
+        if (!frameError.empty()) throw BadInput("--frame: " + frameError);
+        const std::string fieldError = render::parseLinkField(options.color, field);
+        if (!fieldError.empty()) throw BadInput("--color: " + fieldError);
+        if (!std::isfinite(options.trail) || options.trail < 0.0 || options.trail > 1e4)
+            throw BadInput("--trail must lie in 0..10000 s");
     } catch (const std::exception& e) {  // SceneError or BadInput
         std::cerr << "rfem snapshot: " << e.what() << "\n";
         return 2;
@@ -258,6 +318,19 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
     const auto renderStart = std::chrono::steady_clock::now();
     double contextSeconds = 0.0;
     std::vector<render::RgbaImage> images;
+    std::unique_ptr<VideoEncoder> video;  // frames go to ffmpeg as they are drawn, not kept
+    try {
+        video = options.videoPath.empty() ? nullptr
+                                          : std::make_unique<VideoEncoder>(options.videoPath, options.width,
+                                                                           options.height, 1.0 / options.every);
+    } catch (const VideoError& e) {
+        std::cerr << "rfem snapshot: " << e.what() << "\n";
+        return 2;
+    }
+    const auto emit = [&](render::RgbaImage image) {
+        if (video) video->addFrame(image);
+        else images.push_back(std::move(image));
+    };
     try {
         OffscreenImages offscreen(options.width, options.height, options.samples);
         contextSeconds = secondsSince(renderStart);
@@ -269,33 +342,73 @@ int snapshotCommand(const SnapshotCommandOptions& options) {
                 panel.tEnd = std::max({scene.time.end, samples.back().t, t});
                 panel.showUpTo = t + 1e-9;
                 panel.cursor = t;
-                images.push_back(offscreen.tracePanel(traces, panel));
+                emit(offscreen.tracePanel(traces, panel));
             }
         } else {
             render::ManipulatorStyle style;
             style.magnify = magnify;
+            style.gridStep = 0.0;  // the grid follows the framed subject, in the camera's frame
             std::vector<render::ManipulatorDrawing> drawings;
-            render::Bounds subject;  // one framing for the whole sequence: the camera holds still
+            std::vector<std::vector<double>> fields;  // at the SDEs, per shown time
+            double fieldLo = 0.0, fieldHi = 0.0;      // one scale for the whole sequence
             for (double t : times) {
                 const Sample* s = &nearestSample(samples, t);
                 const std::vector<double> q = render::coordinatesOfState(model, s->y);
-                drawings.push_back(render::buildManipulatorDrawing(model, s->t, q.data(), style));
-                subject.add(render::boxBounds(drawings.back().list));
+                fields.push_back(render::sdeFieldValues(model, q.data(), field));
+                for (double v : fields.back()) fieldLo = std::min(fieldLo, v), fieldHi = std::max(fieldHi, v);
             }
+            if (!(fieldHi > fieldLo)) fieldHi = fieldLo + 1.0;
+            for (size_t k = 0; k < times.size(); ++k) {
+                const Sample* s = &nearestSample(samples, times[k]);
+                const std::vector<double> q = render::coordinatesOfState(model, s->y);
+                render::ManipulatorStyle shown = style;
+                if (field != render::LinkField::None) {
+                    shown.fieldAtSdes = &fields[k];
+                    shown.fieldLo = fieldLo, shown.fieldHi = fieldHi;
+                }
+                const std::vector<Eigen::Vector3d> trail = tipTrail(model, samples, s->t, options.trail, magnify, cameraFrame);
+                shown.tipTrail = &trail;
+                drawings.push_back(render::buildManipulatorDrawing(model, s->t, q.data(), shown));
+            }
+            // one framing for the whole sequence: the camera holds still in its frame
+            const render::Bounds subject = render::framingSubject(cameraFrame, drawings);
             const render::Camera camera =
                 render::frameCamera(cameraSpec, subject, static_cast<double>(options.width) / options.height);
             render::RenderOptions renderOptions;
             renderOptions.lit = !options.flat;
             for (size_t k = 0; k < drawings.size(); ++k) {
+                render::DrawList list =
+                    render::expressedIn(drawings[k].list, render::cameraFrameToWorld(cameraFrame, drawings[k]));
+                render::addFramedGrid(list, cameraFrame, subject, style.gridColor);
                 const std::string caption = captionFor(options.width, scene.title,
                                                        formatSeconds(nearestSample(samples, times[k]).t), magnify,
-                                                       style.sectionScale);
-                images.push_back(offscreen.scene(drawings[k].list, camera, renderOptions, caption));
+                                                       style.sectionScale, cameraFrame);
+                const auto colorBar = [&](ImDrawList* drawList, ImVec2 display) {
+                    if (field == render::LinkField::None) return;
+                    const float font = ImGui::GetFontSize();
+                    const float barHeight = std::min(0.3f * display.y, 12.0f * font);
+                    plot::drawColorBar(drawList, ImVec2(display.x - 0.6f * font, display.y - 0.6f * font),
+                                       ImVec2(0.9f * font, barHeight), render::linkFieldName(field),
+                                       render::linkFieldUnit(field), fieldLo, fieldHi,
+                                       [](double s, float* rgb) { render::fieldColor(s, 0.0, 1.0, rgb); });
+                };
+                emit(offscreen.scene(list, camera, renderOptions, caption, colorBar));
             }
         }
+        if (video) video->finish();
+    } catch (const VideoError& e) {
+        std::cerr << "rfem snapshot: " << e.what() << "\n";
+        return 5;
     } catch (const std::exception& e) {
         std::cerr << "rfem snapshot: cannot render: " << e.what() << "\n";
         return 4;
+    }
+    if (video) {
+        if (!options.quiet)
+            std::printf("wrote %s (%d frames, %dx%d, %.3g frames/s, deformation x%.3g) in %.3f s without the solve\n",
+                        options.videoPath.c_str(), video->frames(), options.width, options.height, 1.0 / options.every,
+                        magnify, secondsSince(renderStart));
+        return 0;
     }
 
     const double drawSeconds = secondsSince(renderStart) - contextSeconds;

@@ -15,8 +15,13 @@ struct SnapshotCommandOptions {
     double time = std::numeric_limits<double>::quiet_NaN();  ///< --time T [s]; NaN: not given.
     std::string timesList;               ///< --times "T1,T2,..." [s]: a numbered sequence.
     double every = 0.0;                  ///< --every DT [s]: 0, DT, 2DT, ... up to T (or the scene's end).
+    std::string videoPath;               ///< --video out.mp4|out.gif: the frames of --every as a video.
+    std::string size;                    ///< --size WxH: sets width and height.
     int width = 1280, height = 720;      ///< [px]
     std::string camera = "iso";          ///< A preset or "az,el,dist" (degrees, degrees, metres).
+    std::string color = "bending";       ///< The field the link is coloured by (link_fields.hpp), or "none".
+    double trail = 2.0;                  ///< Seconds of tip trail shown (0: none).
+    std::string frame = "0";             ///< The camera's frame: "0" fixed, "r" co-rotating {r}, "tip".
     /// Deformation scale in the picture: a number (1 is true scale) or "auto": the largest
     /// scale up to 10 at which the tip moves at most L/10 over the shown times, so that large
     /// deflections (WII's 0.35 m) are not exaggerated beyond recognition.
@@ -31,7 +36,7 @@ struct SnapshotCommandOptions {
 
 /// Exit status: 0 written, 2 bad input (scene, options, output path), 3 the integration
 /// failed before the last requested time, 4 rendering is not possible (no GL 3.3 by OSMesa).
-/// No image file is left half written.
+/// No image or video file is left half written; a video that ffmpeg could not make is 5.
 int snapshotCommand(const SnapshotCommandOptions& options);
 
 /// "out.png", 3 → "out_0003.png".

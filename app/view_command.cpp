@@ -38,14 +38,16 @@ void reportGlfwError(int code, const char* description) {
 struct FrameTimes {
     std::vector<double> seconds;  // work per frame, without waiting for the solver
     double uiSeconds = 0.0, sceneSeconds = 0.0, imguiSeconds = 0.0, swapSeconds = 0.0;  // sums per phase
-    void report(std::FILE* out) const {
+    void report(std::FILE* out, int frames) const {
         if (seconds.empty()) return;
         std::vector<double> sorted = seconds;
         std::sort(sorted.begin(), sorted.end());
         const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
         const double p95 = sorted[static_cast<std::size_t>(0.95 * static_cast<double>(sorted.size() - 1))];
-        std::fprintf(out, "rfem view: %zu frames, frame time mean %.2f ms, p95 %.2f ms, max %.2f ms\n", sorted.size(),
-                     1e3 * mean, 1e3 * p95, 1e3 * sorted.back());
+        std::fprintf(out,
+                     "rfem view: %d frames; frame time (without frame 0, which compiles the shaders) mean %.2f ms, "
+                     "p95 %.2f ms, max %.2f ms\n",
+                     frames, 1e3 * mean, 1e3 * p95, 1e3 * sorted.back());
         const double n = static_cast<double>(sorted.size());
         std::fprintf(out, "rfem view: mean per phase: UI %.2f ms, 3D %.2f ms, ImGui draw %.2f ms, swap %.2f ms\n",
                      1e3 * uiSeconds / n, 1e3 * sceneSeconds / n, 1e3 * imguiSeconds / n, 1e3 * swapSeconds / n);
@@ -124,6 +126,7 @@ int viewCommand(const ViewCommandOptions& options) {
         double last = glfwGetTime();
 
         // ---- 2. loop -------------------------------------------------------------------------
+        int framesDrawn = 0;
         for (int frame = 0; !glfwWindowShouldClose(window) && (options.frames == 0 || frame < options.frames); ++frame) {
             glfwPollEvents();
             const double now = glfwGetTime();
@@ -189,8 +192,13 @@ int viewCommand(const ViewCommandOptions& options) {
             state.frameSeconds = work;
             state.frameSecondsSmooth = frame == 0 ? work : 0.9 * state.frameSecondsSmooth + 0.1 * work;
             if (options.frames > 0 && frame > 0) frameTimes.seconds.push_back(work);  // frame 0 compiles shaders
+            ++framesDrawn;
         }
-        if (options.frames > 0) frameTimes.report(stdout);
+        if (options.frames > 0) {
+            frameTimes.report(stdout, framesDrawn);
+            std::printf("rfem view: layout: the model panel %s\n",
+                        app.state().modelPanelScrolls ? "needs scrolling" : "shows all of its content");
+        }
         // ---- 3. shutdown: the worker stops first (end of this scope), then ImGui and GLFW -----
     }
     ImGui_ImplOpenGL3_Shutdown();

@@ -2,7 +2,7 @@
 # profile edits and model checks. Built whenever the tests are, also with RFEM_BUILD_APP=OFF,
 # so that sanitizer builds (e.g. -DRFEM_SANITIZE=thread) can test the threads alone.
 # Pure pieces (no threads): model figures and warnings, profile edits, camera input.
-add_library(rfem_view_figures STATIC model_checks.cpp profile_editing.cpp orbit_camera_input.cpp)
+add_library(rfem_view_figures STATIC model_checks.cpp profile_editing.cpp orbit_camera_input.cpp text_wrap.cpp)
 target_include_directories(rfem_view_figures PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(rfem_view_figures PUBLIC rfem_solver PRIVATE rfem_warnings)
 

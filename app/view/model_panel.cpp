@@ -8,6 +8,7 @@
 #include "rfem/analysis.hpp"
 #include "rfem/validation.hpp"
 #include "view/model_checks.hpp"
+#include "view/text_wrap.hpp"
 
 namespace rfem::view {
 namespace {
@@ -125,7 +126,10 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
     }
     for (const std::string& warning : modelWarnings(scene, f, peakRotationRad)) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.25f, 1.0f));
-        ImGui::TextWrapped("warning: %s", warning.c_str());
+        // wrapped at spaces only: ImGui's wrapping would split "2.5 %" and "1e-3"
+        for (const std::string& line : wrapAtSpaces("warning: " + warning, ImGui::GetContentRegionAvail().x,
+                                                    [](const std::string& text) { return ImGui::CalcTextSize(text.c_str()).x; }))
+            ImGui::TextUnformatted(line.c_str());
         ImGui::PopStyleColor();
     }
     return changed;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace rfem::view {
@@ -43,21 +44,87 @@ JointProfile convertProfile(const JointProfile& profile, JointProfile::Kind kind
         case JointProfile::Kind::SpinUp:
             if (out.rate == 0.0) out.rate = 1.0;
             break;
-        case JointProfile::Kind::Keyframes: {
-            const double end = horizon > 0.0 ? horizon : 1.0;
-            out.times.clear();
-            out.values.clear();
-            out.velocities.clear();
-            out.accelerations.clear();
-            for (int k = 0; k < 5; ++k) {
-                const double t = end * k / 4.0;
-                out.times.push_back(t);
-                out.values.push_back(evaluateProfile(profile, t).value);
-            }
-            break;
-        }
+        case JointProfile::Kind::Keyframes: out = keyframesOf(profile, horizon); break;
     }
     return out;
+}
+
+ProfileDistance profileDistance(const JointProfile& a, const JointProfile& b, double horizon) {
+    ProfileDistance d;
+    const int count = 4000;
+    const double end = horizon > 0.0 ? horizon : 1.0;
+    for (int k = 0; k <= count; ++k) {
+        const double t = end * k / count;
+        const JointValue x = evaluateProfile(a, t), y = evaluateProfile(b, t);
+        d.value = std::max(d.value, std::abs(x.value - y.value));
+        d.velocity = std::max(d.velocity, std::abs(x.velocity - y.velocity));
+    }
+    return d;
+}
+
+JointProfile keyframesOf(const JointProfile& profile, double horizon, double tolerance) {
+    const double end = horizon > 0.0 ? horizon : 1.0;
+    // the knots must include where the profile is not smooth: its maneuver's start and end
+    std::vector<double> knots = {0.0, end};
+    if (profile.kind == JointProfile::Kind::Cycloidal || profile.kind == JointProfile::Kind::SpinUp)
+        for (double b : {profile.start, profile.start + profile.duration})
+            if (b > kMinKnotSpacing && b < end - kMinKnotSpacing) knots.push_back(b);
+    if (profile.kind == JointProfile::Kind::Keyframes)
+        for (double b : profile.times)
+            if (b > kMinKnotSpacing && b < end - kMinKnotSpacing) knots.push_back(b);
+    std::sort(knots.begin(), knots.end());
+
+    JointProfile out;
+    out.kind = JointProfile::Kind::Keyframes;
+    out.initial = evaluateProfile(profile, 0.0).value;
+    const auto setKnots = [&](const std::vector<double>& times) {
+        out.times = times;
+        out.values.clear(), out.velocities.clear(), out.accelerations.clear();
+        for (double t : times) {
+            const JointValue v = evaluateProfile(profile, t);
+            out.values.push_back(v.value), out.velocities.push_back(v.velocity), out.accelerations.push_back(v.acceleration);
+        }
+    };
+    // halve every interval whose Hermite strays beyond the tolerance, until none does
+    for (int pass = 0; pass < 30; ++pass) {
+        setKnots(knots);
+        std::vector<double> refined;
+        bool split = false;
+        for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+            refined.push_back(knots[i]);
+            const double a = knots[i], b = knots[i + 1];
+            double error = 0.0;
+            for (int k = 1; k < 16; ++k) {
+                const double t = a + (b - a) * k / 16.0;
+                const JointValue x = evaluateProfile(profile, t), y = evaluateProfile(out, t);
+                error = std::max({error, std::abs(x.value - y.value), std::abs(x.velocity - y.velocity)});
+            }
+            if (error > tolerance && b - a > 4.0 * kMinKnotSpacing) {
+                refined.push_back(0.5 * (a + b));
+                split = true;
+            }
+        }
+        refined.push_back(knots.back());
+        knots = refined;
+        if (!split) break;
+    }
+    setKnots(knots);
+    return out;
+}
+
+std::string describeConversion(const JointProfile& before, const JointProfile& after, double horizon) {
+    const ProfileDistance d = profileDistance(before, after, horizon);
+    const std::vector<std::string>& names = profileKindNames();
+    char text[200];
+    if (after.kind == JointProfile::Kind::Keyframes)
+        std::snprintf(text, sizeof text, "keyframes: %zu knots, within %.2g (value) and %.2g (rate) of the %s over %.3g s",
+                      after.times.size(), d.value, d.velocity,
+                      names[static_cast<std::size_t>(profileKindIndex(before.kind))].c_str(), horizon);
+    else
+        std::snprintf(text, sizeof text, "%s: differs from the %s by up to %.3g (value) and %.3g (rate) over %.3g s",
+                      names[static_cast<std::size_t>(profileKindIndex(after.kind))].c_str(),
+                      names[static_cast<std::size_t>(profileKindIndex(before.kind))].c_str(), d.value, d.velocity, horizon);
+    return text;
 }
 
 double dragKnot(JointProfile& p, int index, double t, double value) {

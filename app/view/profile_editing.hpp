@@ -15,8 +15,25 @@ int profileKindIndex(JointProfile::Kind kind);
 JointProfile::Kind profileKindAt(int index);
 
 /// The profile switched to `kind`, keeping what carries over: the current ψ(0) becomes
-/// `initial`; keyframes are sampled from the old profile at 5 knots over [0, horizon].
+/// `initial`; keyframes keep the motion (keyframesOf).
 JointProfile convertProfile(const JointProfile& profile, JointProfile::Kind kind, double horizon);
+
+/// How far one profile is from another over [0, horizon], sampled densely.
+struct ProfileDistance {
+    double value = 0.0;     ///< Largest |Δψ| [rad or m].
+    double velocity = 0.0;  ///< Largest |Δψ̇| [rad/s or m/s].
+};
+ProfileDistance profileDistance(const JointProfile& a, const JointProfile& b, double horizon);
+
+/// Keyframes that keep the motion of `profile` over [0, horizon]: knots at 0, the horizon and
+/// the profile's own breakpoints (start, start + duration), with its exact values, velocities
+/// and accelerations, intervals halved until the quintic Hermite between them stays within
+/// `tolerance` of ψ (and tolerance per second of ψ̇) — a steady spin stays a steady spin.
+JointProfile keyframesOf(const JointProfile& profile, double horizon, double tolerance = 1e-6);
+
+/// "keyframes: 9 knots, within 3.1e-08 rad and 2.2e-07 rad/s of the spin-up": what a
+/// conversion changed, for the editor to show.
+std::string describeConversion(const JointProfile& before, const JointProfile& after, double horizon);
 
 /// Smallest time between two knots a drag may leave [s].
 constexpr double kMinKnotSpacing = 1e-3;

@@ -143,14 +143,17 @@ bool drawProfileEditor(Scene& scene, ProfileEditorState& editor, double cursorTi
     int kind = profileKindIndex(profile.kind);
     const char* kinds = "constant\0cycloidal\0spin-up\0keyframes\0";
     if (ImGui::Combo("kind", &kind, kinds)) {
+        const JointProfile before = profile;
         profile = convertProfile(profile, profileKindAt(kind), horizon);
+        editor.conversionNote = describeConversion(before, profile, horizon);
         changed = true;
     }
+    if (!editor.conversionNote.empty()) ImGui::TextDisabled("%s", editor.conversionNote.c_str());
     changed |= drawParameters(profile);
 
     const ProfileCurves curves = sampleProfile(profile, 0.0, horizon, 300);
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float width = avail.x, height = std::max(avail.y, 320.0f);
+    const float width = avail.x, height = std::max(avail.y, 160.0f);  // fits below the model panel
     changed |= drawValuePlot(profile, j, editor, horizon, cursorTime, curves, ImVec2(width, 0.52f * height));
     // ψ̇ and ψ̈ side by side: each keeps the height its axis labels need
     const ImVec2 half(0.5f * width - 2.0f, 0.47f * height);

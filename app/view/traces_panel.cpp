@@ -45,7 +45,14 @@ void drawTracesPanel(ViewerState& state) {
         ImGui::Checkbox(q.label, &(panel.*q.shown));
         ImGui::SameLine();
     }
-    ImGui::Checkbox("previous run", &panel.showPrevious);
+    if (hasPreviousRun(state)) {
+        ImGui::Checkbox("previous run", &panel.showPrevious);
+    } else {  // nothing to overlay yet: not ticked, and not clickable
+        bool none = false;
+        ImGui::BeginDisabled();
+        ImGui::Checkbox("previous run", &none);
+        ImGui::EndDisabled();
+    }
     ImGui::SameLine();
     if (ImGui::Button("whole run")) panel.followFront = true;
     ImGui::SameLine();

@@ -9,8 +9,12 @@
 #include <thread>
 
 #include "rfem/studies/atomic_file.hpp"
+#include "render/camera_frames.hpp"
 #include "render/camera_framing.hpp"
+#include "plot/color_bar.hpp"
+#include "render/link_fields.hpp"
 #include "render/manipulator_draw_list.hpp"
+#include "rfem/base_motion.hpp"
 #include "rfem/studies/trace_csv.hpp"
 #include "view/model_panel.hpp"
 #include "view/orbit_camera_input.hpp"
@@ -42,11 +46,13 @@ ViewerApp::ViewerApp(SolverHandoff& handoff, const Scene& scene, const std::stri
     state_.handoff = &handoff;
     state_.editedScene = scene;
     state_.scenePath = scenePath;
-    // the editor opens on the first joint that moves: that is what a scene is about
+    // the editor opens on the first joint that moves: that is what a scene is about; and a
+    // moving base is watched from {r}, where the link's deflection stands out from its sweep
     const auto& joints = scene.model.base.joints;
     for (std::size_t j = 0; j < joints.size(); ++j)
         if (joints[j].profile.kind != JointProfile::Kind::Constant) {
             state_.profileEditor.selectedJoint = static_cast<int>(j);
+            state_.cameraFrame = render::CameraFrame::Base;
             break;
         }
     state_.submitEditedScene();
@@ -84,6 +90,7 @@ void ViewerApp::buildUi(float width, float height) {
     area_ = {0.0f, 0.0f, leftWidth, std::max(50.0f, usable - playbackHeight - tracesHeight)};
 
     drawViewOverlay();
+    drawColorBar();
 
     placeWindow(0.0f, area_.height, leftWidth, playbackHeight);
     ImGui::Begin("Playback", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
@@ -95,13 +102,17 @@ void ViewerApp::buildUi(float width, float height) {
     drawTracesPanel(state_);
     ImGui::End();
 
-    const float modelHeight = std::min(0.40f * usable, 360.0f);
+    // the model panel is as tall as its content (measured the frame before), so that its file
+    // buttons never fall below the fold; the profile editor takes the rest
+    const float modelHeight = std::clamp(modelPanelHeight_, 200.0f, 0.7f * usable);
     placeWindow(leftWidth, 0.0f, width - leftWidth, modelHeight);
     ImGui::Begin("Model", nullptr, kPanelFlags);
     bool edited = drawModelPanel(state_.editedScene, state_.results, state_.peakRotation);
     drawRunEstimate();
     ImGui::Separator();
     drawFilesSection();
+    modelPanelHeight_ = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y;
+    state_.modelPanelScrolls = ImGui::GetScrollMaxY() > 0.0f;
     ImGui::End();
 
     placeWindow(leftWidth, modelHeight, width - leftWidth, usable - modelHeight);
@@ -122,6 +133,8 @@ void ViewerApp::drawViewOverlay() {
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
                      ImGuiWindowFlags_NoCollapse);
     ImGui::TextUnformatted(state_.editedScene.title.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("  camera in %s", render::cameraFrameName(state_.cameraFrame));
     float magnify = static_cast<float>(state_.magnify);
     ImGui::SetNextItemWidth(160.0f);
     if (ImGui::SliderFloat("magnify", &magnify, 1.0f, 100.0f, "x%.1f", ImGuiSliderFlags_Logarithmic))
@@ -131,10 +144,39 @@ void ViewerApp::drawViewOverlay() {
     ImGui::SameLine();
     ImGui::Checkbox("auto", &state_.autoMagnify);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("largest scale up to x10 at which the tip moves at most L/10");
+    int frame = static_cast<int>(state_.cameraFrame);
+    ImGui::SetNextItemWidth(160.0f);
+    const char* frames = "{0} fixed\0{r} co-rotating\0tip\0";
+    if (ImGui::Combo("camera frame", &frame, frames)) {
+        state_.cameraFrame = static_cast<render::CameraFrame>(frame);
+        state_.resetViewRequested = true;  // each frame has its own framing
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("{0}: fixed; {r}: rides with the base, a spinning link stands still; tip: follows the tip");
+    int field = static_cast<int>(state_.colorField);
+    ImGui::SetNextItemWidth(160.0f);
+    if (ImGui::Combo("colour by", &field, "none (RFEs)\0bending moment\0twisting moment\0axial force\0SDE strain energy\0"))
+        state_.colorField = static_cast<render::LinkField>(field), state_.fieldRangeGeneration = 0;
+    ImGui::SameLine();
+    float trail = static_cast<float>(state_.trailSeconds);
+    ImGui::SetNextItemWidth(90.0f);
+    if (ImGui::SliderFloat("trail", &trail, 0.0f, 10.0f, "%.1f s")) state_.trailSeconds = trail;
     if (ImGui::Button("reset view")) state_.resetViewRequested = true;
     ImGui::SameLine();
     ImGui::TextDisabled("left drag: orbit, right drag: pan, wheel: zoom");
     ImGui::End();
+}
+
+// The key to the link's colours, at the 3D area's right edge (over the 3D view, under the panels).
+void ViewerApp::drawColorBar() {
+    if (state_.colorField == render::LinkField::None || !state_.results.model) return;
+    const float font = ImGui::GetFontSize();
+    const float barHeight = std::min(0.5f * area_.height, 14.0f * font);
+    plot::drawColorBar(ImGui::GetBackgroundDrawList(),
+                       ImVec2(area_.x + area_.width - 0.6f * font, area_.y + area_.height - 0.6f * font),
+                       ImVec2(0.9f * font, barHeight), render::linkFieldName(state_.colorField),
+                       render::linkFieldUnit(state_.colorField), state_.fieldLo, state_.fieldHi,
+                       [](double v, float* rgb) { render::fieldColor(v, 0.0, 1.0, rgb); });
 }
 
 void ViewerApp::drawPlaybackBar() {
@@ -270,17 +312,21 @@ void ViewerApp::handleCameraInput() {
     applyPointerInput(state_.camera, input);
 }
 
-void ViewerApp::frameCamera(const render::DrawList& list) {
-    render::Bounds bounds = render::boxBounds(list);
-    // frame the whole maneuver, not only the pose now: the base carries the link around
+void ViewerApp::frameCamera(const render::ManipulatorDrawing& drawing) {
+    std::vector<render::ManipulatorDrawing> poses{drawing};
+    // in {0}, frame the whole maneuver, not only the pose now: the base carries the link around
     const ResultsView& r = state_.results;
-    if (r.model) {
-        const int poses = 120;  // dense enough not to alias with a spinning joint
-        for (int k = 0; k <= poses; ++k)
-            bounds.add(render::boxBounds(
-                render::buildManipulatorDrawing(*r.model, r.endTime() * k / poses, nullptr).list));
+    if (r.model && state_.cameraFrame == render::CameraFrame::Fixed) {
+        render::ManipulatorStyle style;
+        style.gridStep = 0.0;
+        style.showSprings = false;
+        const int count = 120;  // dense enough not to alias with a spinning joint
+        for (int k = 0; k <= count; ++k)
+            poses.push_back(render::buildManipulatorDrawing(*r.model, r.endTime() * k / count, nullptr, style));
     }
+    const render::Bounds bounds = render::framingSubject(state_.cameraFrame, poses);
     if (bounds.empty()) return;
+    state_.framedSubject = bounds;
     state_.camera = render::frameCamera(render::CameraSpec{}, bounds, area_.width / std::max(1.0f, area_.height));
     state_.cameraFramed = true;
     state_.resetViewRequested = false;
@@ -299,9 +345,39 @@ render::DrawList ViewerApp::sceneDrawList() {
         if (s.q.size() == static_cast<std::size_t>(r.model->dofs()) && !s.q.empty()) q = s.q.data();
         t = s.t;  // the base pose of the same instant as q
     }
-    render::ManipulatorDrawing drawing = render::buildManipulatorDrawing(*r.model, t, q, style);
-    if (!state_.cameraFramed || state_.resetViewRequested) frameCamera(drawing.list);
-    return std::move(drawing.list);
+    style.gridStep = 0.0;  // the grid follows the framed subject, in the camera's frame
+    // the colour field at the SDEs, on a scale that only widens during a run (no flicker)
+    std::vector<double> field;
+    if (state_.colorField != render::LinkField::None && q) {
+        field = render::sdeFieldValues(*r.model, q, state_.colorField);
+        if (state_.fieldRangeGeneration != r.generation) state_.fieldLo = state_.fieldHi = 0.0;
+        state_.fieldRangeGeneration = r.generation;
+        for (double v : field) state_.fieldLo = std::min(state_.fieldLo, v), state_.fieldHi = std::max(state_.fieldHi, v);
+        style.fieldAtSdes = &field;
+        style.fieldLo = state_.fieldLo;
+        style.fieldHi = state_.fieldHi > state_.fieldLo ? state_.fieldHi : state_.fieldLo + 1.0;
+    }
+    // the fading trail of the tip over the last seconds
+    std::vector<Eigen::Vector3d> trail;
+    if (state_.trailSeconds > 0.0 && !r.samples.empty()) {
+        const std::size_t last = sampleIndexAt(r.samples, t);
+        const std::size_t first = sampleIndexAt(r.samples, t - state_.trailSeconds);
+        const std::size_t stride = std::max<std::size_t>(1, (last - first) / 120);
+        std::vector<render::TipPoint> tips;
+        for (std::size_t k = first; k <= last; k += stride) {
+            const ViewSample& s = *r.samples[k];
+            if (s.q.size() == static_cast<std::size_t>(r.model->dofs()))
+                tips.push_back({s.t, render::drawnTip(*r.model, s.t, s.q.data(), style.magnify)});
+            if (k < last && k + stride > last) k = last - stride;  // end on the sample shown
+        }
+        trail = render::trailInFrame(state_.cameraFrame, *r.model, tips, evaluateBase(r.model->definition().base, t).A0);
+        style.tipTrail = &trail;
+    }
+    const render::ManipulatorDrawing drawing = render::buildManipulatorDrawing(*r.model, t, q, style);
+    if (!state_.cameraFramed || state_.resetViewRequested) frameCamera(drawing);
+    render::DrawList list = render::expressedIn(drawing.list, render::cameraFrameToWorld(state_.cameraFrame, drawing));
+    render::addFramedGrid(list, state_.cameraFrame, state_.framedSubject, style.gridColor);
+    return list;
 }
 
 }  // namespace rfem::view

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "render/draw_list.hpp"
+#include "render/manipulator_draw_list.hpp"
 #include "render/renderer.hpp"
 #include "view/viewer_state.hpp"
 
@@ -37,7 +38,8 @@ public:
 
 private:
     void handleCameraInput();
-    void frameCamera(const render::DrawList& list);
+    void frameCamera(const render::ManipulatorDrawing& drawing);
+    void drawColorBar();
     void drawViewOverlay();
     void drawPlaybackBar();
     void drawRunEstimate();
@@ -49,6 +51,7 @@ private:
     ViewerState state_;
     SceneArea area_;
     bool cameraDragging_ = false;  // a drag that began in the 3D area
+    float modelPanelHeight_ = 360.0f;  // the model panel's content height, from the frame before
 };
 
 }  // namespace rfem::view

@@ -2,10 +2,13 @@
 // panels. The only link to the worker is `handoff` (see solver_handoff.hpp).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "render/camera_frames.hpp"
 #include "render/draw_list.hpp"
+#include "render/link_fields.hpp"
 #include "rfem/scene.hpp"
 #include "view/playback.hpp"
 #include "view/solver_handoff.hpp"
@@ -32,6 +35,7 @@ struct TracesPanelState {
 struct ProfileEditorState {
     int dragJoint = -1, dragKnot = -1;
     int selectedJoint = 0;
+    std::string conversionNote;  ///< How far the last kind change moved the motion (describeConversion).
 };
 
 struct ViewerState {
@@ -54,6 +58,12 @@ struct ViewerState {
     render::Camera camera;
     bool cameraFramed = false; ///< Framed on the manipulator once it was first drawn.
     bool resetViewRequested = false;
+    render::CameraFrame cameraFrame = render::CameraFrame::Fixed;  ///< The frame the camera rides in.
+    render::LinkField colorField = render::LinkField::BendingMoment;  ///< What the link is coloured by.
+    double fieldLo = 0.0, fieldHi = 0.0;  ///< The colour scale: the range met so far in this run.
+    std::uint64_t fieldRangeGeneration = 0;  ///< The run the range belongs to (0: none).
+    double trailSeconds = 2.0;           ///< Length of the tip's fading trail [s] (0: none).
+    render::Bounds framedSubject;  ///< What the camera was framed on, in the camera frame [m]; the grid spans it.
     double magnify = 10.0;     ///< Deformation magnification, 1 = true scale.
     bool autoMagnify = true;   ///< Largest scale ≤ 10 at which the tip moves at most L/10.
     double peakTipDisplacement = 0.0;  ///< Largest |tip displacement| of the current run [m].
@@ -66,6 +76,7 @@ struct ViewerState {
     bool screenshotRequested = false;
     std::string lastMessage;   ///< Result of the last file action, shown in the status bar.
 
+    bool modelPanelScrolls = false;  ///< The model panel's content did not fit it (last frame).
     double frameSeconds = 0.0;       ///< Wall time of the last frame [s].
     double frameSecondsSmooth = 0.0; ///< Exponentially smoothed [s].
 
@@ -76,5 +87,8 @@ struct ViewerState {
     /// Copies the worker's new results; moves the current run to `previous` on a new one.
     void pullResults();
 };
+
+/// A run before the current one exists, with traces to overlay.
+inline bool hasPreviousRun(const ViewerState& state) { return state.previousTraces.size() >= 2; }
 
 }  // namespace rfem::view

@@ -11,6 +11,8 @@ endif()
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
   rfem_test(nice_ticks_test LIBS rfem_plot)
   rfem_test(manipulator_draw_list_test LIBS rfem_draw)
+  rfem_test(camera_frames_test LIBS rfem_draw)  # framing at any n and length; the camera's frames
+  rfem_test(link_fields_test LIBS rfem_draw)  # the colour fields from the SDE forces
 endif()
 if(TARGET rfem_draw AND RFEM_TEST_GL)
   # Rendering: run under OSMesa, so they pass with DISPLAY unset.
@@ -20,6 +22,8 @@ if(TARGET rfem_draw AND RFEM_TEST_GL)
   add_dependencies(snapshot_scene_test rfem)
   rfem_test(snapshot_cli_test LIBS rfem_headless LABELS gl)
   add_dependencies(snapshot_cli_test rfem)
+  rfem_test(snapshot_video_test LIBS rfem_headless LABELS gl)  # --video through ffmpeg (skips without it)
+  add_dependencies(snapshot_video_test rfem)
 endif()
 
 # The CSV and its number formatting (the app's output library).

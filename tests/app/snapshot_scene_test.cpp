@@ -66,6 +66,20 @@ TEST(SnapshotGolden, SpinUpAt6Seconds) {
     expectMatchesGolden("wii_spinup_6s", test::scenePath("spinup.toml") + " --time 6");
 }
 
+// Issue 18's views: the co-rotating camera coloured by the bending moment; at n = 60 a centre
+// of RFE ticks instead of 60 merged SDE markers; the twist field in the tip camera.
+TEST(SnapshotGolden, SpinUpCoRotatingBendingAt6Seconds) {
+    expectMatchesGolden("wii_spinup_r_6s", test::scenePath("spinup.toml") + " --time 6 --frame r", 480, 270);
+}
+
+TEST(SnapshotGolden, SpinUpSixtyRfesCoRotatingAt6Seconds) {
+    expectMatchesGolden("wii_spinup_n60_r_6s", test::scenePath("spinup.toml") + " --time 6 --frame r --set beam.n=60", 480, 270);
+}
+
+TEST(SnapshotGolden, SpinUpTwistAtTheTipAt6Seconds) {
+    expectMatchesGolden("wii_spinup_tip_twist_6s", test::scenePath("spinup.toml") + " --time 6 --frame tip --color twist", 480, 270);
+}
+
 TEST(SnapshotGolden, DeploymentTipTracesAt8Seconds) {
     expectMatchesGolden("wi_deployment_traces_8s", test::scenePath("deployment.toml") + " --time 8 --plot", 640, 360);
 }
@@ -165,6 +179,31 @@ TEST(SnapshotPhysics, SpinUpTipLagsBehindTheRotation) {
     EXPECT_GT(shift.dot(behind), 0.03 * (tipPx - rootPx).norm())
         << "tip end moved by (" << shift.transpose() << ") px; behind is (" << behind.transpose() << ")";
     EXPECT_GT(shift.dot(behind), 0.8 * shift.norm());
+}
+
+// Issue 18: in the co-rotating camera ({r}) the steadily spinning link of WII stands still, so
+// snapshots half a second apart (3 rad of spin) are the same picture within a few % of the
+// pixels (the caption's band and the colour bar aside); in the fixed camera ({0}) they are not.
+TEST(SnapshotPhysics, CoRotatingCameraHoldsTheSteadySpinStill) {
+    const auto shot = [&](const std::string& frame, const std::string& time) {
+        const std::string file = outputPath("wii_frame_" + frame + "_" + time + ".png");
+        const std::string command = std::string(RFEM_BINARY) + " snapshot " + test::scenePath("spinup.toml") +
+                                    " --time " + time + " --frame " + frame + " --size 320x180 -q -o " + file;
+        EXPECT_EQ(test::runCommand(command), 0) << command;
+        // the caption (its time) and the colour bar's numbers are meant to differ: not compared
+        render::RgbaImage image = render::readPngFile(file);
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                if (y < 24 || x > image.width - 72)
+                    for (int c = 0; c < 4; ++c) image.at(x, y)[c] = 0;
+        return image;
+    };
+    const double coRotating = test::compareImages(shot("r", "20"), shot("r", "20.5"), 40).differingFraction;
+    const double fixed = test::compareImages(shot("0", "20"), shot("0", "20.5"), 40).differingFraction;
+    std::printf("pixels differing between t = 20 s and 20.5 s: {r} %.2f %%, {0} %.2f %%\n", 100 * coRotating, 100 * fixed);
+    EXPECT_LT(coRotating, 0.03);
+    EXPECT_GT(fixed, 0.015);  // the link covers some 5 % of the picture: it moved off half of it
+    EXPECT_GT(fixed, 3.0 * coRotating);
 }
 
 // The budget: a 1280×720 snapshot of an n = 6 scene renders in under 1 s on 2 cores without

@@ -2,6 +2,9 @@
 // loaded back unchanged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 
 #include "test_support.hpp"
@@ -71,8 +74,43 @@ TEST(ProfileEditing, ConvertingKeepsTheStartValueAndIsValid) {
         EXPECT_EQ(profileKindIndex(c.kind), k);
     }
     const JointProfile keys = convertProfile(spin, JointProfile::Kind::Keyframes, 30.0);
-    ASSERT_EQ(keys.times.size(), 5u);
-    EXPECT_NEAR(keys.values[4], evaluateProfile(spin, 30.0).value, 1e-9) << "knots sampled from the old curve";
+    EXPECT_NEAR(keys.values.back(), evaluateProfile(spin, 30.0).value, 1e-9) << "knots sampled from the old curve";
+}
+
+// Issue 18: the spin-up turned into keyframes kept braking to rest at 30 s (5 knots, chord
+// slopes, end velocity 0). Now the knots carry the profile's own ψ, ψ̇, ψ̈ and are refined
+// until the motion stays within the tolerance, measured here on a grid 7× finer than the
+// conversion's own checks, for each kind of profile.
+TEST(ProfileEditing, ConvertingToKeyframesKeepsTheMotion) {
+    JointProfile spin;
+    spin.kind = JointProfile::Kind::SpinUp;
+    spin.initial = 0.4, spin.rate = 6.0, spin.start = 1.0, spin.duration = 15.0;
+    JointProfile cycloid;
+    cycloid.kind = JointProfile::Kind::Cycloidal;
+    cycloid.initial = 3.14159, cycloid.final = 1.5708, cycloid.duration = 15.0;
+    for (const JointProfile& p : {spin, cycloid}) {
+        const JointProfile keys = convertProfile(p, JointProfile::Kind::Keyframes, 30.0);
+        ASSERT_EQ(validateProfile(keys), "");
+        EXPECT_EQ(keys.velocities.size(), keys.times.size());
+        EXPECT_EQ(keys.accelerations.size(), keys.times.size());
+        double value = 0.0, rate = 0.0;
+        for (int k = 0; k <= 30 * 16 * 7; ++k) {
+            const double t = k / (16.0 * 7.0);
+            const JointValue a = evaluateProfile(p, t), b = evaluateProfile(keys, t);
+            value = std::max(value, std::abs(a.value - b.value));
+            rate = std::max(rate, std::abs(a.velocity - b.velocity));
+        }
+        EXPECT_LT(value, 2e-6) << profileKindNames()[static_cast<size_t>(profileKindIndex(p.kind))];
+        EXPECT_LT(rate, 2e-6);
+        EXPECT_LT(keys.times.size(), 200u) << "refined only where needed";
+        // the report says the same distance
+        const ProfileDistance d = profileDistance(p, keys, 30.0);
+        EXPECT_NEAR(d.value, value, 0.5 * value + 1e-12);
+        EXPECT_NE(describeConversion(p, keys, 30.0).find("knots, within"), std::string::npos);
+    }
+    const JointProfile keys = keyframesOf(spin, 30.0);
+    EXPECT_NEAR(keys.velocities.back(), 6.0, 1e-12) << "still spinning at 6 rad/s at the end";
+    EXPECT_NEAR(evaluateProfile(keys, 29.0).velocity, 6.0, 1e-6);
 }
 
 TEST(ProfileEditing, SampledCurvesAndPeakRate) {

@@ -3,8 +3,11 @@
 // Skipped (not failed) where xvfb-run is not installed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "render/png_image.hpp"
@@ -37,13 +40,24 @@ int countWarm(const RgbaImage& image, int x0, int y0, int x1, int y1) {
     return count;
 }
 
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
 TEST(ViewerWindow, ScreenshotShowsTheArmTheTracesAndTheEditor) {
     if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
     const std::string shot = testing::TempDir() + "rfem_view_window_test.png";
+    const std::string report = testing::TempDir() + "rfem_view_window_test.txt";
     std::remove(shot.c_str());
     const std::string command = std::string("xvfb-run -a ") + RFEM_BINARY + " view " + rfem::test::scenePath("spinup.toml") +
-                                " --frames 120 --screenshot " + shot + " > /dev/null";
+                                " --frames 120 --screenshot " + shot + " > " + report;
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string said = readText(report);
+    EXPECT_NE(said.find("rfem view: 120 frames;"), std::string::npos) << said;  // not 119 (issue 19)
+    EXPECT_NE(said.find("the model panel shows all of its content"), std::string::npos) << said;
 
     const RgbaImage image = rfem::render::readPngFile(shot);
     ASSERT_EQ(image.width, 1600);
@@ -51,6 +65,19 @@ TEST(ViewerWindow, ScreenshotShowsTheArmTheTracesAndTheEditor) {
     // the layout of viewer_app.cpp at 1600×900: 3D area x < 1120, y < ~400 (the View overlay
     // covers its top-left corner); tip traces below it; the profile editor at the right
     EXPECT_GT(countWarm(image, 450, 0, 1120, 380), 100) << "the link's RFEs in the 3D view";
+    // issue 18: the link spans at least a third of the 3D area's width (coloured by the field:
+    // saturated pixels, unlike the grey grid and ghost), with the colour bar at its right edge
+    int first = 1120, last = -1;
+    for (int x = 0; x < 980; ++x) {  // left of the colour bar
+        int saturated = 0;
+        for (int y = 190; y < 400; ++y) {  // below the View overlay
+            const std::uint8_t* p = image.at(x, y);
+            const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+            if (hi - lo > 60 && hi > 90) ++saturated;
+        }
+        if (saturated >= 4) first = std::min(first, x), last = std::max(last, x);
+    }
+    EXPECT_GT(last - first, 1120 / 3) << "the link spans x = " << first << ".." << last;
     EXPECT_GT(countNear(image, 0, 520, 1120, 860, 90, 170, 255, 40), 200) << "the U2 curve in the traces panel";
     EXPECT_GT(countNear(image, 0, 520, 1120, 860, 255, 140, 70, 40), 200) << "the U3 curve in the traces panel";
     EXPECT_GT(countNear(image, 1120, 500, 1600, 870, 120, 200, 255, 40), 100) << "psi(t) in the profile editor";

@@ -1,0 +1,146 @@
+// `rfem snapshot --video`: the frames of --every piped to ffmpeg, checked with ffprobe (frame
+// count and size, .mp4 and .gif); file names reach ffmpeg as one argument, never a shell; a
+// failure leaves no video behind.
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "image_compare.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+const std::string kDir = "snapshot_video_output";
+const std::string kSpinUp = test::scenePath("spinup.toml");
+
+std::string path(const std::string& name) {
+    ::mkdir(kDir.c_str(), 0755);
+    return kDir + "/" + name;
+}
+
+bool exists(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+std::string readText(const std::string& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// `text` as one word of sh: in single quotes, with each ' written as '\''.
+std::string shellQuoted(const std::string& text) {
+    std::string q = "'";
+    for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
+int snapshot(const std::string& arguments, std::string* errors = nullptr) {
+    const std::string errorFile = path("stderr-" + testName() + ".txt");
+    const int status = test::runCommand(std::string(RFEM_BINARY) + " snapshot " + arguments + " -q 2> " + errorFile);
+    if (errors) *errors = readText(errorFile);
+    return status;
+}
+
+// "frames,width,height" of the video's first stream, by ffprobe.
+std::string probe(const std::string& video) {
+    const std::string out = path("probe-" + testName() + ".txt");
+    const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                "stream=nb_read_frames,width,height -of csv=p=0:nk=1 " + shellQuoted(video) + " > " + out;
+    if (test::runCommand(command) != 0) return "ffprobe failed";
+    std::string text = readText(out);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ',')) text.pop_back();
+    return text;
+}
+
+// Files in the output directory whose names hold `part` (temporaries left behind).
+int filesContaining(const std::string& part) {
+    int count = 0;
+    DIR* dir = ::opendir(kDir.c_str());
+    if (!dir) return 0;
+    while (const dirent* e = ::readdir(dir))
+        if (std::string(e->d_name).find(part) != std::string::npos) ++count;
+    ::closedir(dir);
+    return count;
+}
+
+bool haveFfmpeg() { return test::runCommand("command -v ffmpeg > /dev/null && command -v ffprobe > /dev/null") == 0; }
+
+TEST(SnapshotVideo, TwoSecondClipHasTheFramesAndSizeInBothFormats) {
+    if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+    for (const std::string format : {"mp4", "gif"}) {
+        const std::string video = path("clip." + format);
+        std::remove(video.c_str());
+        std::string errors;
+        ASSERT_EQ(snapshot(kSpinUp + " --time 2 --every 0.1 --size 96x54 --samples 0 --video " + video, &errors), 0)
+            << errors;
+        // 0, 0.1, ..., 2.0 s: 21 frames
+        EXPECT_EQ(probe(video), "96,54,21") << format;
+        EXPECT_EQ(filesContaining(".part-"), 0);
+    }
+}
+
+TEST(SnapshotVideo, AFileNameReachesFfmpegWholeAndRunsNothing) {
+    if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+    const std::string name = "my clip \"1\" 'a'; touch x.gif";
+    const std::string video = path(name);
+    std::remove(video.c_str());
+    std::remove("x");
+    std::remove("x.gif");
+    std::string errors;
+    ASSERT_EQ(snapshot(kSpinUp + " --time 0.3 --every 0.1 --size 32x32 --samples 0 --video " + shellQuoted(video), &errors), 0)
+        << errors;
+    EXPECT_TRUE(exists(video)) << video;
+    EXPECT_EQ(probe(video), "32,32,4");
+    EXPECT_FALSE(exists("x"));
+    EXPECT_FALSE(exists("x.gif"));
+    EXPECT_FALSE(exists(kDir + "/x.gif"));
+}
+
+TEST(SnapshotVideo, FailuresSayWhyAndLeaveNoVideo) {
+    std::string errors;
+    // a directory that does not exist
+    EXPECT_EQ(snapshot(kSpinUp + " --time 0.2 --every 0.1 --size 32x32 --video " + path("no/such/dir/c.mp4"), &errors), 2);
+    EXPECT_NE(errors.find("no directory"), std::string::npos) << errors;
+    // a format ffmpeg is not asked for, and an odd size for H.264
+    EXPECT_EQ(snapshot(kSpinUp + " --time 0.2 --every 0.1 --video " + path("c.avi"), &errors), 2);
+    EXPECT_NE(errors.find(".mp4 or .gif"), std::string::npos) << errors;
+    EXPECT_EQ(snapshot(kSpinUp + " --time 0.2 --every 0.1 --size 33x32 --video " + path("c.mp4"), &errors), 2);
+    EXPECT_NE(errors.find("even width and height"), std::string::npos) << errors;
+    // ffmpeg missing
+    EXPECT_EQ(test::runCommand("PATH=/nonexistent " + std::string(RFEM_BINARY) + " snapshot " + kSpinUp +
+                               " --time 0.2 --every 0.1 --size 32x32 -q --video " + path("c.mp4") + " 2> " +
+                               path("stderr-missing.txt")),
+              2);
+    EXPECT_NE(readText(path("stderr-missing.txt")).find("ffmpeg executable was not found"), std::string::npos);
+    // ffmpeg killed while it encodes: a stand-in that dies at once
+    const std::string killer = path("ffmpeg-killed.sh");
+    std::ofstream(killer) << "#!/bin/sh\nkill -9 $$\n";
+    ::chmod(killer.c_str(), 0755);
+    const std::string video = path("killed.mp4");
+    std::remove(video.c_str());
+    EXPECT_EQ(test::runCommand("RFEM_FFMPEG=" + killer + " " + std::string(RFEM_BINARY) + " snapshot " + kSpinUp +
+                               " --time 0.5 --every 0.1 --size 64x64 --samples 0 -q --video " + video + " 2> " +
+                               path("stderr-killed.txt")),
+              5);
+    EXPECT_NE(readText(path("stderr-killed.txt")).find("killed by signal 9"), std::string::npos)
+        << readText(path("stderr-killed.txt"));
+    EXPECT_FALSE(exists(video));
+    EXPECT_EQ(filesContaining(".part-"), 0);
+    // no -o and no --video
+    EXPECT_EQ(snapshot(kSpinUp + " --time 0.2", &errors), 2);
+    EXPECT_NE(errors.find("either -o"), std::string::npos) << errors;
+}
+
+}  // namespace
+}  // namespace rfem
