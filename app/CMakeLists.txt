@@ -60,5 +60,12 @@ target_link_libraries(rfem_view_ui
 
 # rfem-graphics: the subcommands that draw, with the GL libraries.
 add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
+# assets/: what the viewer and the snapshots load at run time, found relative to the executable
+# as ../share/rfem/assets, where cmake --install puts them (cmake/install.cmake) and where they
+# are copied in the build tree
+add_custom_target(rfem_assets ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/assets ${PROJECT_BINARY_DIR}/share/rfem/assets
+  COMMENT "Copying assets/ beside the binaries")
+add_dependencies(rfem-graphics rfem_assets)
 target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_warnings)
 add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half

@@ -16,6 +16,7 @@
 #include "video/video_encoder.hpp"
 #include "render/camera_frames.hpp"
 #include "render/camera_framing.hpp"
+#include "render/assets.hpp"
 #include "render/link_fields.hpp"
 #include "plot/color_bar.hpp"
 #include "render/manipulator_draw_list.hpp"
@@ -315,6 +316,12 @@ int snapshotCommand(const SnapshotCommandOptions& givenOptions) {
         magnify = autoMagnify(shown, model.division().length);
     }
 
+    try {
+        render::loadAssetsColorMap();
+    } catch (const std::exception& e) {
+        std::cerr << "rfem snapshot: " << e.what() << "\n";
+        return 4;
+    }
     const auto renderStart = std::chrono::steady_clock::now();
     double contextSeconds = 0.0;
     std::vector<render::RgbaImage> images;
@@ -380,11 +387,13 @@ int snapshotCommand(const SnapshotCommandOptions& givenOptions) {
                 render::DrawList list =
                     render::expressedIn(drawings[k].list, render::cameraFrameToWorld(cameraFrame, drawings[k]));
                 render::addFramedGrid(list, cameraFrame, subject, style.gridColor);
-                const std::string caption = captionFor(options.width, scene.title,
+                // a thumbnail (narrower than 160 px) has no room for the caption nor the colour bar
+                const bool thumbnail = options.width < 160;
+                const std::string caption = thumbnail ? std::string() : captionFor(options.width, scene.title,
                                                        formatSeconds(nearestSample(samples, times[k]).t), magnify,
                                                        style.sectionScale, cameraFrame);
                 const auto colorBar = [&](ImDrawList* drawList, ImVec2 display) {
-                    if (field == render::LinkField::None) return;
+                    if (field == render::LinkField::None || thumbnail) return;
                     const float font = ImGui::GetFontSize();
                     const float barHeight = std::min(0.3f * display.y, 12.0f * font);
                     plot::drawColorBar(drawList, ImVec2(display.x - 0.6f * font, display.y - 0.6f * font),

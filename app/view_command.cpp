@@ -21,7 +21,9 @@
 #include <numeric>
 #include <vector>
 
+#include "render/assets.hpp"
 #include "render/gl_loader.hpp"
+#include "render/png_image.hpp"
 #include "render/renderer.hpp"
 #include "view/scene_files.hpp"
 #include "view/solver_worker.hpp"
@@ -80,6 +82,16 @@ int viewCommand(const ViewCommandOptions& options) {
         return 2;
     }
 
+    // the run-time files first: a missing assets folder is said before a window opens
+    render::RgbaImage icon;
+    try {
+        render::loadAssetsColorMap();
+        icon = render::readPngFile(render::assetsDirectory() + "/icon.png");
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rfem view: %s\n", e.what());
+        return 4;
+    }
+
     glfwSetErrorCallback(reportGlfwError);
     if (!glfwInit()) {
         std::fprintf(stderr, "rfem view: cannot start GLFW: is there a display? (headless: xvfb-run -a rfem view ...)\n");
@@ -96,6 +108,8 @@ int viewCommand(const ViewCommandOptions& options) {
         glfwTerminate();
         return 4;
     }
+    GLFWimage iconImage{icon.width, icon.height, icon.pixels.data()};
+    glfwSetWindowIcon(window, 1, &iconImage);
     glfwMakeContextCurrent(window);
     glfwSwapInterval(options.frames > 0 ? 0 : 1);  // a --frames run goes as fast as it can
     int status = 0;

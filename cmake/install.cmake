@@ -4,6 +4,7 @@
 #   P/lib/cmake/rfem/               the CMake package: find_package(rfem 0.1) gives rfem::solver
 #   P/bin/rfem, P/bin/rfem-graphics the executables (rfem execs rfem-graphics beside it)
 #   P/share/rfem/scenes/*.toml      the scenes
+#   P/share/rfem/assets/            what rfem-graphics loads at run time (found as ../share/rfem/assets)
 # Included at the end of CMakeLists.txt, when every target exists.
 include(CMakePackageConfigHelpers)
 set(RFEM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rfem)
@@ -41,3 +42,6 @@ foreach(_exe rfem rfem-graphics)
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rfem/scenes
         FILES_MATCHING PATTERN "*.toml")
+if(TARGET rfem-graphics)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rfem/assets)
+endif()

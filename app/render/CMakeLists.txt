@@ -9,7 +9,7 @@ pkg_check_modules(IMGUI QUIET IMPORTED_TARGET GLOBAL imgui)
 rfem_require_package(IMGUI libimgui-dev)
 
 # --- rfem_draw: no GL
-add_library(rfem_draw STATIC camera.cpp camera_framing.cpp camera_frames.cpp link_fields.cpp manipulator_draw_list.cpp)
+add_library(rfem_draw STATIC assets.cpp camera.cpp camera_framing.cpp camera_frames.cpp link_fields.cpp manipulator_draw_list.cpp)
 target_include_directories(rfem_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rfem_draw PUBLIC rfem_solver Eigen3::Eigen PRIVATE rfem_warnings)
 

@@ -1,5 +1,7 @@
 #include "render/link_fields.hpp"
 
+#include "render/assets.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -60,15 +62,8 @@ std::vector<double> sdeFieldValues(const Model& model, const double* q, LinkFiel
 }
 
 void fieldColor(double value, double lo, double hi, float rgb[3]) {
-    // blue (low) through cyan, yellow and orange to red (high): every stop light enough to
-    // read on the dark background (viridis' dark purple end vanishes there)
-    static const float stops[5][3] = {
-        {0.27f, 0.51f, 0.95f}, {0.25f, 0.80f, 0.85f}, {0.70f, 0.88f, 0.35f}, {0.98f, 0.65f, 0.20f}, {0.92f, 0.25f, 0.20f}};
-    double s = hi > lo ? (value - lo) / (hi - lo) : 0.5;
-    s = std::clamp(std::isfinite(s) ? s : 0.5, 0.0, 1.0) * 4.0;
-    const int k = std::min(3, static_cast<int>(s));
-    const float f = static_cast<float>(s - k);
-    for (int c = 0; c < 3; ++c) rgb[c] = (1.0f - f) * stops[k][c] + f * stops[k + 1][c];
+    const double s = hi > lo ? (value - lo) / (hi - lo) : 0.5;
+    activeColorMap().colorAt(s, rgb);
 }
 
 }  // namespace rfem::render

@@ -26,8 +26,8 @@ const char* linkFieldUnit(LinkField field);
 ///   strain energy   ½ (Σ c Δx² + Σ k Δφ²) [J].
 std::vector<double> sdeFieldValues(const Model& model, const double* q, LinkField field);
 
-/// Colour of `value` on the viewer's colour map over [lo, hi] (blue, cyan, yellow, orange,
-/// red: all light enough for the dark background), RGB in [0, 1].
+/// Colour of `value` on the colour map in use (assets/colormap.csv: blue, cyan, yellow, orange,
+/// red, all light enough for the dark background) over [lo, hi], RGB in [0, 1].
 void fieldColor(double value, double lo, double hi, float rgb[3]);
 
 }  // namespace rfem::render

@@ -6,7 +6,10 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 
+#include "render/assets.hpp"
 #include "render/link_fields.hpp"
 
 namespace rfem::render {
@@ -92,6 +95,45 @@ TEST(LinkFields, NamesUnitsAndColours) {
     }
     const std::vector<double> rest = sdeFieldValues(cantilever(3), nullptr, LinkField::BendingMoment);
     for (double v : rest) EXPECT_EQ(v, 0.0);
+}
+
+}  // namespace
+}  // namespace rfem::render
+
+namespace rfem::render {
+namespace {
+
+const std::string kAssets = std::string(RFEM_SCENES_DIR) + "/../assets";
+
+TEST(Assets, TheColourMapFileIsTheOneInUseAndMistakesAreNamed) {
+    const ColorMap file = loadColorMap(kAssets + "/colormap.csv");
+    ASSERT_EQ(file.stops.size(), activeColorMap().stops.size()) << "the built-in copy follows assets/colormap.csv";
+    for (size_t k = 0; k < file.stops.size(); ++k)
+        for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(file.stops[k][c], activeColorMap().stops[k][c]) << "stop " << k;
+    float mid[3];
+    file.colorAt(0.5, mid);
+    EXPECT_FLOAT_EQ(mid[0], file.stops[2][1]);
+
+    const std::string bad = ::testing::TempDir() + "rfem_bad_colormap.csv";
+    std::ofstream(bad) << "# a comment\nposition,red,green,blue\n0,0,0,0\n0.5,0.2,x,0.1\n1,1,1,1\n";
+    try {
+        loadColorMap(bad);
+        ADD_FAILURE() << "a malformed colour map was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(bad + ":4: 'x'"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(loadColorMap(kAssets + "/no-such-file.csv"), std::runtime_error);
+}
+
+TEST(Assets, AMissingFolderIsSaidWithWhereItWasLookedFor) {
+    ::setenv("RFEM_ASSETS", "/nonexistent/assets", 1);
+    try {
+        assetsDirectory();
+        ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/assets"), std::string::npos) << e.what();
+    }
+    ::unsetenv("RFEM_ASSETS");
 }
 
 }  // namespace

@@ -44,6 +44,17 @@ int snapshot(const std::string& arguments, std::string* errors = nullptr) {
 
 const std::string kSpinUp = test::scenePath("spinup.toml");
 
+TEST(SnapshotCli, MissingAssetsAreSaidClearly) {
+    std::string errors;
+    const std::string out = path("no-assets.png");
+    std::remove(out.c_str());
+    const int status = test::runCommand("RFEM_ASSETS=/nonexistent/assets " + std::string(RFEM_BINARY) + " snapshot " +
+                                        kSpinUp + " --time 0 --size 64x48 -q -o " + out + " 2> " + path("stderr-assets.txt"));
+    EXPECT_EQ(status, 4);
+    EXPECT_NE(readText(path("stderr-assets.txt")).find("RFEM_ASSETS names no folder: /nonexistent/assets"), std::string::npos);
+    EXPECT_FALSE(exists(out));
+}
+
 TEST(SnapshotCli, SmallSnapshotAtTimeZeroNeedsNoSolve) {
     const std::string out = path("rest.png");
     std::remove(out.c_str());
