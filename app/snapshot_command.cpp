@@ -379,8 +379,9 @@ int snapshotCommand(const SnapshotCommandOptions& givenOptions) {
             }
             // one framing for the whole sequence: the camera holds still in its frame
             const render::Bounds subject = render::framingSubject(cameraFrame, drawings);
+            const std::vector<Eigen::Vector3d> points = render::framingPoints(cameraFrame, drawings);
             const render::Camera camera =
-                render::frameCamera(cameraSpec, subject, static_cast<double>(options.width) / options.height);
+                render::frameCamera(cameraSpec, subject, static_cast<double>(options.width) / options.height, &points);
             render::RenderOptions renderOptions;
             renderOptions.lit = !options.flat;
             for (size_t k = 0; k < drawings.size(); ++k) {

@@ -94,6 +94,31 @@ Bounds framingSubject(CameraFrame frame, const std::vector<ManipulatorDrawing>& 
     return subject;
 }
 
+std::vector<Eigen::Vector3d> framingPoints(CameraFrame frame, const std::vector<ManipulatorDrawing>& drawings) {
+    std::vector<Eigen::Vector3d> points;
+    const auto addCorners = [&](const Box& box, const Eigen::Matrix4d& toFrame) {
+        for (int corner = 0; corner < 8; ++corner) {
+            const Eigen::Vector3d local((corner & 1 ? 1 : -1) * box.halfExtents.x(), (corner & 2 ? 1 : -1) * box.halfExtents.y(),
+                                        (corner & 4 ? 1 : -1) * box.halfExtents.z());
+            points.push_back((toFrame * box.pose * local.homogeneous()).head<3>());
+        }
+    };
+    if (frame == CameraFrame::Tip) return points;  // the close-up's bounds are its subject
+    for (const ManipulatorDrawing& d : drawings) {
+        const Eigen::Matrix4d toWorld = cameraFrameToWorld(frame, d);
+        Eigen::Matrix4d toFrame = Eigen::Matrix4d::Identity();
+        toFrame.topLeftCorner<3, 3>() = toWorld.topLeftCorner<3, 3>().transpose();
+        toFrame.topRightCorner<3, 1>() = -toFrame.topLeftCorner<3, 3>() * toWorld.topRightCorner<3, 1>();
+        const std::size_t every = std::max<std::size_t>(1, d.elementCount / 24);
+        for (std::size_t i = 0; i < d.elementCount; ++i)
+            if (i % every == 0 || i + 1 == d.elementCount) addCorners(d.list.boxes[d.firstElementBox + i], toFrame);
+        if (frame == CameraFrame::Fixed)  // the rigid chain too
+            for (std::size_t b = 0; b < d.firstElementBox; ++b) addCorners(d.list.boxes[b], toFrame);
+    }
+    if (frame == CameraFrame::Base) points.push_back(Eigen::Vector3d::Zero());  // {r}'s origin, as framingSubject
+    return points;
+}
+
 double niceGridStep(double extent, int cells) {
     const double raw = std::max(extent, 1e-6) / std::max(cells, 1);
     const double decade = std::pow(10.0, std::floor(std::log10(raw)));

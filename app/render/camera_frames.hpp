@@ -35,6 +35,11 @@ DrawList expressedIn(const DrawList& list, const Eigen::Matrix4d& frameToWorld);
 /// outer third around the tip.
 Bounds framingSubject(CameraFrame frame, const std::vector<ManipulatorDrawing>& drawings);
 
+/// Points of the same subject for frameCamera's tighter fit: the corners of its boxes (of every
+/// few RFEs at large n), in the camera frame's coordinates; none for the tip's close-up, whose
+/// bounds are its subject.
+std::vector<Eigen::Vector3d> framingPoints(CameraFrame frame, const std::vector<ManipulatorDrawing>& drawings);
+
 /// The RFE boxes of a drawing only, for bounds of the link.
 Bounds linkBounds(const ManipulatorDrawing& drawing, const Eigen::Matrix4d& worldToFrame = Eigen::Matrix4d::Identity());
 

@@ -71,7 +71,8 @@ std::string parseCameraSpec(const std::string& text, CameraSpec& out) {
     return "";
 }
 
-Camera frameCamera(const CameraSpec& spec, const Bounds& subject, double aspect) {
+Camera frameCamera(const CameraSpec& spec, const Bounds& subject, double aspect,
+                   const std::vector<Eigen::Vector3d>* points) {
     Camera camera;
     camera.azimuth = spec.azimuth;
     camera.elevation = spec.elevation;
@@ -89,12 +90,15 @@ Camera frameCamera(const CameraSpec& spec, const Bounds& subject, double aspect)
     const double halfFovX = std::atan(std::tan(0.5 * camera.fovY) * aspect);
     const double sphereDistance = radius / std::sin(std::min(0.5 * camera.fovY, halfFovX));
     const int height = 1000, width = std::max(1, static_cast<int>(std::lround(aspect * height)));
+    std::vector<Eigen::Vector3d> corners;
+    for (int corner = 0; corner < 8; ++corner)
+        corners.emplace_back(corner & 1 ? subject.hi.x() : subject.lo.x(), corner & 2 ? subject.hi.y() : subject.lo.y(),
+                             corner & 4 ? subject.hi.z() : subject.lo.z());
+    const std::vector<Eigen::Vector3d>& fitted = points && !points->empty() ? *points : corners;
     const auto fits = [&](double distance) {
         Camera c = camera;
         c.distance = distance;
-        for (int corner = 0; corner < 8; ++corner) {
-            const Eigen::Vector3d p(corner & 1 ? subject.hi.x() : subject.lo.x(), corner & 2 ? subject.hi.y() : subject.lo.y(),
-                                    corner & 4 ? subject.hi.z() : subject.lo.z());
+        for (const Eigen::Vector3d& p : fitted) {
             if ((c.view() * p.homogeneous()).z() > -0.1 * distance) return false;  // behind or too near
             const Eigen::Vector3d px = projectToPixel(c, p, width, height);
             if (px.x() < 0.04 * width || px.x() > 0.96 * width || px.y() < 0.06 * height || px.y() > 0.96 * height)

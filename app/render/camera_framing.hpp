@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "render/draw_list.hpp"
 
@@ -37,7 +38,11 @@ std::string cameraPresetNames();
 
 /// A camera looking at the centre of `subject` from `spec`, at spec.distance or, if 0, at the
 /// distance where the subject's bounding sphere fills the view of the given aspect (w/h).
-Camera frameCamera(const CameraSpec& spec, const Bounds& subject, double aspect);
+/// With `points` (e.g. the corners of the boxes the subject is made of), the distance is the
+/// nearest at which those points, rather than the bounds' corners, stay in the picture: a
+/// tighter fit around a link swept through a disk.
+Camera frameCamera(const CameraSpec& spec, const Bounds& subject, double aspect,
+                   const std::vector<Eigen::Vector3d>* points = nullptr);
 
 /// Pixel coordinates (x right, y down from the top-left corner, pixel centres at +0.5) of a
 /// world point in a width×height image; z of the result is the NDC depth in [−1, 1].

@@ -114,10 +114,12 @@ ManipulatorDrawing buildManipulatorDrawing(const Model& model, double t, const d
 
     const LinkDivision& division = model.division();
     const int n = division.n;
-    // the section enlarged by sectionScale, but never thinner than a share of the length
+    // the section enlarged by sectionScale up to a share of the length (a short link is not
+    // drawn as a block), never below true size, nor thinner than minSectionFraction of L
     const auto drawnSection = [&](const Segment& segment) {
-        return Eigen::Vector2d(
-            (style.sectionScale * sectionHalfExtents(segment)).cwiseMax(style.minSectionFraction * division.length));
+        const Eigen::Vector2d truth = sectionHalfExtents(segment);
+        const Eigen::Vector2d enlarged = (style.sectionScale * truth).cwiseMin(style.maxSectionFraction * division.length);
+        return Eigen::Vector2d(enlarged.cwiseMax(truth).cwiseMax(style.minSectionFraction * division.length));
     };
     std::vector<double> magnified(static_cast<size_t>(6 * n), 0.0);
     if (q)
@@ -170,7 +172,9 @@ ManipulatorDrawing buildManipulatorDrawing(const Model& model, double t, const d
             }
         }
     }
-    if (style.ghost && q) {
+    bool deformed = false;
+    for (double v : magnified) deformed |= v != 0.0;
+    if (style.ghost && deformed) {
         // the undeformed link: the long edges of its boxes, faint
         const Eigen::Matrix4d& r = frames.back();
         for (int i = 0; i <= n; ++i) {

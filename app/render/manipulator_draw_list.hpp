@@ -25,6 +25,8 @@ struct ManipulatorStyle {
     /// The drawn section's half sides are at least this share of the link's length, so that a
     /// long slender link stays visible.
     double minSectionFraction = 0.004;
+    /// The enlargement by sectionScale stops at this share of the length (never below true size).
+    double maxSectionFraction = 0.015;
     // The next three sizes are for a reach of 12 m, scaled with the arm's reach (the sum of its
     // offsets and L).
     double rigidLinkHalfWidth = 0.08;  ///< Half side of the rigid links' square section [m].
@@ -42,7 +44,7 @@ struct ManipulatorStyle {
     /// [fieldLo, fieldHi]; null: the plain colours.
     const std::vector<double>* fieldAtSdes = nullptr;
     double fieldLo = 0.0, fieldHi = 1.0;
-    bool ghost = true;  ///< The undeformed link as faint edges (when q is given).
+    bool ghost = true;  ///< The undeformed link as faint edges (when q deforms it).
     Eigen::Vector4f ghostColor = {0.42f, 0.45f, 0.50f, 1.0f};
     Eigen::Vector4f tickColor = {0.95f, 0.95f, 0.95f, 1.0f};  ///< Ticks across the link at RFE joins (every ⌈n/20⌉-th), once SDE markers would merge.
     /// The drawn tip's recent positions in {0} (drawnTip), oldest first: a trail fading out.

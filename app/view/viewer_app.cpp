@@ -327,7 +327,8 @@ void ViewerApp::frameCamera(const render::ManipulatorDrawing& drawing) {
     const render::Bounds bounds = render::framingSubject(state_.cameraFrame, poses);
     if (bounds.empty()) return;
     state_.framedSubject = bounds;
-    state_.camera = render::frameCamera(render::CameraSpec{}, bounds, area_.width / std::max(1.0f, area_.height));
+    const std::vector<Eigen::Vector3d> points = render::framingPoints(state_.cameraFrame, poses);
+    state_.camera = render::frameCamera(render::CameraSpec{}, bounds, area_.width / std::max(1.0f, area_.height), &points);
     state_.cameraFramed = true;
     state_.resetViewRequested = false;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "render/camera_frames.hpp"
@@ -22,14 +23,24 @@ Scene spinUpWith(int n, double length) {
                       "beam.segments[1].length=" + std::to_string(16.0 / 3.0 * scale)});
 }
 
-// Share of the picture's width and height that the projected corners of `link` span.
-Eigen::Vector2d coverage(const Camera& camera, const Bounds& link, int width, int height) {
+// Share of the picture's width and height that the projected corners of the RFE boxes of
+// `drawings` span (their 2D bounding box), each drawing seen through `toFrame`.
+Eigen::Vector2d coverage(const Camera& camera, const std::vector<ManipulatorDrawing>& drawings, CameraFrame frame,
+                         int width, int height) {
     Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-    for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d p(corner & 1 ? link.hi.x() : link.lo.x(), corner & 2 ? link.hi.y() : link.lo.y(),
-                                corner & 4 ? link.hi.z() : link.lo.z());
-        const Eigen::Vector2d px = projectToPixel(camera, p, width, height).head<2>();
-        lo = lo.cwiseMin(px), hi = hi.cwiseMax(px);
+    for (const ManipulatorDrawing& d : drawings) {
+        const Eigen::Matrix4d toFrame = cameraFrameToWorld(frame, d).inverse();
+        for (std::size_t i = 0; i < d.elementCount; ++i) {
+            const Box& box = d.list.boxes[d.firstElementBox + i];
+            for (int corner = 0; corner < 8; ++corner) {
+                const Eigen::Vector3d local((corner & 1 ? 1 : -1) * box.halfExtents.x(),
+                                            (corner & 2 ? 1 : -1) * box.halfExtents.y(),
+                                            (corner & 4 ? 1 : -1) * box.halfExtents.z());
+                const Eigen::Vector3d p = (toFrame * box.pose * local.homogeneous()).head<3>();
+                const Eigen::Vector2d px = projectToPixel(camera, p, width, height).head<2>();
+                lo = lo.cwiseMin(px), hi = hi.cwiseMax(px);
+            }
+        }
     }
     return {(hi.x() - lo.x()) / width, (hi.y() - lo.y()) / height};
 }
@@ -51,22 +62,23 @@ TEST_P(Framing, TheLinkFillsMostOfTheView) {
     // {0}: the manipulator over the whole maneuver, as the viewer frames it
     std::vector<ManipulatorDrawing> run;
     for (int k = 0; k <= 120; ++k) run.push_back(buildManipulatorDrawing(model, scene.time.end * k / 120, nullptr, style));
-    const Camera fixed = frameCamera(CameraSpec{}, framingSubject(CameraFrame::Fixed, run), aspect);
-    Bounds swept;
-    for (const ManipulatorDrawing& d : run) swept.add(linkBounds(d));
-    const Eigen::Vector2d fixedCover = coverage(fixed, swept, kWidth, kHeight);
+    const std::vector<Eigen::Vector3d> runPoints = framingPoints(CameraFrame::Fixed, run);
+    const Camera fixed = frameCamera(CameraSpec{}, framingSubject(CameraFrame::Fixed, run), aspect, &runPoints);
+    const Eigen::Vector2d fixedCover = coverage(fixed, run, CameraFrame::Fixed, kWidth, kHeight);
     EXPECT_GE(fixedCover.maxCoeff(), 0.40) << "{0}: " << fixedCover.transpose();
     EXPECT_LE(fixedCover.maxCoeff(), 0.95) << "{0}: " << fixedCover.transpose();
+    std::printf("n = %d, L = %g m: link covers {0} %.0f %% x %.0f %%, ", n, length, 100 * fixedCover.x(), 100 * fixedCover.y());
 
     // {r}: the link now (with some deflection, magnified as drawn)
     std::vector<double> q(static_cast<size_t>(model.dofs()), 0.0);
     for (int i = 0; i < n; ++i) q[6 * i + 1] = -0.04 * length * (i + 1.0) / n;  // a bend along axis 2
     const std::vector<ManipulatorDrawing> now{buildManipulatorDrawing(model, 20.0, q.data(), style)};
-    const Camera base = frameCamera(CameraSpec{}, framingSubject(CameraFrame::Base, now), aspect);
-    const Bounds link = linkBounds(now[0], inverse(cameraFrameToWorld(CameraFrame::Base, now[0])));
-    const Eigen::Vector2d baseCover = coverage(base, link, kWidth, kHeight);
+    const std::vector<Eigen::Vector3d> nowPoints = framingPoints(CameraFrame::Base, now);
+    const Camera base = frameCamera(CameraSpec{}, framingSubject(CameraFrame::Base, now), aspect, &nowPoints);
+    const Eigen::Vector2d baseCover = coverage(base, now, CameraFrame::Base, kWidth, kHeight);
     EXPECT_GE(baseCover.maxCoeff(), 0.40) << "{r}: " << baseCover.transpose();
     EXPECT_LE(baseCover.maxCoeff(), 0.95) << "{r}: " << baseCover.transpose();
+    std::printf("{r} %.0f %% x %.0f %% of the 3D area's width x height\n", 100 * baseCover.x(), 100 * baseCover.y());
 }
 
 INSTANTIATE_TEST_SUITE_P(RfeCountsAndLengths, Framing,

@@ -206,6 +206,43 @@ TEST(SnapshotPhysics, CoRotatingCameraHoldsTheSteadySpinStill) {
     EXPECT_GT(fixed, 3.0 * coRotating);
 }
 
+// Framing on rendered pixels (the camera maths: camera_frames_test): for n = 1, 6, 60, 600 and
+// links of 0.5 m and 80 m, the link's pixels in an {r} snapshot span 40–95 % of the picture's
+// width or height (448×160: the viewer's 3D area at 1600×900, scaled). At rest (t = 0), so
+// that no n = 600 solve is needed; flat colours, so that the link's pixels are exact.
+TEST(SnapshotPhysics, TheLinkFillsThePictureAtAnyRfeCountAndLength) {
+    const render::ManipulatorStyle style;
+    for (int n : {1, 6, 60, 600})
+        for (double length : {0.5, 80.0}) {
+            const std::string name = "framing_n" + std::to_string(n) + "_L" + std::to_string(static_cast<int>(length * 10));
+            const std::string file = outputPath(name + ".png");
+            char sets[200];
+            std::snprintf(sets, sizeof sets, " --set beam.n=%d --set beam.segments[0].length=%.9g --set beam.segments[1].length=%.9g",
+                          n, length / 3.0, 2.0 * length / 3.0);
+            const std::string command = std::string(RFEM_BINARY) + " snapshot " + test::scenePath("spinup.toml") +
+                                        " --time 0 --frame r --flat --color none --samples 0 --size 448x160 -q -o " + file + sets;
+            ASSERT_EQ(test::runCommand(command), 0) << command;
+            const render::RgbaImage image = render::readPngFile(file);
+            int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
+            for (int y = 0; y < image.height; ++y)
+                for (int x = 0; x < image.width; ++x) {
+                    const std::uint8_t* p = image.at(x, y);
+                    bool link = false;
+                    for (const Eigen::Vector4f& c : {style.elementColor, style.elementAltColor}) {
+                        bool same = true;
+                        for (int k = 0; k < 3; ++k) same &= std::abs(p[k] - static_cast<int>(std::lround(c[k] * 255))) <= 1;
+                        link |= same;
+                    }
+                    if (link) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+                }
+            ASSERT_GE(x1, x0) << name << ": no link pixels";
+            const double width = (x1 - x0 + 1.0) / image.width, height = (y1 - y0 + 1.0) / image.height;
+            std::printf("%s: link pixels span %.0f %% x %.0f %%\n", name.c_str(), 100 * width, 100 * height);
+            EXPECT_GE(std::max(width, height), 0.40) << name;
+            EXPECT_LE(std::max(width, height), 0.95) << name;
+        }
+}
+
 // The budget: a 1280×720 snapshot of an n = 6 scene renders in under 1 s on 2 cores without
 // the solve (context, drawing, read-back, PNG). Asserted with slack for shared machines; the
 // measured time is printed.
