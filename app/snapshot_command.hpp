@@ -1,5 +1,6 @@
 // `rfem snapshot SCENE --time T -o out.png ...`: solves the scene up to T and renders the
-// manipulator (or, with --plot, the tip-trace panel) offscreen by OSMesa into a PNG.
+// manipulator (or, with --plot, the tip-trace panel) offscreen by OSMesa into a PNG; with
+// --every DT --video out.mp4|.gif, into a video encoded by ffmpeg (video/video_encoder.hpp).
 // No display needed: DISPLAY may be unset.
 #pragma once
 
@@ -34,9 +35,10 @@ struct SnapshotCommandOptions {
     bool quiet = false;                  ///< No "wrote ..." lines.
 };
 
-/// Exit status: 0 written, 2 bad input (scene, options, output path), 3 the integration
-/// failed before the last requested time, 4 rendering is not possible (no GL 3.3 by OSMesa).
-/// No image or video file is left half written; a video that ffmpeg could not make is 5.
+/// Exit status: 0 written, 2 bad input (scene, options, output path, no ffmpeg for --video),
+/// 3 the integration failed before the last requested time, 4 rendering is not possible (no
+/// GL 3.3 by OSMesa, or the assets folder missing), 5 ffmpeg failed or was killed while it
+/// encoded. No image or video file is left half written.
 int snapshotCommand(const SnapshotCommandOptions& options);
 
 /// "out.png", 3 → "out_0003.png".
