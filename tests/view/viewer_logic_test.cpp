@@ -219,6 +219,7 @@ TEST(ViewerState, AnEditKeepsTheFormerRunForTheOverlay) {
     ASSERT_TRUE(pullUntil(state, [&] { return state.results.phase == RunPhase::Finished; }));
     EXPECT_EQ(state.traces.size(), 51u);
     EXPECT_TRUE(state.previous.samples.empty());
+    EXPECT_FALSE(hasPreviousRun(state)) << "issue 19: 'previous run' is not offered (nor ticked) with none";
     EXPECT_LE(state.magnify, 10.0);
     EXPECT_GE(state.magnify, 1.0);
 
@@ -229,6 +230,7 @@ TEST(ViewerState, AnEditKeepsTheFormerRunForTheOverlay) {
     }));
     EXPECT_EQ(state.previous.generation, 1u);
     EXPECT_EQ(state.previousTraces.size(), 51u) << "the first run is there to compare";
+    EXPECT_TRUE(hasPreviousRun(state));
     EXPECT_EQ(state.traces.size(), 51u);
     EXPECT_NE(state.traces.U2.back(), state.previousTraces.U2.back()) << "a slower spin bends the link less";
 }
