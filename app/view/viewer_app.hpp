@@ -5,6 +5,7 @@
 #include <string>
 
 #include "render/draw_list.hpp"
+#include "render/manipulator_draw_list.hpp"
 #include "render/renderer.hpp"
 #include "view/advisor_panel.hpp"
 #include "view/viewer_state.hpp"
@@ -38,7 +39,8 @@ public:
 
 private:
     void handleCameraInput();
-    void frameCamera(const render::DrawList& list);
+    void frameCamera(const render::ManipulatorDrawing& drawing);
+    void drawColorBar();
     void drawViewOverlay();
     void drawPlaybackBar();
     void drawRunEstimate();
@@ -52,6 +54,7 @@ private:
     bool advisorOpen_ = false;  // the "Model advisor" section of the model panel, at start
     SceneArea area_;
     bool cameraDragging_ = false;  // a drag that began in the 3D area
+    float modelPanelHeight_ = 360.0f;  // the model panel's content height, from the frame before
 };
 
 }  // namespace rfem::view

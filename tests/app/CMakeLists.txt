@@ -16,6 +16,8 @@ if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
   # the provenance text chunks of every PNG, checked against zlib's CRC
   find_package(ZLIB REQUIRED)
   rfem_test(png_text_test LIBS rfem_headless ZLIB::ZLIB)
+  rfem_test(camera_frames_test LIBS rfem_draw)  # framing at any n and length; the camera's frames
+  rfem_test(link_fields_test LIBS rfem_draw)  # the colour fields from the SDE forces
 endif()
 if(TARGET rfem_draw AND RFEM_TEST_GL)
   # Rendering: run under OSMesa, so they pass with DISPLAY unset.
@@ -27,6 +29,8 @@ if(TARGET rfem_draw AND RFEM_TEST_GL)
   # the work-precision chart by its pixels: legend, floor, predicted instability, caption
   rfem_test(bench_charts_test LIBS rfem_bench_charts LABELS gl)
   add_dependencies(snapshot_cli_test rfem)
+  rfem_test(snapshot_video_test LIBS rfem_headless LABELS gl)  # --video through ffmpeg (skips without it)
+  add_dependencies(snapshot_video_test rfem)
 endif()
 
 # rfem sweep end to end: rows against single runs, bad specs, MPI ranks against one thread (it

@@ -66,6 +66,20 @@ TEST(SnapshotGolden, SpinUpAt6Seconds) {
     expectMatchesGolden("wii_spinup_6s", test::scenePath("spinup.toml") + " --time 6");
 }
 
+// Issue 18's views: the co-rotating camera coloured by the bending moment; at n = 60 a centre
+// of RFE ticks instead of 60 merged SDE markers; the twist field in the tip camera.
+TEST(SnapshotGolden, SpinUpCoRotatingBendingAt6Seconds) {
+    expectMatchesGolden("wii_spinup_r_6s", test::scenePath("spinup.toml") + " --time 6 --frame r", 480, 270);
+}
+
+TEST(SnapshotGolden, SpinUpSixtyRfesCoRotatingAt6Seconds) {
+    expectMatchesGolden("wii_spinup_n60_r_6s", test::scenePath("spinup.toml") + " --time 6 --frame r --set beam.n=60", 480, 270);
+}
+
+TEST(SnapshotGolden, SpinUpTwistAtTheTipAt6Seconds) {
+    expectMatchesGolden("wii_spinup_tip_twist_6s", test::scenePath("spinup.toml") + " --time 6 --frame tip --color twist", 480, 270);
+}
+
 TEST(SnapshotGolden, DeploymentTipTracesAt8Seconds) {
     expectMatchesGolden("wi_deployment_traces_8s", test::scenePath("deployment.toml") + " --time 8 --plot", 640, 360);
 }
@@ -165,6 +179,68 @@ TEST(SnapshotPhysics, SpinUpTipLagsBehindTheRotation) {
     EXPECT_GT(shift.dot(behind), 0.03 * (tipPx - rootPx).norm())
         << "tip end moved by (" << shift.transpose() << ") px; behind is (" << behind.transpose() << ")";
     EXPECT_GT(shift.dot(behind), 0.8 * shift.norm());
+}
+
+// Issue 18: in the co-rotating camera ({r}) the steadily spinning link of WII stands still, so
+// snapshots half a second apart (3 rad of spin) are the same picture within a few % of the
+// pixels (the caption's band and the colour bar aside); in the fixed camera ({0}) they are not.
+TEST(SnapshotPhysics, CoRotatingCameraHoldsTheSteadySpinStill) {
+    const auto shot = [&](const std::string& frame, const std::string& time) {
+        const std::string file = outputPath("wii_frame_" + frame + "_" + time + ".png");
+        const std::string command = std::string(RFEM_BINARY) + " snapshot " + test::scenePath("spinup.toml") +
+                                    " --time " + time + " --frame " + frame + " --size 320x180 -q -o " + file;
+        EXPECT_EQ(test::runCommand(command), 0) << command;
+        // the caption (its time) and the colour bar's numbers are meant to differ: not compared
+        render::RgbaImage image = render::readPngFile(file);
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                if (y < 24 || x > image.width - 72)
+                    for (int c = 0; c < 4; ++c) image.at(x, y)[c] = 0;
+        return image;
+    };
+    const double coRotating = test::compareImages(shot("r", "20"), shot("r", "20.5"), 40).differingFraction;
+    const double fixed = test::compareImages(shot("0", "20"), shot("0", "20.5"), 40).differingFraction;
+    std::printf("pixels differing between t = 20 s and 20.5 s: {r} %.2f %%, {0} %.2f %%\n", 100 * coRotating, 100 * fixed);
+    EXPECT_LT(coRotating, 0.03);
+    EXPECT_GT(fixed, 0.015);  // the link covers some 5 % of the picture: it moved off half of it
+    EXPECT_GT(fixed, 3.0 * coRotating);
+}
+
+// Framing on rendered pixels (the camera maths: camera_frames_test): for n = 1, 6, 60, 600 and
+// links of 0.5 m and 80 m, the link's pixels in an {r} snapshot span 40–95 % of the picture's
+// width or height (448×160: the viewer's 3D area at 1600×900, scaled). At rest (t = 0), so
+// that no n = 600 solve is needed; flat colours, so that the link's pixels are exact.
+TEST(SnapshotPhysics, TheLinkFillsThePictureAtAnyRfeCountAndLength) {
+    const render::ManipulatorStyle style;
+    for (int n : {1, 6, 60, 600})
+        for (double length : {0.5, 80.0}) {
+            const std::string name = "framing_n" + std::to_string(n) + "_L" + std::to_string(static_cast<int>(length * 10));
+            const std::string file = outputPath(name + ".png");
+            char sets[200];
+            std::snprintf(sets, sizeof sets, " --set beam.n=%d --set beam.segments[0].length=%.9g --set beam.segments[1].length=%.9g",
+                          n, length / 3.0, 2.0 * length / 3.0);
+            const std::string command = std::string(RFEM_BINARY) + " snapshot " + test::scenePath("spinup.toml") +
+                                        " --time 0 --frame r --flat --color none --samples 0 --size 448x160 -q -o " + file + sets;
+            ASSERT_EQ(test::runCommand(command), 0) << command;
+            const render::RgbaImage image = render::readPngFile(file);
+            int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
+            for (int y = 0; y < image.height; ++y)
+                for (int x = 0; x < image.width; ++x) {
+                    const std::uint8_t* p = image.at(x, y);
+                    bool link = false;
+                    for (const Eigen::Vector4f& c : {style.elementColor, style.elementAltColor}) {
+                        bool same = true;
+                        for (int k = 0; k < 3; ++k) same &= std::abs(p[k] - static_cast<int>(std::lround(c[k] * 255))) <= 1;
+                        link |= same;
+                    }
+                    if (link) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+                }
+            ASSERT_GE(x1, x0) << name << ": no link pixels";
+            const double width = (x1 - x0 + 1.0) / image.width, height = (y1 - y0 + 1.0) / image.height;
+            std::printf("%s: link pixels span %.0f %% x %.0f %%\n", name.c_str(), 100 * width, 100 * height);
+            EXPECT_GE(std::max(width, height), 0.40) << name;
+            EXPECT_LE(std::max(width, height), 0.95) << name;
+        }
 }
 
 // The budget: a 1280×720 snapshot of an n = 6 scene renders in under 1 s on 2 cores without
