@@ -3,6 +3,7 @@
 #include "render/camera_framing.hpp"
 #include "rfem/methods.hpp"
 #include "rfem/model.hpp"
+#include "rfem/studies/plan.hpp"
 
 namespace rfem::app {
 namespace {
@@ -73,7 +74,7 @@ CommandLine::CommandLine() {
     benchCmd->add_option("scene", bench.scenePath, "Scene file (TOML)")->required();
     benchCmd->add_option("-o,--output", bench.outputDir, "Directory for work_precision.csv, work_precision.png, convergence.png")
         ->required();
-    for (const std::string& m : methodNames()) bench.methods += (bench.methods.empty() ? "" : ",") + m;
+    for (const std::string& m : studies::benchMethodNames()) bench.methods += (bench.methods.empty() ? "" : ",") + m;
     benchCmd->add_option("--methods", bench.methods, "Methods, comma separated")->capture_default_str();
     benchCmd->add_option("--n", bench.nList, "Numbers of RFEs, comma separated")->capture_default_str();
     benchCmd->add_option("--budget", bench.budgetSeconds, "CPU seconds per run before it is cancelled (timeout)")

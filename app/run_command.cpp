@@ -97,6 +97,9 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
     else if (stepsSpanOutputs(r.method))
         std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", dt, scene.solver.rtol,
                     scene.solver.atol);
+    else if (r.method == Method::Static)
+        std::printf(": equilibrium with the base frozen at t = 0, Newton rtol = %.3g, atol = %.3g\n", scene.solver.rtol,
+                    scene.solver.atol);
     else if (r.method == Method::Modal)
         std::printf(", %d modes, rtol = %.3g, atol = %.3g\n", scene.solver.modes, scene.solver.rtol, scene.solver.atol);
     else
@@ -110,6 +113,10 @@ void printSummary(const Scene& scene, const Model& model, const RunResult& r, co
     std::printf("steps     %ld accepted, %ld rejected; %ld RHS, %ld Jacobian evaluations, %ld Newton iterations\n",
                 r.stats.steps, r.stats.rejectedSteps, r.stats.rhsEvaluations, r.stats.jacobianEvaluations,
                 r.stats.newtonIterations);
+    if (r.method == Method::Static)
+        std::printf("residual  %.3e N (largest unbalanced generalised force, N or N m) after %ld Newton iterations in %ld "
+                    "load step(s)\n",
+                    r.stats.equilibriumResidual, r.stats.newtonIterations, r.stats.steps);
     if (r.stats.reparametrizations > 0)
         std::printf("rotation  vectors of elements turned past 5π/4 re-expressed %ld times (exact variant)\n",
                     r.stats.reparametrizations);

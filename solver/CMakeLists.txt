@@ -52,6 +52,7 @@ add_library(rfem_solver STATIC
   src/integrator_arkode.cpp
   src/integrator_modal.cpp
   src/analysis.cpp
+  src/equilibrium_solve.cpp
   src/simulation.cpp
   src/integrate.cpp
   src/machine_facts.cpp

@@ -9,6 +9,7 @@
 #include "rfem/analysis.hpp"
 #include "rfem/simulation.hpp"
 #include "rfem/validation.hpp"
+#include "equilibrium_solve.hpp"
 #include "scratch_buffer.hpp"
 
 namespace rfem {
@@ -147,6 +148,30 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
         result.status = RunStatus::Failed;
         result.message = "initial state has " + std::to_string(control.initialState.size()) +
                          " values; the model has " + std::to_string(model.stateSize()) + " states";
+        return result;
+    }
+
+    if (options.method == Method::Static) {  // one output row: the equilibrium at t = 0
+        const Equilibrium e = solveEquilibrium(model, options, 0.0);
+        result.stats.steps = e.loadSteps;
+        result.stats.rejectedSteps = e.rejectedSteps;
+        result.stats.newtonIterations = e.iterations;
+        result.stats.rhsEvaluations = e.residualEvaluations;
+        result.stats.jacobianEvaluations = e.jacobianEvaluations;
+        result.stats.equilibriumResidual = e.residual;
+        if (e.converged) {
+            std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
+            for (int i = 0; i < model.rfeCount(); ++i)
+                for (int j = 0; j < 6; ++j) y[static_cast<size_t>(12 * i + j)] = e.q[static_cast<size_t>(6 * i + j)];
+            Sample s = makeSample(model, 0.0, y, keepStates);
+            if (control.onSample) control.onSample(s);
+            if (control.keepSamples) result.samples.push_back(std::move(s));
+        } else {
+            result.status = RunStatus::Failed;
+            result.cause = e.cause;
+            result.message = "static: " + e.message;
+        }
+        result.stats.cpuSeconds = threadCpuSeconds() - cpuStart;
         return result;
     }
 

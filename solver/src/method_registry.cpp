@@ -25,6 +25,9 @@ const std::vector<MethodInfo>& methodRegistry() {
         {Method::ArkodeDirk, "arkode-dirk", "SUNDIALS ARKODE, L-stable ESDIRK", StepUse::Adaptive, 0.0, "", true, true},
         {Method::Modal, "modal", "the paper's modal method: the first solver.modes modes of (M, K), by DOPRI5",
          StepUse::Adaptive, 0.0, "", false, true},
+        // no time steps: dt is not used (as with the adaptive ones), rtol and atol end Newton
+        {Method::Static, "static", "static equilibrium of the loads and gravity, base frozen at t = 0 (Newton, load stepping)",
+         StepUse::Adaptive, 0.0, "", true, true},
     };
     return rows;
 }

@@ -26,6 +26,7 @@ double bytesPerRfe(const ModelDefinition& model, const SolverOptions& solver) {
         case Method::CvodeBdf: bytes = 1506; break; // banded matrix of the structured solver
         case Method::ArkodeDirk: bytes = 2663; break;
         case Method::Modal: bytes = 1117; break;    // plus the dense eigen-decomposition, below
+        case Method::Static: bytes = 6447; break;   // sparse tangent and its LU, like newmark's
     }
     // the frequency analysis before an explicit run (power iteration on the sparse K)
     if (solver.checkStability && fixedStepExplicit(solver)) bytes += 1274;
@@ -72,7 +73,7 @@ RunEstimate estimateRun(const ModelDefinition& model, const SolverOptions& solve
                         const PreflightRequest& request) {
     RunEstimate e;
     const double intervals = std::ceil(time.end / time.outputInterval - 1e-9);  // as integrate() counts them
-    e.outputRows = intervals + 1.0;
+    e.outputRows = solver.method == Method::Static ? 1.0 : intervals + 1.0;  // static: the equilibrium only
     if (!request.csvPath.empty()) e.csvBytes = kHeaderBytes + e.outputRows * meanRowBytes(time, intervals);
 
     switch (stepUse(solver)) {

@@ -2,6 +2,7 @@
 #include "rfem/simulation.hpp"
 
 #include "rfem/validation.hpp"
+#include "equilibrium_solve.hpp"
 #include "stepper.hpp"
 
 namespace rfem {
@@ -18,6 +19,7 @@ std::unique_ptr<Stepper> makeStepper(const Model& model, const SolverOptions& o,
         case Method::CvodeBdf: return makeCvodeBdfStepper(model, o, y0);
         case Method::ArkodeDirk: return makeArkodeDirkStepper(model, o, y0);
         case Method::Modal: return makeModalStepper(model, o, interval, y0);
+        case Method::Static: return makeStaticStepper(model, o);
     }
     throw StepperFailure("unknown method", 0.0);
 }

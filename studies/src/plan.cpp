@@ -1,5 +1,6 @@
 #include "rfem/studies/plan.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "rfem/methods.hpp"
@@ -8,7 +9,12 @@
 namespace rfem::studies {
 
 const std::vector<std::string>& benchMethodNames() {
-    static const std::vector<std::string> names = methodNames();  // the registry's, in its order
+    // the registry's time integrators, in its order (static solves no motion to compare)
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> all = methodNames();
+        all.erase(std::remove(all.begin(), all.end(), methodName(Method::Static)), all.end());
+        return all;
+    }();
     return names;
 }
 
@@ -94,6 +100,8 @@ std::vector<Family> familiesOf(const std::string& name, double rk4Limit) {
             return {toleranceFamily("cvode-bdf", "cvode-bdf order 2", {1e-5, 1e-6, 1e-7, 1e-8, 1e-9}, {"solver.max_order=2"}),
                     toleranceFamily("cvode-bdf", "cvode-bdf order 5", {1e-4, 1e-6, 1e-8}, {"solver.max_order=5"})};
         case Method::ArkodeDirk: return {toleranceFamily("arkode-dirk", "arkode-dirk", {1e-4, 1e-5, 1e-6, 1e-7, 1e-8})};
+        case Method::Static:  // no motion to compare over steps
+            throw std::invalid_argument("'static' solves an equilibrium, not a motion: bench compares time integrators");
         case Method::Modal: {
             Family f{"modal", "modal (rtol 1e-8)", {}};
             for (int m : {6, 12, 24})

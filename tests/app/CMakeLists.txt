@@ -6,6 +6,8 @@ if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
   # the peak resident set (a measurement, which ASan inflates)
   rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$" TIMED "^Cli\\.PreflightMemoryMatchesThePeakResidentSet$")
   add_dependencies(cli_test rfem)
+  rfem_test(static_cli_test)  # solver.method = "static" end to end
+  add_dependencies(static_cli_test rfem)
 endif()
 
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF

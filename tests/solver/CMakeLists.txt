@@ -14,6 +14,7 @@ rfem_test(exact_dynamics_test
 rfem_test(exact_convergence_test LABELS long)
 rfem_test(equations_of_motion_test)
 rfem_test(statics_test)
+rfem_test(equilibrium_test)
 rfem_test(frequencies_test)
 rfem_test(rotating_beam_test)
 # the two 30-s maneuvers of RK4 against BDF (AgreementTest runs the same code on a shorter spin-up)

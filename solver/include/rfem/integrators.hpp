@@ -49,6 +49,8 @@ struct RunStats {
     double cpuSeconds = 0.0;       ///< CPU time of the integration [s].
     double lastStepSize = 0.0;     ///< Last step size used [s].
     long reparametrizations = 0;   ///< Exact variant: restarts with rotation vectors re-expressed.
+    double equilibriumResidual = 0.0;  ///< static: largest unbalanced generalised force at the
+                                       ///< equilibrium, M·q̈ at rest [N, N m].
 };
 
 /// One output sample.

@@ -1,7 +1,7 @@
 // The registry of integration methods, Jacobians and model variants: one row each, from which
 // the scene loader, the run summary, the viewer's lists, the studies and the help texts read.
 // Adding a method is one enum value, one row here (method_registry.cpp) and one case in the
-// factory (integrate.cpp), which the compiler checks (-Wswitch).
+// factory (simulation.cpp), which the compiler checks (-Wswitch).
 #pragma once
 
 #include <iosfwd>
@@ -20,6 +20,8 @@ enum class Method {
     CvodeBdf,    ///< SUNDIALS CVODE, variable-order BDF.
     ArkodeDirk,  ///< SUNDIALS ARKODE, L-stable ESDIRK.
     Modal,       ///< The paper's modal method: the first modes of (M, K), integrated by DOPRI5.
+    Static,      ///< Not a time integrator: the equilibrium of the loads and gravity with the
+                 ///< base frozen at t = 0, by Newton with load stepping (one output row).
 };
 
 /// How a method uses `solver.dt`.
