@@ -59,6 +59,7 @@ target_link_libraries(rfem_view_ui
   PRIVATE rfem_draw rfem_warnings)
 
 # rfem-graphics: the subcommands that draw, with the GL libraries.
-add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
+add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp
+                             verify_command.cpp)
 target_link_libraries(rfem-graphics PRIVATE rfem_cli rfem_offscreen rfem_view_ui rfem_bench_charts rfem_warnings)
 add_dependencies(rfem rfem-graphics)  # `rfem` is complete only with its drawing half

@@ -82,6 +82,12 @@ CommandLine::CommandLine() {
     benchCmd->add_option("--jobs", bench.jobs, "Runs at a time (each on its own thread)")->capture_default_str();
     benchCmd->add_option("--set", bench.overrides, "Override a scene key: dotted.key=value (repeatable)");
     benchCmd->add_flag("-q,--quiet", bench.quiet, "No progress lines");
+
+    verifyCmd = app.add_subcommand(
+        "verify", "The scene's link against beam theory (statics, frequencies) as n doubles from 3 to 96");
+    verifyCmd->add_option("scene", verify.scenePath, "Scene file (TOML)")->required();
+    verifyCmd->add_option("-o,--output", verify.outputDir, "Directory for verify.csv and verify.png (none: print only)");
+    verifyCmd->add_option("--set", verify.overrides, "Override a scene key: dotted.key=value (repeatable)");
 }
 
 bool CommandLine::parse(int argc, char** argv, int& status) {

@@ -8,6 +8,7 @@
 #include "bench_command.hpp"
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
+#include "verify_command.hpp"
 #include "view_command.hpp"
 
 namespace rfem::app {
@@ -26,10 +27,12 @@ struct CommandLine {
     SnapshotCommandOptions snapshot;
     ViewCommandOptions view;
     BenchCommandOptions bench;
+    VerifyCommandOptions verify;
     CLI::App* runCmd = nullptr;
     CLI::App* snapshotCmd = nullptr;
     CLI::App* viewCmd = nullptr;
     CLI::App* benchCmd = nullptr;
+    CLI::App* verifyCmd = nullptr;
 };
 
 }  // namespace rfem::app

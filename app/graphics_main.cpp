@@ -11,5 +11,6 @@ int main(int argc, char** argv) {
     if (*cli.snapshotCmd) return rfem::app::snapshotCommand(cli.snapshot);
     if (*cli.viewCmd) return rfem::app::viewCommand(cli.view);
     if (*cli.benchCmd) return rfem::app::benchCommand(cli.bench);
+    if (*cli.verifyCmd) return rfem::app::verifyCommand(cli.verify);
     return 1;
 }

@@ -3,6 +3,7 @@
 //   rfem snapshot SCENE --time T -o out.png [--plot] [--camera iso] [--magnify 10] ...
 //   rfem view [SCENE] [--set key=value ...] [--frames N --screenshot out.png]
 //   rfem bench SCENE -o DIR [--methods m1,m2] [--n 6,12,24] [--budget S] [--set key=value ...]
+//   rfem verify SCENE [-o DIR] [--set key=value ...]
 // Exit status: 0 ok, 1 usage, 2 bad input, 3 numerical failure, 4 cannot render.
 //
 // This executable has no GL in it (and is linked statically where possible): `rfem run` starts in
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     int status = 0;
     if (!cli.parse(argc, argv, status)) return status;
     if (*cli.runCmd) return rfem::app::runCommand(cli.run);
-    for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd})
+    for (CLI::App* drawing : {cli.snapshotCmd, cli.viewCmd, cli.benchCmd, cli.verifyCmd})
         if (*drawing) return runInGraphicsExecutable(drawing->get_name().c_str(), argv);
     return 1;
 }

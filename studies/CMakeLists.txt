@@ -19,6 +19,7 @@ add_library(rfem_studies STATIC
   src/progress.cpp
   src/family_run.cpp
   src/work_precision.cpp
+  src/verify.cpp
 )
 target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -22,6 +22,8 @@ if(TARGET rfem_draw AND RFEM_TEST_GL)
   add_dependencies(snapshot_scene_test rfem)
   rfem_test(snapshot_cli_test LIBS rfem_headless LABELS gl)
   add_dependencies(snapshot_cli_test rfem)
+  rfem_test(verify_cli_test LABELS gl)  # rfem verify: its chart is rendered offscreen
+  add_dependencies(verify_cli_test rfem)
 endif()
 
 # The CSV and its number formatting (the app's output library).
