@@ -79,10 +79,12 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
         scene.solver.method = methods[static_cast<size_t>(method)].method;
         const ModelFigures& f = results.figures;
         scene.solver.dt = proposeStep(scene.solver, previous, scene.time, {f.omegaFirst, f.omegaMax});
+        scene.solver.proposeDt = false;  // the dt is now the panel's
         changed = true;
     }
     if (stepsSpanOutputs(scene.solver.method)) {
-        changed |= inputDouble(scene, "dt [s]", "solver.dt", scene.solver.dt, "%.3g", refused);
+        if (inputDouble(scene, "dt [s]", "solver.dt", scene.solver.dt, "%.3g", refused))
+            changed = true, scene.solver.proposeDt = false;  // a dt of the user's own
         changed |= inputDouble(scene, "Newton rtol", "solver.rtol", scene.solver.rtol, "%.3g", refused);
         changed |= inputDouble(scene, "Newton atol", "solver.atol", scene.solver.atol, "%.3g", refused);
     } else if (stepsWithinOutputInterval(scene.solver)) {

@@ -493,6 +493,10 @@ void readScene(const Reader& r, const toml::table& root, Scene& s) {
         s.solver.maxSteps = r.integer(*sol, "solver", "max_steps", &defSteps);
         s.solver.divergenceLimit = r.optional(*sol, "solver", "divergence_limit", 0.0);
     }
+    // A scene that names no method gets gauss6 (the struct's default) and, without a dt too, the
+    // step proposed from the link's first frequency when the run starts (SolverOptions::proposeDt)
+    const toml::table* given = root.get_as<toml::table>("solver");
+    s.solver.proposeDt = !(given && (given->contains("method") || given->contains("dt")));
     s.model.base = readBase(r, r.table(root, "", "base", false));
     const std::vector<ValidationProblem> problems = validate(s.model, s.solver, s.time);
     if (!problems.empty()) r.failProblem(root, problems.front());

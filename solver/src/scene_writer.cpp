@@ -91,8 +91,11 @@ std::string sceneToToml(const Scene& s) {
     out << "\n[damping]\nalpha = " << num(s.model.rayleigh.alpha) << "\nbeta = " << num(s.model.rayleigh.beta) << "\n";
     for (const PointLoad& l : s.model.loads)
         out << "\n[[loads]]\nx3 = " << num(l.x3) << "\nforce = " << vec3(l.force) << "\nmoment = " << vec3(l.moment) << "\n";
-    out << "\n[solver]\nmethod = " << quoted(methodName(s.solver.method)) << "\nrtol = " << num(s.solver.rtol)
-        << "\natol = " << num(s.solver.atol) << "\ndt = " << num(s.solver.dt) << "\njacobian = " << quoted(jacobianName(s.solver.jacobian))
+    // a proposed step is written as it was given: neither method nor dt (parseScene reads it back)
+    out << "\n[solver]\n";
+    if (!s.solver.proposeDt) out << "method = " << quoted(methodName(s.solver.method)) << "\ndt = " << num(s.solver.dt) << "\n";
+    out << "rtol = " << num(s.solver.rtol)
+        << "\natol = " << num(s.solver.atol) << "\njacobian = " << quoted(jacobianName(s.solver.jacobian))
         << "\nhht_alpha = " << num(s.solver.hhtAlpha) << "\nfixed_step = " << (s.solver.fixedStep ? "true" : "false")
         << "\nmodes = " << s.solver.modes << "\ncheck_stability = " << (s.solver.checkStability ? "true" : "false")
         << "\nmax_order = " << s.solver.maxOrder << "\nmax_steps = " << s.solver.maxSteps << "\ndivergence_limit = " << num(s.solver.divergenceLimit) << "\n";

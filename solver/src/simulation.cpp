@@ -1,6 +1,9 @@
 // The stepping API (simulation.hpp) and the method factory.
 #include "rfem/simulation.hpp"
 
+#include <cmath>
+
+#include "rfem/analysis.hpp"
 #include "rfem/validation.hpp"
 #include "equilibrium_solve.hpp"
 #include "stepper.hpp"
@@ -43,6 +46,12 @@ Simulation::Simulation(const Model& model, const SolverOptions& options, double 
         y_ = y0;
     }
     if (model.stateSize() == 0) return;
+    if (options_.proposeDt && stepsSpanOutputs(options_.method)) {
+        // the step of the default method for a scene that gives none: from the first frequency
+        const double omega = lowestFrequency(model);
+        options_.dt = omega > 0.0 ? 2.0 * M_PI / omega / kDefaultStepsPerPeriod : kCollocationFallbackStep;
+        options_.proposeDt = false;
+    }
     try {
         stepper_ = makeStepper(model, options_, outputInterval, y_.data());
         if (t0 != 0.0) stepper_->restartFrom(t0, y_.data());

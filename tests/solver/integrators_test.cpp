@@ -110,6 +110,7 @@ TEST(Energy, NewmarkConservesAtAnyStepAndHhtDissipates) {
     rk4.method = Method::Rk4;
     rk4.dt = 2e-4;
     SolverOptions bdf;
+    bdf.method = Method::CvodeBdf;
     bdf.rtol = 1e-8, bdf.atol = 1e-12;
     SolverOptions dp;
     dp.method = Method::Dopri5;

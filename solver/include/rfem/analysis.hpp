@@ -59,6 +59,12 @@ constexpr double kNewmarkStep = 5e-4;
 constexpr double kExplicitStepFraction = 0.9;
 constexpr double kCollocationStepsPerPeriod = 30.0;
 constexpr double kCollocationFallbackStep = 0.02;  ///< When the first frequency is not known.
+/// The step of the default method (gauss6) for a scene that gives neither solver.method nor
+/// solver.dt (SolverOptions::proposeDt): 200 steps per first natural period. Finer than the
+/// viewer's 30, since a load applied at once excites the higher modes: on a cantilever under a
+/// 10 N tip step load (1 s, n = 20) 200 give U2 within 4e-5 m of its 0.32 m peak in 4 ms of CPU
+/// (30 give 3.4e-3 m; cvode-bdf at its defaults 1.2e-5 m in 7.2 s).
+constexpr double kDefaultStepsPerPeriod = 200.0;
 
 /// solver.dt [s] for `solver.method` after a switch from `previous`: the current dt where it
 /// is valid for the new method (within one output interval for rk4, newmark and fixed-step

@@ -13,11 +13,16 @@ namespace rfem {
 
 /// How to integrate. Every field is a scene key `solver.<name>` or `time.<name>`.
 struct SolverOptions {
-    Method method = Method::CvodeBdf;  ///< The method (methods.hpp: the registry).
+    Method method = Method::Gauss6;    ///< The method (methods.hpp: the registry). gauss6: its
+                                       ///< steps are not bound by the stiff axial and shear modes.
     double rtol = 1e-8;                ///< Relative tolerance of adaptive methods, in (0, 1).
     double atol = 1e-10;               ///< Absolute tolerance [m, rad, m/s, rad/s], in (0, 1).
     double dt = 1e-4;                  ///< Step of fixed-step methods [s]; rounded down so
                                        ///< that it divides the output interval.
+    bool proposeDt = false;            ///< gauss6, radau5: replace dt when the run starts by
+                                       ///< one from the link's first natural period (analysis.hpp:
+                                       ///< kDefaultStepsPerPeriod). The scene loader sets it for
+                                       ///< a file that gives neither solver.method nor solver.dt.
     JacobianKind jacobian = JacobianKind::Analytic;  ///< Implicit methods: analytic or banded difference quotients.
     int maxOrder = 5;                  ///< cvode-bdf: highest BDF order, 1..5. Orders 3–5 are not
                                        ///< A-stable: on undamped stiff links 2 can be far cheaper.
@@ -85,7 +90,7 @@ struct RunResult {
     RunStatus status = RunStatus::Ok;
     FailureCause cause = FailureCause::None;
     std::string message;   ///< For any status but Ok: what happened, where, and the likely cause.
-    Method method = Method::CvodeBdf;
+    Method method = Method::Gauss6;
     RunStats stats;
     std::vector<Sample> samples;
     /// For a fixed-step explicit method with solver.check_stability: the highest natural
