@@ -83,7 +83,8 @@ target_link_libraries(rfem_view_ui
   PRIVATE rfem_draw rfem_warnings)
 
 # rfem-graphics: the subcommands that draw, with the GL libraries.
-add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp)
+add_executable(rfem-graphics graphics_main.cpp snapshot_command.cpp view_command.cpp bench_command.cpp
+                             verify_command.cpp)
 # assets/: what the viewer and the snapshots load at run time, found relative to the executable
 # as ../share/rfem/assets, where cmake --install puts them (cmake/install.cmake) and where they
 # are copied in the build tree

@@ -4,6 +4,7 @@
 #include "rfem/methods.hpp"
 #include "rfem/model.hpp"
 #include "rfem/studies/sweep_csv.hpp"
+#include "rfem/studies/plan.hpp"
 
 namespace rfem::app {
 namespace {
@@ -87,7 +88,7 @@ CommandLine::CommandLine() {
     benchCmd->add_option("scene", bench.scenePath, "Scene file (TOML)")->required();
     benchCmd->add_option("-o,--output", bench.outputDir, "Directory for work_precision.csv, work_precision.png, convergence.png")
         ->required();
-    for (const std::string& m : methodNames()) bench.methods += (bench.methods.empty() ? "" : ",") + m;
+    for (const std::string& m : studies::benchMethodNames()) bench.methods += (bench.methods.empty() ? "" : ",") + m;
     benchCmd->add_option("--methods", bench.methods, "Methods, comma separated")->capture_default_str();
     benchCmd->add_option("--n", bench.nList, "Numbers of RFEs, comma separated")->capture_default_str();
     benchCmd->add_option("--budget", bench.budgetSeconds, "CPU seconds per run before it is cancelled (timeout)")
@@ -127,6 +128,11 @@ CommandLine::CommandLine() {
     adviseCmd->add_option("--jobs", advise.jobs, "Probe runs at a time (each on its own thread)")->capture_default_str();
     adviseCmd->add_option("--write", advise.writePath, "Write the recommended scene here (the original, keys changed, commented)");
     adviseCmd->add_option("--set", advise.overrides, "Override a scene key: dotted.key=value (repeatable)");
+    verifyCmd = app.add_subcommand(
+        "verify", "The scene's link against beam theory (statics, frequencies) as n doubles from 3 to 96");
+    verifyCmd->add_option("scene", verify.scenePath, "Scene file (TOML)")->required();
+    verifyCmd->add_option("-o,--output", verify.outputDir, "Directory for verify.csv and verify.png (none: print only)");
+    verifyCmd->add_option("--set", verify.overrides, "Override a scene key: dotted.key=value (repeatable)");
 }
 
 bool CommandLine::parse(int argc, char** argv, int& status) {

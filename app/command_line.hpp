@@ -11,6 +11,7 @@
 #include "run_command.hpp"
 #include "snapshot_command.hpp"
 #include "sweep_command.hpp"
+#include "verify_command.hpp"
 #include "view_command.hpp"
 
 namespace rfem::app {
@@ -31,12 +32,14 @@ struct CommandLine {
     BenchCommandOptions bench;
     SweepCommandOptions sweep;
     AdviseCommandOptions advise;
+    VerifyCommandOptions verify;
     CLI::App* runCmd = nullptr;
     CLI::App* snapshotCmd = nullptr;
     CLI::App* viewCmd = nullptr;
     CLI::App* benchCmd = nullptr;
     CLI::App* sweepCmd = nullptr;
     CLI::App* adviseCmd = nullptr;
+    CLI::App* verifyCmd = nullptr;
 };
 
 }  // namespace rfem::app

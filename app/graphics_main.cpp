@@ -18,5 +18,6 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (*cli.adviseCmd) return rfem::app::adviseCommand(cli.advise);
+    if (*cli.verifyCmd) return rfem::app::verifyCommand(cli.verify);
     return 1;
 }

@@ -30,6 +30,7 @@ add_library(rfem_studies STATIC
   src/error_budget.cpp
   src/advisor.cpp
   src/scene_edit.cpp
+  src/verify.cpp
 )
 target_include_directories(rfem_studies PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -8,6 +8,8 @@ if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
   add_dependencies(cli_test rfem)
   rfem_test(advise_cli_test)  # rfem advise end to end, and the run's adequacy warnings
   add_dependencies(advise_cli_test rfem)
+  rfem_test(static_cli_test)  # solver.method = "static" end to end
+  add_dependencies(static_cli_test rfem)
 endif()
 
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
@@ -41,6 +43,8 @@ if(TARGET rfem AND RFEM_TEST_GL)
   if(RFEM_SWEEP_WITH_MPI)
     target_compile_definitions(sweep_cli_test PRIVATE RFEM_SWEEP_MPI)
   endif()
+  rfem_test(verify_cli_test LABELS gl)  # rfem verify: its chart is rendered offscreen
+  add_dependencies(verify_cli_test rfem)
 endif()
 
 # The CSV and its number formatting (the app's output library).
