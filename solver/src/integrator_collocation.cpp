@@ -14,6 +14,8 @@
 // the real c = h/γ and the complex c = h/μ, μ = α − iβ: the block-tridiagonal matrices of
 // newton_system.hpp. They are kept over many steps and refreshed only when the iteration slows
 // down. Each step's stages are predicted by extrapolating the last step's collocation polynomial.
+// On the exact variant the stiff springs' blocks turn with the elements (exact_spring_tangent.hpp):
+// there the matrix is J − T taken once, plus T at each step's predicted middle stage.
 //
 // Outputs between steps come from the quintic Hermite interpolant of (q, q̇, q̈) at both ends of
 // the step, whereas the collocation polynomial itself is only O(h⁴) between the nodes. q and q̇
@@ -26,6 +28,7 @@
 #include <sstream>
 #include <vector>
 
+#include "exact_spring_tangent.hpp"
 #include "newton_system.hpp"
 #include "real_complex_eigen.hpp"
 #include "stepper.hpp"
@@ -38,6 +41,7 @@ constexpr double kDivergingRate = 0.9;  // contraction per iteration taken as di
 constexpr double kFirstRateLimit = 4.0; // the first correction, with a fresh matrix, may grow this much
 constexpr double kRestartRate = 0.5;    // slower than this within a step: new J, step again
 constexpr double kRefreshRate = 0.25;   // a step contracting slower refreshes J for the next
+constexpr double kTurnRate = 0.1;  // a step contracting slower turns J for the next
 constexpr int kMaxHalvings = 5;         // steps down to h/32 where Newton fails at h
 
 // A three-stage collocation method: its nodes c and matrix A, the transformation of A⁻¹ and the
@@ -133,7 +137,8 @@ class CollocationStepper final : public Stepper {
 public:
     CollocationStepper(const CollocationMethod& method, const Model& model, const SolverOptions& options,
                        double outputInterval, const double* y0)
-        : method_(method), model_(model), options_(options), dofs_(model.dofs()) {
+        : method_(method), model_(model), options_(options), dofs_(model.dofs()),
+          turning_(model.variant() == Variant::Exact) {
         // steps of solver.dt, outputs interpolated between them; a dt below the output interval
         // is rounded to divide it, as for the other fixed-step methods
         h_ = options.dt >= outputInterval ? options.dt : outputInterval / std::ceil(outputInterval / options.dt - 1e-9);
@@ -162,6 +167,7 @@ public:
         a1_ = acceleration(t, q1_, v1_);
         zvLast_.setZero();
         refreshNeeded_ = true;
+        turnWasSlow_ = true;
     }
 
 private:
@@ -193,12 +199,38 @@ private:
         return a;
     }
 
+    // the state at the predicted middle stage (after the predictor has set Z), into state_
+    double interleavePredictedStage(double h) {
+        stagePositions(h);
+        q1_ = q0_ + zq_.col(1);  // scratch, as in solveStages
+        v1_ = v0_ + zv_.col(1);
+        interleave(q1_, v1_);
+        return t0_ + method_.c[1] * h;
+    }
+
+    // a new Jacobian: at (t0, y0), or where the turning blocks are kept apart at the predicted
+    // middle stage (a Jacobian at y0 misses their turn over half a step)
     void refreshJacobian(double h) {
-        interleave(q0_, v0_);
-        model_.stateJacobian(t0_, state_.data(), jacobian_);
+        if (turning_) {
+            const double t = interleavePredictedStage(h);
+            model_.stateJacobian(t, state_.data(), jacobian_);
+            soft_ = jacobian_;
+            addExactSpringTangent(model_, state_.data(), -1.0, soft_);
+        } else {
+            interleave(q0_, v0_);
+            model_.stateJacobian(t0_, state_.data(), jacobian_);
+        }
         ++stats_.jacobianEvaluations;
         jacobianFresh_ = true;
         refreshNeeded_ = false;
+        factor(h);
+    }
+
+    // the kept J − T with T at this step's predicted middle stage
+    void turnJacobian(double h) {
+        interleavePredictedStage(h);
+        jacobian_ = soft_;
+        addExactSpringTangent(model_, state_.data(), 1.0, jacobian_);
         factor(h);
     }
 
@@ -290,24 +322,41 @@ private:
             // a step (an overestimate for the stiff modes, whose amplitude it changes by Δv/ω ≪ hΔv)
             scaleQ_ = (options_.atol + options_.rtol * q0_.array().abs()).inverse().matrix();
             scaleV_ = (h / (options_.atol + options_.rtol * h * v0_.array().abs())).matrix();
-            if (refreshNeeded_)
-                refreshJacobian(h);
-            else if (h != factoredStep_)
-                factor(h);
             const Eigen::Matrix3d predictor = h == lastStep_ ? method_.predictor : method_.predictorFor(h / lastStep_);
             combine(zvLast_, predictor, zv_);
+            // a slow matrix is first turned to this step where its stiff blocks turn (no
+            // right-hand side), and replaced only if the turned one was slow as well
+            bool turned = false;
+            if (turning_ && (refreshNeeded_ ? !turnWasSlow_ : lastSlowest_ > kTurnRate)) {
+                turnJacobian(h);
+                turned = true;
+            } else if (refreshNeeded_) {
+                refreshJacobian(h);
+            } else if (h != factoredStep_) {
+                factor(h);
+            }
             double slowest = 0.0;
             bool converged = solveStages(h, slowest);
-            if (!converged && !jacobianFresh_) {
-                // the frozen matrix is too old: a new one at (t0, y0), and the step again
-                ++stats_.rejectedSteps;
-                refreshJacobian(h);
+            if (!converged && !jacobianFresh_ && turning_ && !turned) {
+                ++stats_.rejectedSteps;  // the frozen matrix is too old: turned, and the step again
                 combine(zvLast_, predictor, zv_);
+                turnJacobian(h);
+                turned = true;
+                converged = solveStages(h, slowest);
+            }
+            if (!converged && !jacobianFresh_) {
+                // the frozen matrix is too old: a new one, and the step again
+                ++stats_.rejectedSteps;
+                combine(zvLast_, predictor, zv_);
+                refreshJacobian(h);
+                turned = false;
                 converged = solveStages(h, slowest);
             }
             if (converged) {
                 jacobianFresh_ = false;
                 refreshNeeded_ = slowest > kRefreshRate;
+                turnWasSlow_ = turned && refreshNeeded_;
+                lastSlowest_ = slowest;
                 break;
             }
             if (level_ == kMaxHalvings) fail(h);
@@ -373,6 +422,7 @@ private:
     const Model& model_;
     SolverOptions options_;
     int dofs_;
+    bool turning_;  // the exact variant: J − T kept in soft_, T added per step
     double h_ = 0.0;
     double origin_ = 0.0;  // the step grid is origin + k h
     long ticks_ = 0;       // steps from the origin in units of h / 2^kMaxHalvings
@@ -387,10 +437,12 @@ private:
     Stages zq_, zv_, zvLast_, w_, f_, dw_, r_;
     Eigen::VectorXd state_, rate_;  // y and ẏ in the model's interleaved order
     Eigen::VectorXd position_, velocity_;  // an interpolated output
-    BlockJacobian jacobian_;
+    BlockJacobian jacobian_, soft_;
     NewtonSystem realSystem_;
     ComplexNewtonSystem complexSystem_;
     bool jacobianFresh_ = false, refreshNeeded_ = true;
+    double lastSlowest_ = 1.0;
+    bool turnWasSlow_ = false;  // the last turned matrix contracted slowly: the next refresh is full
     RunStats stats_;
 };
 

@@ -1,0 +1,85 @@
+// δd = R_lᵀ(δx_p − δx_l) − Q[η_p]× δ_p + [d + η_l]× δ_l and δθ = E⁻¹(δ_p − Qᵀδ_l) (exact_sde.cpp),
+// body increments δ = J(φ) δφ; the generalised forces −Bᵀ C B δ −Bᵀ C B δ act on q̈ through 1/m for the
+// translations and J(φ)⁻¹ diag(1/I) for the rotations (exact_dynamics.cpp's Euler equations).
+#include "exact_spring_tangent.hpp"
+
+#include "exact_sde.hpp"
+#include "rotation_vector.hpp"
+
+namespace rfem {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using Mat6x12 = Eigen::Matrix<double, 6, 12>;
+
+Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+}  // namespace
+
+void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
+    const LinkDivision& div = model.division();
+    const SdeRotation measure = model.definition().sdeRotation;
+    const int n = div.n;
+    // per RFE 0..n: pose, J(φ), and the map of body-axis wrenches to q̈ rows
+    std::vector<ElementPose> pose(n + 1);
+    std::vector<Mat3> jr(n + 1, Mat3::Identity()), torqueToPhidd(n + 1, Mat3::Zero());
+    for (int i = 1; i <= n; ++i) {
+        const double* q = y + 12 * (i - 1);
+        const Vec3 phi(q[3], q[4], q[5]);
+        pose[i].turn = turnOfVector(phi);
+        pose[i].R = Mat3::Identity() + pose[i].turn;
+        pose[i].u = Vec3(q[0], q[1], q[2]);
+        jr[i] = rightJacobian(phi);
+        const RigidElement& el = div.elements[i];
+        const Vec3 inertia(el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2);
+        torqueToPhidd[i] = rightJacobianInverse(phi) * inertia.cwiseInverse().asDiagonal();
+    }
+    for (int s = 1; s <= n; ++s) {
+        const SpringDampingElement& sde = div.springs[s - 1];
+        const int l = s - 1, p = s;
+        const ElementPose &L = pose[l], &P = pose[p];
+        const Mat3 Q = L.R.transpose() * P.R;
+        const ExactSdeDeformation def = exactSdeDeformation(sde, L, P, measure);
+        const Mat3 Einv =
+            measure == SdeRotation::EulerXyz ? eulerXyzRateMatrix(def.theta) : rightJacobianInverse(def.theta);
+        // B: rows (d, θ), columns (δx_l, δ_l, δx_p, δ_p)
+        Mat6x12 B = Mat6x12::Zero();
+        B.block<3, 3>(0, 0) = -L.R.transpose();
+        B.block<3, 3>(0, 3) = crossMatrix(def.d + vec(sde.etaL));
+        B.block<3, 3>(0, 6) = L.R.transpose();
+        B.block<3, 3>(0, 9) = -Q * crossMatrix(vec(sde.etaP));
+        B.block<3, 3>(3, 3) = -Einv * Q.transpose();
+        B.block<3, 3>(3, 9) = Einv;
+        // the columns to the state's coordinates, δ = J(φ) δφ (RFE 0 is clamped: its columns
+        // drop out); the rows stay conjugate to δ, as the torques of the Euler equations are
+        Mat6x12 Bq = B;
+        Bq.block<6, 3>(0, 3) *= jr[l];
+        Bq.block<6, 3>(0, 9) *= jr[p];
+        Eigen::Matrix<double, 6, 1> stiffness, damping;
+        stiffness << vec(sde.c), vec(sde.k);
+        damping << vec(sde.dc), vec(sde.dk);
+        const Eigen::Matrix<double, 12, 12> Ks = (B.transpose() * stiffness.asDiagonal()).lazyProduct(Bq);
+        const Eigen::Matrix<double, 12, 12> Kd = (B.transpose() * damping.asDiagonal()).lazyProduct(Bq);
+        // the generalised forces on (δx, δ) are −K δq; their rows to q̈ of RFE r
+        for (int r = 0; r < 2; ++r) {
+            const int rfe = r == 0 ? l : p;
+            if (rfe == 0) continue;
+            const RigidElement& el = div.elements[rfe];
+            for (int c = 0; c < 2; ++c) {
+                const int col = c == 0 ? l : p;
+                if (col == 0) continue;
+                Eigen::Matrix<double, 12, 12>& block =
+                    col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]);
+                const auto ks = Ks.block<6, 6>(6 * r, 6 * c);
+                const auto kd = Kd.block<6, 6>(6 * r, 6 * c);
+                block.block<3, 6>(6, 0) -= (sign / el.m) * ks.topRows<3>();
+                block.block<3, 6>(9, 0) -= sign * torqueToPhidd[rfe] * ks.bottomRows<3>();
+                block.block<3, 6>(6, 6) -= (sign / el.m) * kd.topRows<3>();
+                block.block<3, 6>(9, 6) -= sign * torqueToPhidd[rfe] * kd.bottomRows<3>();
+            }
+        }
+    }
+}
+
+}  // namespace rfem

@@ -1,0 +1,23 @@
+// The part of the exact variant's Jacobian that turns with the elements: the stiffness
+// Bᵀ diag(c, k) B of every SDE's springs (and Bᵀ diag(dc, dk) B of its dampers), B = ∂(d, θ)/∂
+// (poses), without the terms of the stresses times second derivatives of (d, θ).
+//
+// Why it is kept apart: the axial and shear springs are stiff (ω_max h ≈ 370 on WII at dt
+// 50 ms) and act along the elements' own axes, so their blocks in the {r}-axes coordinates of
+// the state rotate with the elements. A Jacobian frozen a step earlier, or taken at the step's
+// start rather than at its stages, misses a rotation δ of those axes by c δ in the stiff
+// directions and c δ² in the soft ones: (ω_max h)² δ² ≈ 1 already at δ ≈ 3e-3 rad, so Newton
+// stops contracting (in the paper's model the springs act in fixed coordinates and J's stiff
+// part is constant). The collocation methods therefore keep J − T(y_J) from the full Jacobian
+// at y_J and add T at each step's predicted stages: O(n), no right-hand side.
+#pragma once
+
+#include "rfem/model.hpp"
+
+namespace rfem {
+
+/// Adds `sign` × the turning spring/damper tangent at state y (12n) to the q̈ rows of J
+/// (∂q̈/∂q and ∂q̈/∂q̇, in the model's interleaved state order). Exact variant only.
+void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J);
+
+}  // namespace rfem

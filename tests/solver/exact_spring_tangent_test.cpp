@@ -1,0 +1,121 @@
+// The turning spring tangent T of the exact variant (exact_spring_tangent.hpp): the change of
+// the full Jacobian between two states turned against each other is T's change, up to the soft
+// terms T leaves out, for both measures of the SDE rotation; and with it the collocation
+// methods' Newton iteration on WII keeps one Jacobian for most of the run, as on the paper's model.
+#include <gtest/gtest.h>
+
+#include "exact_spring_tangent.hpp"
+#include "rfem/integrators.hpp"
+#include "rotation_vector.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+Model exactLink(SdeRotation measure) {
+    ModelDefinition def;
+    def.segments = test::paperSegments();
+    def.n = 6;
+    def.variant = Variant::Exact;
+    def.sdeRotation = measure;
+    def.base = loadScene(test::scenePath("spinup.toml")).model.base;
+    def.gravity = {0.0, 0.0, -9.81};
+    return Model(def);
+}
+
+// A state with rotations φ_i, the centres placed so that every SDE's d is `stretch` (as the
+// stiff springs keep it, nearly zero), and rates of order 1
+Eigen::VectorXd consistentState(const Model& model, const std::vector<Eigen::Vector3d>& phi, double stretch,
+                                std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const LinkDivision& div = model.division();
+    Eigen::VectorXd y(model.stateSize());
+    Eigen::Vector3d uPrev = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d turnPrev = Eigen::Matrix3d::Zero();
+    for (int i = 1; i <= div.n; ++i) {
+        const SpringDampingElement& s = div.springs[i - 1];
+        const Eigen::Vector3d etaL(s.etaL[0], s.etaL[1], s.etaL[2]), etaP(s.etaP[0], s.etaP[1], s.etaP[2]);
+        const Eigen::Matrix3d turn = turnOfVector(phi[i - 1]);
+        const Eigen::Vector3d ui = uPrev + turnPrev * etaL - turn * etaP + stretch * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        y.segment<3>(12 * (i - 1)) = ui;
+        y.segment<3>(12 * (i - 1) + 3) = phi[i - 1];
+        for (int j = 6; j < 12; ++j) y[12 * (i - 1) + j] = u(rng);
+        uPrev = ui;
+        turnPrev = turn;
+    }
+    return y;
+}
+
+Eigen::MatrixXd dense(const BlockJacobian& J) {
+    const int n = static_cast<int>(J.diag.size());
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(12 * n, 12 * n);
+    for (int i = 0; i < n; ++i) {
+        D.block<12, 12>(12 * i, 12 * i) = J.diag[i];
+        if (i > 0) D.block<12, 12>(12 * i, 12 * (i - 1)) = J.lower[i];
+        if (i + 1 < n) D.block<12, 12>(12 * i, 12 * (i + 1)) = J.upper[i];
+    }
+    return D;
+}
+
+BlockJacobian zeroJacobian(int n) {
+    BlockJacobian J;
+    J.lower.assign(n, Eigen::Matrix<double, 12, 12>::Zero());
+    J.diag = J.upper = J.lower;
+    return J;
+}
+
+class SpringTangent : public ::testing::TestWithParam<SdeRotation> {};
+
+TEST_P(SpringTangent, CarriesTheJacobiansChangeAsTheElementsTurn) {
+    const Model model = exactLink(GetParam());
+    const int n = model.rfeCount();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Eigen::Vector3d> phiA(n), phiB(n);
+    for (int i = 0; i < n; ++i) {
+        phiA[i] = 0.4 * (i + 1) / n * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        phiB[i] = phiA[i] + 0.02 * Eigen::Vector3d(u(rng), u(rng), u(rng));  // turned by ~0.02 rad
+    }
+    const Eigen::VectorXd yA = consistentState(model, phiA, 1e-7, rng);
+    const Eigen::VectorXd yB = consistentState(model, phiB, 1e-7, rng);
+    BlockJacobian jA, jB;
+    model.stateJacobian(1.0, yA.data(), jA);
+    model.stateJacobian(1.0, yB.data(), jB);
+    BlockJacobian t = zeroJacobian(n);
+    addExactSpringTangent(model, yB.data(), 1.0, t);
+    addExactSpringTangent(model, yA.data(), -1.0, t);
+    const Eigen::MatrixXd change = dense(jB) - dense(jA);
+    const double missed = (change - dense(t)).norm() / change.norm();
+    // measured 0.6 %: the soft terms (stresses times second derivatives, the rigid-body terms)
+    EXPECT_LT(missed, 0.02);
+    // a turn of 0.02 rad changes the Jacobian by a good part of itself (frozen, it misses that)
+    EXPECT_GT(change.norm(), 0.01 * dense(jA).norm());
+}
+
+std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
+    return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
+}
+
+INSTANTIATE_TEST_SUITE_P(Measures, SpringTangent, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
+                         measureName);
+
+// Before the turning blocks were kept apart, radau5 at dt 25 ms on the exact WII refreshed the
+// Jacobian at 153 of 1200 steps (gauss6 at dt 50 ms: 561 of 603) and shortened steps; the
+// paper's model needs 9 at gauss6's 600. Now radau5 keeps one for the whole spin-up.
+TEST(ExactNewton, Radau5KeepsItsJacobianOverTheSpinUp) {
+    for (const char* measure : {"rotation-vector", "euler-xyz"}) {
+        const Scene scene = loadScene(test::scenePath("spinup.toml"),
+                                      {"model.variant=exact", std::string("model.sde_rotation=") + measure, "time.end=15",
+                                       "solver.method=radau5", "solver.dt=0.025"});
+        const Model model(scene.model);
+        const RunResult r = integrate(model, scene.solver, scene.time);
+        ASSERT_EQ(r.status, RunStatus::Ok) << measure;
+        EXPECT_EQ(r.stats.steps, 600);
+        EXPECT_LE(r.stats.jacobianEvaluations, 3) << measure;
+        EXPECT_LE(r.stats.rejectedSteps, 30) << measure;
+        EXPECT_LE(r.stats.newtonIterations, 2.5 * r.stats.steps) << measure;
+    }
+}
+
+}  // namespace
+}  // namespace rfem
