@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include "rfem/analysis.hpp"
 #include "rfem/validation.hpp"
@@ -66,6 +67,17 @@ bool drawModelPanel(Scene& scene, const ResultsView& results, double peakRotatio
     if (ImGui::Combo("variant", &variant, variantItems.c_str()) && variant < static_cast<int>(variants.size())) {
         scene.model.variant = variants[static_cast<size_t>(variant)].variant;
         changed = true;
+    }
+    if (scene.model.variant == Variant::Exact) {
+        // model.sde_rotation: the measure of an SDE's rotation, only the exact variant has one
+        const std::vector<std::string> measures = sdeRotationNames();
+        int measure = static_cast<int>(std::find(measures.begin(), measures.end(), sdeRotationName(scene.model.sdeRotation)) -
+                                       measures.begin());
+        std::string measureItems;
+        for (const std::string& m : measures) measureItems += m + '\0';
+        if (ImGui::Combo("SDE rotation", &measure, measureItems.c_str()) && measure < static_cast<int>(measures.size()) &&
+            parseSdeRotation(measures[static_cast<size_t>(measure)], scene.model.sdeRotation))
+            changed = true;
     }
 
     const std::vector<MethodInfo>& methods = methodRegistry();
