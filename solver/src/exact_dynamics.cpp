@@ -1,5 +1,6 @@
 // The exact variant: each RFE a rigid body with a finite rotation, Newton–Euler equations in the
-// moving base frame {r}, SDE forces from exact_sde.hpp. O(n) right-hand side; the Jacobian by
+// moving base frame {r}, SDE forces from exact_sde.hpp. O(n) right-hand side (each element's
+// rotation maps formed once per evaluation, from one sine and cosine); the Jacobian by
 // difference quotients on three interleaved colours of RFEs (RFE i couples only to i ± 1).
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,7 @@ Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + e
 
 // Poses and velocities of RFEs 0..n from the state; per thread, to avoid allocating per call.
 struct ChainState {
+    std::vector<RotationVectorMaps> maps;  // of φ_i (RFEs 1..n at 1..n): computed once per evaluation
     std::vector<ElementPose> pose;
     std::vector<ElementVelocity> velocity;
     std::vector<Wrench> load;
@@ -48,6 +50,7 @@ struct ChainState {
 
 ChainState& chainState(int n) {
     thread_local ChainState s;
+    s.maps.resize(n + 1);
     s.pose.resize(n + 1);
     s.velocity.resize(n + 1);
     s.load.resize(n + 1);
@@ -59,13 +62,13 @@ void readChain(const LinkDivision& div, const double* y, bool withVelocities, Ch
     s.velocity[0] = {};
     for (int i = 1; i <= div.n; ++i) {
         const double* q = y + 12 * (i - 1);
-        const Vec3 phi(q[3], q[4], q[5]);
-        s.pose[i].turn = turnOfVector(phi);
+        s.maps[i] = rotationVectorMaps(Vec3(q[3], q[4], q[5]));
+        s.pose[i].turn = s.maps[i].turn;
         s.pose[i].R = Mat3::Identity() + s.pose[i].turn;
         s.pose[i].u = Vec3(q[0], q[1], q[2]);
         if (withVelocities) {
             s.velocity[i].v = Vec3(q[6], q[7], q[8]);
-            s.velocity[i].w = rightJacobian(phi) * Vec3(q[9], q[10], q[11]);
+            s.velocity[i].w = s.maps[i].J * Vec3(q[9], q[10], q[11]);
         }
     }
 }
@@ -124,7 +127,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
         const Vec3 wdot = adot - pose.R.transpose() * base.omegaDot + vel.w.cross(omegaBody);
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = rightJacobianInverse(phi) * (wdot - rightJacobianRate(phi, phidot));
+        const Vec3 phidd = s.maps[i].Jinv * (wdot - rightJacobianRate(s.maps[i], phi, phidot));
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
         for (int j = 0; j < 3; ++j) {
@@ -172,8 +175,7 @@ void Model::exactElasticForces(const double* q, double* out) const {
     readChain(div_, y.data(), false, s);
     sdeLoads(div_, false, def_.sdeRotation, s);
     for (int i = 1; i <= n; ++i) {
-        const Vec3 phi(q[6 * (i - 1) + 3], q[6 * (i - 1) + 4], q[6 * (i - 1) + 5]);
-        const Vec3 torque = rightJacobian(phi).transpose() * s.load[i].torque;
+        const Vec3 torque = s.maps[i].J.transpose() * s.load[i].torque;
         for (int j = 0; j < 3; ++j) {
             out[6 * (i - 1) + j] = -s.load[i].force[j];
             out[6 * (i - 1) + 3 + j] = -torque[j];

@@ -26,14 +26,14 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
     std::vector<Mat3> jr(n + 1, Mat3::Identity()), torqueToPhidd(n + 1, Mat3::Zero());
     for (int i = 1; i <= n; ++i) {
         const double* q = y + 12 * (i - 1);
-        const Vec3 phi(q[3], q[4], q[5]);
-        pose[i].turn = turnOfVector(phi);
+        const RotationVectorMaps maps = rotationVectorMaps(Vec3(q[3], q[4], q[5]));
+        pose[i].turn = maps.turn;
         pose[i].R = Mat3::Identity() + pose[i].turn;
         pose[i].u = Vec3(q[0], q[1], q[2]);
-        jr[i] = rightJacobian(phi);
+        jr[i] = maps.J;
         const RigidElement& el = div.elements[i];
         const Vec3 inertia(el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2);
-        torqueToPhidd[i] = rightJacobianInverse(phi) * inertia.cwiseInverse().asDiagonal();
+        torqueToPhidd[i] = maps.Jinv * inertia.cwiseInverse().asDiagonal();
     }
     for (int s = 1; s <= n; ++s) {
         const SpringDampingElement& sde = div.springs[s - 1];

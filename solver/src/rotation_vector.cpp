@@ -87,6 +87,40 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
     return -k.aPrimeOverTheta * p * c + k.bPrimeOverTheta * p * phi.cross(c) + k.b * phidot.cross(c);
 }
 
+RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
+    const double theta = phi.norm(), t2 = theta * theta;
+    double sinc, a, b, c, aPrime, bPrime;
+    if (theta < kSeriesBelow) {
+        const JacobianCoefficients k = coefficients(theta);
+        sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
+        a = k.a, b = k.b, aPrime = k.aPrimeOverTheta, bPrime = k.bPrimeOverTheta;
+        c = 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0;
+    } else {
+        // sin θ = 2 sh ch and 1 − cos θ = 2 sh² from the half angle: no cancellation in 1 − cos θ
+        const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
+        const double s = 2.0 * sh * ch, oneMinusC = 2.0 * sh * sh, t4 = t2 * t2;
+        sinc = s / theta;
+        a = oneMinusC / t2;
+        b = (theta - s) / (t2 * theta);
+        aPrime = (theta * s - 2.0 * oneMinusC) / t4;
+        bPrime = oneMinusC / t4 - 3.0 * (theta - s) / (t4 * theta);
+        c = 1.0 / t2 - ch / (2.0 * theta * sh);
+    }
+    const Eigen::Matrix3d S = crossMatrix(phi), S2 = S * S;
+    RotationVectorMaps m;
+    m.turn = sinc * S + a * S2;
+    m.J = Eigen::Matrix3d::Identity() - a * S + b * S2;
+    m.Jinv = Eigen::Matrix3d::Identity() + 0.5 * S + c * S2;
+    m.b = b, m.aPrimeOverTheta = aPrime, m.bPrimeOverTheta = bPrime;
+    return m;
+}
+
+Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
+    const double p = phi.dot(phidot);
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return -maps.aPrimeOverTheta * p * c + maps.bPrimeOverTheta * p * phi.cross(c) + maps.b * phidot.cross(c);
+}
+
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {
     // R = Rx(θ1)Ry(θ2)Rz(θ3): R02 = sin θ2, R12 = −sin θ1 cos θ2, R22 = cos θ1 cos θ2,
     // R01 = −cos θ2 sin θ3, R00 = cos θ2 cos θ3

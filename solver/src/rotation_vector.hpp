@@ -35,6 +35,17 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
 /// J̇ φ̇ = d/dt[J(φ(t))] φ̇, the velocity-product term of ω̇ = J φ̈ + J̇ φ̇.
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
 
+/// What the exact variant's equations need of one rotation vector, from one sine and cosine of
+/// |φ|/2 (the separate functions above take 1–2 each): the turn R − I, J(φ), J(φ)⁻¹ and the
+/// coefficients of J̇. The same values as those functions to rounding.
+struct RotationVectorMaps {
+    Eigen::Matrix3d turn, J, Jinv;
+    double b = 0.0, aPrimeOverTheta = 0.0, bPrimeOverTheta = 0.0;  ///< As in rightJacobianRate.
+};
+RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi);
+/// J̇ φ̇ from the maps of φ (rightJacobianRate without its own trigonometry).
+Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
+
 /// The body-fixed X-Y-Z Euler angles θ of R = Rx(θ1) Ry(θ2) Rz(θ3), θ1, θ3 ∈ (−π, π],
 /// θ2 ∈ [−π/2, π/2].
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R);

@@ -84,6 +84,24 @@ TEST(RotationVector, JacobianRateIsTheDerivativeAlongTheMotion) {
     }
 }
 
+TEST(RotationVector, MapsFromOneSineAndCosineEqualTheSeparateFunctions) {
+    // small (series), moderate, near a half turn and near the singularity at 2π
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (double angle : {1e-9, 0.01, 0.0499, 0.0501, 0.3, 1.0, 3.0, M_PI, 3.3, 5.5}) {
+        for (int k = 0; k < 5; ++k) {
+            const Eigen::Vector3d phi = angle * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+            const Eigen::Vector3d phidot(u(rng), u(rng), u(rng));
+            const RotationVectorMaps m = rotationVectorMaps(phi);
+            const double scale = std::max(1.0, rightJacobianInverse(phi).norm());
+            EXPECT_LT((m.turn - turnOfVector(phi)).norm(), 1e-15 * std::max(1e-9, angle)) << angle;
+            EXPECT_LT((m.J - rightJacobian(phi)).norm(), 1e-15) << angle;
+            EXPECT_LT((m.Jinv - rightJacobianInverse(phi)).norm(), 1e-14 * scale) << angle;
+            EXPECT_LT((rightJacobianRate(m, phi, phidot) - rightJacobianRate(phi, phidot)).norm(), 1e-14) << angle;
+        }
+    }
+}
+
 TEST(RotationVector, EulerXyzAnglesRoundTrip) {
     std::mt19937 rng(6);
     std::uniform_real_distribution<double> a(-3.1, 3.1), b(-1.5, 1.5);
