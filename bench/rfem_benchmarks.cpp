@@ -5,6 +5,7 @@
 #include <complex>
 #include <random>
 
+#include "exact_spring_tangent.hpp"
 #include "newton_system.hpp"
 #include "rfem/integrators.hpp"
 #include "rfem/scene.hpp"
@@ -59,6 +60,22 @@ void jacobian(benchmark::State& state, const char* variant, const char* sdeRotat
 BENCHMARK_CAPTURE(jacobian, nonlinear, "nonlinear", "rotation-vector")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
 BENCHMARK_CAPTURE(jacobian, exact, "exact", "rotation-vector")->Arg(6)->Arg(60)->Arg(600)->Arg(6000);
 BENCHMARK_CAPTURE(jacobian, exact_euler_xyz, "exact", "euler-xyz")->Arg(6)->Arg(60);
+
+// The exact variant's turning spring tangent T (exact_spring_tangent.hpp), which the collocation
+// methods add to their kept J − T when Newton slows: its cost against one right-hand side.
+void springTangent(benchmark::State& state, const char* sdeRotation) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), "exact", sdeRotation).model);
+    const std::vector<double> y = smallState(model);
+    rfem::BlockJacobian J;
+    model.stateJacobian(6.0, y.data(), J);
+    for (auto _ : state) {
+        rfem::addExactSpringTangent(model, y.data(), 1.0, J);
+        benchmark::DoNotOptimize(J.diag.data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK_CAPTURE(springTangent, exact, "rotation-vector")->Arg(6)->Arg(60)->Arg(600);
+BENCHMARK_CAPTURE(springTangent, exact_euler_xyz, "euler-xyz")->Arg(6)->Arg(60);
 
 // The base pose A0, Ȧ0, Ä0 of the WII manipulator (three DH joints, one moving), which every
 // right-hand side evaluates once.
@@ -116,6 +133,17 @@ BENCHMARK_CAPTURE(runSpinup, newmark_exact, {"model.variant=exact", "solver.meth
 BENCHMARK_CAPTURE(runSpinup, radau5_exact_euler_xyz, {"model.variant=exact", "model.sde_rotation=euler-xyz", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, radau5_exact, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
+    ->Unit(benchmark::kMillisecond);
+// the fastest exact setting within 1e-5 m of a tight exact run (issue 14's target, README), and
+// gauss6 at the scene's own settings
+BENCHMARK_CAPTURE(runSpinup, radau5_exact_dt0.05, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.05"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, scene_exact, {"model.variant=exact"})->Unit(benchmark::kMillisecond);
+// n = 60, the paper's model and the exact one at the scene's settings and with radau5
+BENCHMARK_CAPTURE(runSpinup, scene_nonlinear_n60, {"beam.n=60"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, scene_exact_n60, {"beam.n=60", "model.variant=exact"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_nonlinear_n60, {"beam.n=60", "solver.method=radau5"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runSpinup, radau5_exact_n60, {"beam.n=60", "model.variant=exact", "solver.method=radau5"})
     ->Unit(benchmark::kMillisecond);
 
 // One simplified-Newton solve of the three-stage collocation methods at n RFEs: the real
