@@ -232,6 +232,7 @@ private:
         jacobian_ = soft_;
         addExactSpringTangent(model_, state_.data(), 1.0, jacobian_);
         factor(h);
+        turnedNow_ = true;
     }
 
     // the iteration matrices S(h/γ), S(h/μ) of the current Jacobian for steps of h
@@ -299,7 +300,7 @@ private:
                 // with a stale matrix, slow contraction asks for a new one; with a fresh one the
                 // first correction may not contract yet (it fixes the stiff components, and the
                 // soft ones follow), so divergence is judged from the second rate on
-                if (!jacobianFresh_ && rate > kRestartRate) return false;
+                if (!jacobianFresh_ && !turnedNow_ && rate > kRestartRate) return false;
                 if (rate >= (it == 1 ? kFirstRateLimit : kDivergingRate)) return false;
                 if (rate < 1.0 && rate / (1.0 - rate) * norm <= 1.0) return true;
             }
@@ -327,6 +328,7 @@ private:
             // a slow matrix is first turned to this step where its stiff blocks turn (no
             // right-hand side), and replaced only if the turned one was slow as well
             bool turned = false;
+            turnedNow_ = false;
             if (turning_ && (refreshNeeded_ ? !turnWasSlow_ : lastSlowest_ > kTurnRate)) {
                 turnJacobian(h);
                 turned = true;
@@ -442,7 +444,8 @@ private:
     ComplexNewtonSystem complexSystem_;
     bool jacobianFresh_ = false, refreshNeeded_ = true;
     double lastSlowest_ = 1.0;
-    bool turnWasSlow_ = false;  // the last turned matrix contracted slowly: the next refresh is full
+    bool turnWasSlow_ = false;
+    bool turnedNow_ = false;  // the last turned matrix contracted slowly: the next refresh is full
     RunStats stats_;
 };
 
