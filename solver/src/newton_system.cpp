@@ -8,13 +8,18 @@ using Vec6 = NewtonSystem::Vec6;
 
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
+// The pivot's size: |x| for real entries, |Re| + |Im| for complex ones (within √2 of the modulus,
+// without its square root, which dominated the complex factorisation's cost).
+inline double pivotSize(double x) { return std::abs(x); }
+inline double pivotSize(const std::complex<double>& x) { return std::abs(x.real()) + std::abs(x.imag()); }
+
 template <class Block>
 Block inverse6(Block M) {
     Block X = Block::Identity();
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         for (int r = c + 1; r < 6; ++r)
-            if (std::abs(M(r, c)) > std::abs(M(pivot, c))) pivot = r;
+            if (pivotSize(M(r, c)) > pivotSize(M(pivot, c))) pivot = r;
         if (pivot != c) {
             M.row(c).swap(M.row(pivot));
             X.row(c).swap(X.row(pivot));

@@ -89,7 +89,7 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
 
 RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
     const double theta = phi.norm(), t2 = theta * theta;
-    double sinc, a, b, c, aPrime, bPrime;
+    double sinc = 1.0, a = 0.0, b = 0.0, c = 0.0, aPrime = 0.0, bPrime = 0.0;
     if (theta < kSeriesBelow) {
         const JacobianCoefficients k = coefficients(theta);
         sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
