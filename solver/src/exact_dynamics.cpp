@@ -1,6 +1,6 @@
 // The exact variant: each RFE a rigid body with a finite rotation, Newton–Euler equations in the
 // moving base frame {r}, SDE forces from exact_sde.hpp. O(n) right-hand side (each element's
-// rotation maps formed once per evaluation, from one sine and cosine); the Jacobian by
+// rotation maps formed once per evaluation, their trigonometry shared); the Jacobian by
 // difference quotients on three interleaved colours of RFEs (RFE i couples only to i ± 1).
 #include <algorithm>
 #include <cmath>

@@ -88,30 +88,22 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
 }
 
 RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
+    // the expressions of turnOfVector, rightJacobian and rightJacobianInverse, term for term (so
+    // the values are theirs bit for bit), with sin |φ| shared and the half angle's pair once
     const double theta = phi.norm(), t2 = theta * theta;
-    double sinc = 1.0, a = 0.0, b = 0.0, c = 0.0, aPrime = 0.0, bPrime = 0.0;
-    if (theta < kSeriesBelow) {
-        const JacobianCoefficients k = coefficients(theta);
-        sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
-        a = k.a, b = k.b, aPrime = k.aPrimeOverTheta, bPrime = k.bPrimeOverTheta;
-        c = 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0;
-    } else {
-        // sin θ = 2 sh ch and 1 − cos θ = 2 sh² from the half angle: no cancellation in 1 − cos θ
-        const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
-        const double s = 2.0 * sh * ch, oneMinusC = 2.0 * sh * sh, t4 = t2 * t2;
-        sinc = s / theta;
-        a = oneMinusC / t2;
-        b = (theta - s) / (t2 * theta);
-        aPrime = (theta * s - 2.0 * oneMinusC) / t4;
-        bPrime = oneMinusC / t4 - 3.0 * (theta - s) / (t4 * theta);
-        c = 1.0 / t2 - ch / (2.0 * theta * sh);
+    const JacobianCoefficients k = coefficients(theta);
+    double sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
+    double c = 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0;
+    if (theta >= kSeriesBelow) {
+        sinc = std::sin(theta) / theta;
+        c = 1.0 / t2 - std::cos(0.5 * theta) / (2.0 * theta * std::sin(0.5 * theta));
     }
-    const Eigen::Matrix3d S = crossMatrix(phi), S2 = S * S;
+    const Eigen::Matrix3d S = crossMatrix(phi);
     RotationVectorMaps m;
-    m.turn = sinc * S + a * S2;
-    m.J = Eigen::Matrix3d::Identity() - a * S + b * S2;
-    m.Jinv = Eigen::Matrix3d::Identity() + 0.5 * S + c * S2;
-    m.b = b, m.aPrimeOverTheta = aPrime, m.bPrimeOverTheta = bPrime;
+    m.turn = sinc * S + k.a * S * S;
+    m.J = Eigen::Matrix3d::Identity() - k.a * S + k.b * S * S;
+    m.Jinv = Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
+    m.b = k.b, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
     return m;
 }
 

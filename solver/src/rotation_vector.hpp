@@ -35,9 +35,9 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
 /// J̇ φ̇ = d/dt[J(φ(t))] φ̇, the velocity-product term of ω̇ = J φ̈ + J̇ φ̇.
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
 
-/// What the exact variant's equations need of one rotation vector, from one sine and cosine of
-/// |φ|/2 (the separate functions above take 1–2 each): the turn R − I, J(φ), J(φ)⁻¹ and the
-/// coefficients of J̇. The same values as those functions to rounding.
+/// What the exact variant's equations need of one rotation vector at once: the turn R − I,
+/// J(φ), J(φ)⁻¹ and the coefficients of J̇, with the trigonometry of |φ| and |φ|/2 evaluated once
+/// (the separate functions above, called one by one, repeat it). Bit for bit their values.
 struct RotationVectorMaps {
     Eigen::Matrix3d turn, J, Jinv;
     double b = 0.0, aPrimeOverTheta = 0.0, bPrimeOverTheta = 0.0;  ///< As in rightJacobianRate.

@@ -84,20 +84,20 @@ TEST(RotationVector, JacobianRateIsTheDerivativeAlongTheMotion) {
     }
 }
 
-TEST(RotationVector, MapsFromOneSineAndCosineEqualTheSeparateFunctions) {
-    // small (series), moderate, near a half turn and near the singularity at 2π
+TEST(RotationVector, MapsAtOnceAreTheSeparateFunctionsBitForBit) {
+    // small (series), moderate, near a half turn and near the singularity at 2π: the exact
+    // variant's right-hand side uses the maps, and its results must not move by a bit
     std::mt19937 rng(31);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (double angle : {1e-9, 0.01, 0.0499, 0.0501, 0.3, 1.0, 3.0, M_PI, 3.3, 5.5}) {
+    for (double angle : {0.0, 1e-9, 0.01, 0.0499, 0.0501, 0.3, 1.0, 3.0, M_PI, 3.3, 5.5}) {
         for (int k = 0; k < 5; ++k) {
             const Eigen::Vector3d phi = angle * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
             const Eigen::Vector3d phidot(u(rng), u(rng), u(rng));
             const RotationVectorMaps m = rotationVectorMaps(phi);
-            const double scale = std::max(1.0, rightJacobianInverse(phi).norm());
-            EXPECT_LT((m.turn - turnOfVector(phi)).norm(), 1e-15 * std::max(1e-9, angle)) << angle;
-            EXPECT_LT((m.J - rightJacobian(phi)).norm(), 1e-15) << angle;
-            EXPECT_LT((m.Jinv - rightJacobianInverse(phi)).norm(), 1e-14 * scale) << angle;
-            EXPECT_LT((rightJacobianRate(m, phi, phidot) - rightJacobianRate(phi, phidot)).norm(), 1e-14) << angle;
+            EXPECT_TRUE(m.turn == turnOfVector(phi)) << angle;
+            EXPECT_TRUE(m.J == rightJacobian(phi)) << angle;
+            EXPECT_TRUE(m.Jinv == rightJacobianInverse(phi)) << angle;
+            EXPECT_TRUE(rightJacobianRate(m, phi, phidot) == rightJacobianRate(phi, phidot)) << angle;
         }
     }
 }
