@@ -87,6 +87,32 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
     return -k.aPrimeOverTheta * p * c + k.bPrimeOverTheta * p * phi.cross(c) + k.b * phidot.cross(c);
 }
 
+RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
+    // the expressions of turnOfVector, rightJacobian and rightJacobianInverse, term for term (so
+    // the values are theirs bit for bit), with sin |φ| shared and the half angle's pair once
+    const double theta = phi.norm(), t2 = theta * theta;
+    const JacobianCoefficients k = coefficients(theta);
+    double sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
+    double c = 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0;
+    if (theta >= kSeriesBelow) {
+        sinc = std::sin(theta) / theta;
+        c = 1.0 / t2 - std::cos(0.5 * theta) / (2.0 * theta * std::sin(0.5 * theta));
+    }
+    const Eigen::Matrix3d S = crossMatrix(phi);
+    RotationVectorMaps m;
+    m.turn = sinc * S + k.a * S * S;
+    m.J = Eigen::Matrix3d::Identity() - k.a * S + k.b * S * S;
+    m.Jinv = Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
+    m.b = k.b, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
+    return m;
+}
+
+Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
+    const double p = phi.dot(phidot);
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return -maps.aPrimeOverTheta * p * c + maps.bPrimeOverTheta * p * phi.cross(c) + maps.b * phidot.cross(c);
+}
+
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {
     // R = Rx(θ1)Ry(θ2)Rz(θ3): R02 = sin θ2, R12 = −sin θ1 cos θ2, R22 = cos θ1 cos θ2,
     // R01 = −cos θ2 sin θ3, R00 = cos θ2 cos θ3
