@@ -2,7 +2,8 @@
 # of one above it:
 #   rfem_core    what the scene files and the solver both need: the registries of variants and
 #                methods and how a method uses dt (model.hpp, methods.hpp), the one validation
-#                (validation.hpp), the joint profiles (base_motion.hpp)
+#                (validation.hpp, with the planar condition, which samples the base motion),
+#                the joint profiles and the base chain (base_motion.hpp)
 #   rfem_scene   scene files: loader, writer (needs core; what the fuzzer builds)
 #   rfem_solver  model, base motion, integrators, and the scenes above. No GL, no UI.
 # Users see rfem_solver (rfem::solver when installed); all three share include/rfem/.
@@ -12,6 +13,8 @@ add_library(rfem_core STATIC
   src/method_registry.cpp
   src/validation.cpp
   src/joint_profile.cpp
+  src/base_motion.cpp
+  src/planar_condition.cpp
 )
 target_include_directories(rfem_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -34,10 +37,10 @@ set_source_files_properties(src/scene_loader.cpp PROPERTIES COMPILE_DEFINITIONS 
 
 add_library(rfem_solver STATIC
   src/link_division.cpp
-  src/base_motion.cpp
   src/kinetic_terms.cpp
   src/elastic_terms.cpp
   src/equations_of_motion.cpp
+  src/planar_reduction.cpp
   src/rotation_vector.cpp
   src/exact_sde.cpp
   src/exact_dynamics.cpp

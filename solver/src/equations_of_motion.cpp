@@ -171,6 +171,7 @@ void Model::externalLoads(double t, double* out) const {
 }
 
 void Model::stateDerivative(double t, const double* y, double* ydot) const {
+    if (planar_) return planarStateDerivative(t, y, ydot);
     const int n = div_.n, nd = dofs();
     if (n == 0) return;
     if (def_.variant == Variant::Exact) return exactStateDerivative(t, y, ydot);
@@ -207,6 +208,7 @@ void Model::stateDerivative(double t, const double* y, double* ydot) const {
 }
 
 void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
+    if (planar_) return planarStateJacobian(t, y, out);
     const int n = div_.n;
     using Block = Eigen::Matrix<double, 12, 12>;
     out.lower.assign(n, Block::Zero());

@@ -442,11 +442,13 @@ void readScene(const Reader& r, const toml::table& root, Scene& s) {
         s.model.segments.push_back(readSegment(r, *sa[i].as_table(), "beam.segments[" + std::to_string(i) + "]"));
 
     if (const toml::table* model = r.table(root, "", "model", false)) {
-        r.checkKeys(*model, "model", {"variant", "sde_rotation", "gravity"});
+        r.checkKeys(*model, "model", {"variant", "sde_rotation", "coordinates", "gravity"});
         const std::string v = r.choice(*model, "model", "variant", variantNames(), variantName(s.model.variant));
         parseVariant(v, s.model.variant);
         parseSdeRotation(r.choice(*model, "model", "sde_rotation", sdeRotationNames(), sdeRotationName(s.model.sdeRotation)),
                          s.model.sdeRotation);
+        parseCoordinates(r.choice(*model, "model", "coordinates", coordinatesNames(), coordinatesName(s.model.coordinates)),
+                         s.model.coordinates);
         const std::vector<double> g = r.numbers(*model, "model", "gravity", 3, false);
         if (!g.empty()) s.model.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
     }

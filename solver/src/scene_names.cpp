@@ -50,4 +50,17 @@ bool parseSdeRotation(const std::string& name, SdeRotation& out) {
 
 std::vector<std::string> sdeRotationNames() { return {"rotation-vector", "euler-xyz"}; }
 
+std::string coordinatesName(Coordinates c) { return c == Coordinates::Planar ? "planar" : "full"; }
+
+bool parseCoordinates(const std::string& name, Coordinates& out) {
+    for (Coordinates c : {Coordinates::Full, Coordinates::Planar})
+        if (name == coordinatesName(c)) {
+            out = c;
+            return true;
+        }
+    return false;
+}
+
+std::vector<std::string> coordinatesNames() { return {"full", "planar"}; }
+
 }  // namespace rfem

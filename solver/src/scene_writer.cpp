@@ -87,7 +87,8 @@ std::string sceneToToml(const Scene& s) {
             << "\nkappa = " << num(g.kappa) << "\na1 = " << num(g.a1) << "\na2 = " << num(g.a2)
             << "\ne = " << num(g.e) << "\nretardation = " << num(g.retardation) << "\n";
     out << "\n[model]\nvariant = " << quoted(variantName(s.model.variant))
-        << "\nsde_rotation = " << quoted(sdeRotationName(s.model.sdeRotation)) << "\ngravity = " << vec3(s.model.gravity) << "\n";
+        << "\nsde_rotation = " << quoted(sdeRotationName(s.model.sdeRotation))
+        << "\ncoordinates = " << quoted(coordinatesName(s.model.coordinates)) << "\ngravity = " << vec3(s.model.gravity) << "\n";
     out << "\n[damping]\nalpha = " << num(s.model.rayleigh.alpha) << "\nbeta = " << num(s.model.rayleigh.beta) << "\n";
     for (const PointLoad& l : s.model.loads)
         out << "\n[[loads]]\nx3 = " << num(l.x3) << "\nforce = " << vec3(l.force) << "\nmoment = " << vec3(l.moment) << "\n";

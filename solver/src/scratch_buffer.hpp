@@ -15,6 +15,7 @@ enum class ScratchSlot {
     JacobianState,          //   and that state
     ExactElasticState,      // Model::exactElasticForces: q spread into a state
     SampleCoordinates,      // integrate's output samples: q taken out of y
+    PlanarStates,           // a planar view's full state and rate (planar_reduction.cpp)
     Count
 };
 

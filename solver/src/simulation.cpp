@@ -41,9 +41,16 @@ Simulation::Simulation(const Model& model, const SolverOptions& options, double 
         y_ = y0;
     }
     if (model.stateSize() == 0) return;
+    if (model.definition().coordinates == Coordinates::Planar) {
+        // validate() passed, so the plane exists; the view is built once per simulation
+        const PlanarMotion plane = planarMotion(model.definition(), TimeGrid{outputInterval, outputInterval});
+        planar_ = std::make_unique<Model>(model.planarView(plane.normalAxis < 0 ? 1 : plane.normalAxis));
+        enterPlanar(y_);
+    }
     try {
-        stepper_ = makeStepper(model, options_, outputInterval, y_.data());
-        if (t0 != 0.0) stepper_->restartFrom(t0, y_.data());
+        stepper_ = planar_ ? makeStepper(*planar_, options_, outputInterval, z_.data())
+                           : makeStepper(model, options_, outputInterval, y_.data());
+        if (t0 != 0.0) stepper_->restartFrom(t0, planar_ ? z_.data() : y_.data());
     } catch (const StepperFailure& f) {
         throw IntegrationError(f.what(), f.t);
     }
@@ -51,12 +58,29 @@ Simulation::Simulation(const Model& model, const SolverOptions& options, double 
 
 Simulation::~Simulation() = default;
 
+void Simulation::enterPlanar(const std::vector<double>& y) {
+    z_.assign(static_cast<size_t>(planar_->stateSize()), 0.0);
+    planar_->projectPlanar(y.data(), z_.data());
+    std::vector<double> back(y.size());
+    planar_->embedPlanar(z_.data(), back.data());
+    for (size_t k = 0; k < y.size(); ++k)
+        if (back[k] != y[k])
+            throw std::invalid_argument("model.coordinates = \"planar\": the state has an out-of-plane component (state " +
+                                        std::to_string(k % 12) + " of RFE " + std::to_string(k / 12 + 1) + " = " +
+                                        std::to_string(y[k]) + "); use model.coordinates = \"full\"");
+}
+
 void Simulation::advanceTo(double t) {
     if (!(t > t_)) throw std::invalid_argument("advanceTo: the time " + std::to_string(t) + " s is not after " +
                                                std::to_string(t_) + " s");
     if (stepper_) {
         try {
-            stepper_->advanceTo(t, y_.data());
+            if (planar_) {
+                stepper_->advanceTo(t, z_.data());
+                planar_->embedPlanar(z_.data(), y_.data());
+            } else {
+                stepper_->advanceTo(t, y_.data());
+            }
         } catch (const StepperFailure& f) {
             throw IntegrationError(f.what(), f.t);
         }
@@ -66,11 +90,12 @@ void Simulation::advanceTo(double t) {
 
 void Simulation::reset(double t, const std::vector<double>& y) {
     checkSize(model_, y);
+    if (planar_) enterPlanar(y);
     y_ = y;
     t_ = t;
     if (!stepper_) return;
     try {
-        stepper_->restartFrom(t, y_.data());
+        stepper_->restartFrom(t, planar_ ? z_.data() : y_.data());
     } catch (const StepperFailure& f) {
         throw IntegrationError(f.what(), f.t);
     }
@@ -79,7 +104,9 @@ void Simulation::reset(double t, const std::vector<double>& y) {
 bool Simulation::reparametrize() {
     if (!stepper_ || !model_.reparametrize(y_.data())) return false;
     try {
-        stepper_->restartFrom(t_, y_.data());
+        // a rotation vector about the plane's normal stays about it: the state stays planar
+        if (planar_) planar_->projectPlanar(y_.data(), z_.data());
+        stepper_->restartFrom(t_, planar_ ? z_.data() : y_.data());
     } catch (const StepperFailure& f) {
         throw IntegrationError(f.what(), f.t);
     }

@@ -275,7 +275,15 @@ std::vector<ValidationProblem> validate(const ModelDefinition& model, const Solv
         c.number(p + ".a", j.a), c.number(p + ".alpha", j.alpha), c.number(p + ".d", j.d), c.number(p + ".theta", j.theta);
         checkProfile(c, p + ".profile", j.profile);
     }
-    return c.take();
+    std::vector<ValidationProblem> problems = c.take();
+    // the planar condition needs a valid base motion and grid to sample; it is checked last
+    if (model.coordinates == Coordinates::Planar && problems.empty()) {
+        if (solver.method == Method::Modal)
+            problems.push_back({"model.coordinates", "\"planar\" cannot be combined with solver.method = \"modal\" "
+                                                     "(its modes are those of the full coordinates); use \"full\""});
+        for (ValidationProblem& p : planarMotion(model, time).problems) problems.push_back(std::move(p));
+    }
+    return problems;
 }
 
 std::string describeProblems(const std::vector<ValidationProblem>& problems) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,19 @@ bool parseSdeRotation(const std::string& name, SdeRotation& out);
 /// The spellings of every measure, the default first.
 std::vector<std::string> sdeRotationNames();
 
+/// The coordinates integrated (`model.coordinates`).
+enum class Coordinates {
+    Full,    ///< All six per RFE (the default).
+    Planar,  ///< The three in-plane ones per RFE, where the link provably stays in one plane
+             ///< (planarMotion() in validation.hpp checks it; the out-of-plane ones are zero).
+};
+/// Scene spelling ("full", "planar").
+std::string coordinatesName(Coordinates c);
+/// Parses a scene spelling; returns false if unknown.
+bool parseCoordinates(const std::string& name, Coordinates& out);
+/// The spellings, the default first.
+std::vector<std::string> coordinatesNames();
+
 /// Rayleigh damping αM + βK, added to the SDE dampers of the segments (MODEL.md §4).
 struct RayleighDamping {
     double alpha = 0.0;  ///< Mass-proportional coefficient α [1/s]. Typical: 0.
@@ -74,6 +88,7 @@ struct ModelDefinition {
                                                           ///< scene file (6: the example's).
     Variant variant = Variant::Nonlinear;
     SdeRotation sdeRotation = SdeRotation::RotationVector;  ///< Exact variant only.
+    Coordinates coordinates = Coordinates::Full;          ///< Planar: 3 per RFE are integrated.
     BaseChain base;                                       ///< Prescribed motion of {r}.
     Eigen::Vector3d gravity = Eigen::Vector3d::Zero();    ///< g in {0} [m/s²]. Example: (0,0,−9.81).
     std::vector<PointLoad> loads;
@@ -160,8 +175,23 @@ public:
     const LinkDivision& division() const { return div_; }
     Variant variant() const { return def_.variant; }
     int rfeCount() const { return div_.n; }         ///< n.
-    int dofs() const { return 6 * div_.n; }         ///< 6n generalised coordinates.
-    int stateSize() const { return 12 * div_.n; }   ///< 12n first-order states.
+    int dofs() const { return planar_ ? planarDofs_ : 6 * div_.n; }  ///< 6n generalised coordinates.
+    int stateSize() const { return 2 * dofs(); }    ///< 12n first-order states.
+
+    /// The reduced model the integrators see for model.coordinates = "planar"
+    /// (planar_reduction.cpp): the same link, on the in-plane coordinates only, for a plane
+    /// normal to axis `normalAxis` (0 or 1) of {r}. Its state packs two RFEs per 12-block,
+    /// [q_a, q_b, q̇_a, q̇_b] with q = the 3 in-plane coordinates (in the order of q_i) of RFEs
+    /// a = 2j and b = 2j + 1 (a last, odd RFE is paired with a phantom at rest), so that
+    /// stateDerivative and stateJacobian keep the block-tridiagonal layout every method
+    /// expects: dofs() = 6 ⌈n/2⌉. Only stateDerivative, stateJacobian, dofs and stateSize have
+    /// the reduced meaning; embedPlanar/projectPlanar convert states.
+    Model planarView(int normalAxis) const;
+    bool isPlanarView() const { return planar_ != nullptr; }
+    /// Planar view only: the full state (12n) of a reduced one, and back (the out-of-plane
+    /// coordinates dropped).
+    void embedPlanar(const double* reduced, double* full) const;
+    void projectPlanar(const double* full, double* reduced) const;
     static constexpr int kUpperBandwidth = 17;
     static constexpr int kLowerBandwidth = 23;
 
@@ -197,6 +227,9 @@ public:
     Eigen::Matrix4d elementPose(double t, int i, const double* q) const;
 
 private:
+    struct PlanarPacking;  // planar_reduction.cpp
+    void planarStateDerivative(double t, const double* y, double* ydot) const;
+    void planarStateJacobian(double t, const double* y, BlockJacobian& out) const;
     bool hasOmega() const;
     // the exact variant (exact_dynamics.cpp)
     void exactStateDerivative(double t, const double* y, double* ydot) const;
@@ -214,6 +247,8 @@ private:
     LinkDivision div_;
     std::vector<int> loadElement_;  // RFE index of each point load (0: on the clamp, ignored)
     bool hasDamping_ = false;       // any SDE damper or Rayleigh term: else L q̇ is skipped
+    std::shared_ptr<const PlanarPacking> planar_;  // set in a planar view only
+    int planarDofs_ = 0;
 };
 
 }  // namespace rfem

@@ -31,6 +31,8 @@ public:
     /// methods round solver.dt to divide `outputInterval` [s], so that the times t0 + k·interval
     /// are step ends. Throws std::invalid_argument when the settings fail validate() or y0 has
     /// the wrong size, IntegrationError when the method cannot start (e.g. modal at large n).
+    /// With model.coordinates = "planar" the method integrates the in-plane coordinates only
+    /// (Model::planarView); y0 and reset() must then have no out-of-plane component.
     Simulation(const Model& model, const SolverOptions& options, double outputInterval, double t0 = 0.0,
                const std::vector<double>& y0 = {});
     ~Simulation();
@@ -59,6 +61,11 @@ private:
     double t_ = 0.0;
     std::vector<double> y_;
     std::unique_ptr<Stepper> stepper_;  // null for a rigid link (no state)
+    // model.coordinates = "planar": the method integrates `planar_`'s reduced state z_, and y_
+    // is its embedding (the out-of-plane coordinates zero)
+    std::unique_ptr<Model> planar_;
+    std::vector<double> z_;
+    void enterPlanar(const std::vector<double>& y);
 };
 
 }  // namespace rfem

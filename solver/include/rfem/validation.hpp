@@ -62,6 +62,20 @@ struct ValidationProblem {
 std::vector<ValidationProblem> validate(const ModelDefinition& model, const SolverOptions& solver,
                                         const TimeGrid& time);
 
+/// Whether the link provably stays in one plane, as model.coordinates = "planar" needs
+/// (planar_condition.cpp): a plane containing the link's axis (axis 3 of {r}) and normal to axis
+/// 1 or 2 of {r}, such that every moving rotary joint turns about its normal and every moving
+/// sliding joint slides within it, gravity and the point loads' forces lie in it and their
+/// moments along its normal, and, for the normal along axis 2, no segment has a shear-centre
+/// offset e (it lies along axis 2, out of that plane, and couples bending with twist). The
+/// base motion is sampled over [0, time.end]. Then the out-of-plane coordinates stay zero
+/// (reflection in the plane maps the equations onto themselves) for every variant.
+struct PlanarMotion {
+    int normalAxis = -1;  ///< 0 or 1: axis 1 or 2 of {r} is the plane's normal; −1: not planar.
+    std::vector<ValidationProblem> problems;  ///< When −1: each failed condition at its key.
+};
+PlanarMotion planarMotion(const ModelDefinition& model, const TimeGrid& time);
+
 /// The problems joined into one message "key: message; key: message" (empty if none).
 std::string describeProblems(const std::vector<ValidationProblem>& problems);
 
