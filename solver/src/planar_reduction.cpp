@@ -5,6 +5,7 @@
 // of the reduced state, so that every method's block-tridiagonal algebra applies unchanged on
 // half as many blocks.
 #include <Eigen/Core>
+#include <atomic>
 #include <stdexcept>
 
 #include "rfem/model.hpp"
@@ -17,6 +18,8 @@ struct Model::PlanarPacking {
     std::array<int, 3> kept{};           // in-plane components of q_i (0..5)
     int n = 0;                           // RFEs
     int blocks = 0;                      // ⌈n/2⌉
+    std::vector<int> index;              // fullIndex of every reduced state, precomputed
+    long id = 0;                         // unique per view, for the per-thread zeroed buffer
 
     // the full state index of slot s (0..11) of block b, or −1 for the phantom RFE
     int fullIndex(int b, int s) const {
@@ -38,34 +41,46 @@ Model Model::planarView(int normalAxis) const {
     packing->kept = normalAxis == 1 ? std::array<int, 3>{0, 2, 4} : std::array<int, 3>{1, 2, 3};
     packing->n = div_.n;
     packing->blocks = (div_.n + 1) / 2;
+    static std::atomic<long> views{0};
+    packing->id = ++views;
+    for (int b = 0; b < packing->blocks; ++b)
+        for (int s = 0; s < 12; ++s) packing->index.push_back(packing->fullIndex(b, s));
     view.planarDofs_ = 6 * packing->blocks;
     view.planar_ = std::move(packing);
     return view;
 }
 
+namespace {
+
+// writes the in-plane entries of `full` only: its out-of-plane ones must be zero already
+void scatterPlanar(const std::vector<int>& index, const double* reduced, double* full) {
+    for (size_t r = 0; r < index.size(); ++r)
+        if (index[r] >= 0) full[index[r]] = reduced[r];
+}
+
+}  // namespace
+
 void Model::embedPlanar(const double* reduced, double* full) const {
-    const PlanarPacking& p = *planar_;
-    std::fill(full, full + 12 * p.n, 0.0);
-    for (int b = 0; b < p.blocks; ++b)
-        for (int s = 0; s < 12; ++s) {
-            const int k = p.fullIndex(b, s);
-            if (k >= 0) full[k] = reduced[12 * b + s];
-        }
+    std::fill(full, full + 12 * planar_->n, 0.0);
+    scatterPlanar(planar_->index, reduced, full);
 }
 
 void Model::projectPlanar(const double* full, double* reduced) const {
-    const PlanarPacking& p = *planar_;
-    for (int b = 0; b < p.blocks; ++b)
-        for (int s = 0; s < 12; ++s) {
-            const int k = p.fullIndex(b, s);
-            reduced[12 * b + s] = k >= 0 ? full[k] : 0.0;
-        }
+    const std::vector<int>& index = planar_->index;
+    for (size_t r = 0; r < index.size(); ++r) reduced[r] = index[r] >= 0 ? full[index[r]] : 0.0;
 }
 
 void Model::planarStateDerivative(double t, const double* y, double* ydot) const {
     const size_t size = 12 * static_cast<size_t>(planar_->n);
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarStates, 2 * size);
-    embedPlanar(y, work.data());
+    // the out-of-plane entries of the full state are zeroed once per thread and view (nothing
+    // else writes this slot), so that each call writes only the in-plane ones
+    thread_local long zeroedFor = 0;
+    if (zeroedFor != planar_->id) {
+        std::fill(work.begin(), work.begin() + static_cast<std::ptrdiff_t>(size), 0.0);
+        zeroedFor = planar_->id;
+    }
+    scatterPlanar(planar_->index, y, work.data());
     planar_->full->stateDerivative(t, work.data(), work.data() + size);
     projectPlanar(work.data() + size, ydot);
 }
@@ -73,7 +88,7 @@ void Model::planarStateDerivative(double t, const double* y, double* ydot) const
 void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) const {
     const PlanarPacking& p = *planar_;
     const size_t size = 12 * static_cast<size_t>(p.n);
-    std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarStates, size);
+    std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarJacobianState, size);
     embedPlanar(y, work.data());
     thread_local BlockJacobian full;  // reused: its blocks are allocated once per thread and n
     p.full->stateJacobian(t, work.data(), full);

@@ -16,6 +16,7 @@ enum class ScratchSlot {
     ExactElasticState,      // Model::exactElasticForces: q spread into a state
     SampleCoordinates,      // integrate's output samples: q taken out of y
     PlanarStates,           // a planar view's full state and rate (planar_reduction.cpp)
+    PlanarJacobianState,    //   and the full state its Jacobian is taken at
     Count
 };
 
