@@ -288,9 +288,9 @@ TEST_F(Cli, MethodWithoutADtOfItsOwnNamesTheRemedy) {
 
 // A modal run reports its truncation error: the tip traces against the full model's by the
 // same DOPRI5 at the same tolerances. Keeping all 6n modes leaves only the integrators'
-// differences (≤ 1e-6 m); keeping 24 of 36 loses the axial and shear modes' share (50 µm in
-// the first 3 s, growing to mm by 6 s). The
-// printed U2 figure is that of the two runs made here through the library.
+// differences (≤ 1e-6 m); keeping 6 of 36 (the rest held quasi-static) leaves their dynamics
+// out (2.3 µm in U2 over the first 3 s, 58 times the former). The printed U2 figure is that
+// of the two runs made here through the library.
 TEST_F(Cli, ModalRunReportsItsTruncationError) {
     auto truncationU2 = [&](int modes) {
         const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") +
@@ -306,14 +306,14 @@ TEST_F(Cli, ModalRunReportsItsTruncationError) {
         }
         return u2;
     };
-    const double all = truncationU2(36), some = truncationU2(24);
+    const double all = truncationU2(36), some = truncationU2(6);
     EXPECT_GE(all, 0.0);
     EXPECT_LT(all, 1e-6);
-    EXPECT_GT(some, 1e-5);
-    EXPECT_GT(some, 100.0 * all);
+    EXPECT_GT(some, 1e-6);
+    EXPECT_GT(some, 20.0 * all);
 
     const rfem::Scene modal = rfem::loadScene(rfem::test::scenePath("spinup.toml"),
-                                              {"solver.method=modal", "solver.rtol=1e-8", "time.end=3", "solver.modes=24"});
+                                              {"solver.method=modal", "solver.rtol=1e-8", "time.end=3", "solver.modes=6"});
     rfem::Scene full = modal;
     full.solver.method = rfem::Method::Dopri5;
     const rfem::Model model(modal.model);
