@@ -198,6 +198,20 @@ TEST_F(Cli, BadKeyExits2AndWritesNothing) {
     EXPECT_TRUE(files().empty());
 }
 
+// Planar coordinates on the paper's link are refused (exit 2) naming the condition and where:
+// the shear-centre offset of segment 2, at its line; on Kane's uniform beam they run.
+TEST_F(Cli, PlanarCoordinatesRefusedOnThePapersLinkNamingTheOffset) {
+    const Process r = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + " --set model.coordinates=planar");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("spinup.toml:"), std::string::npos) << r.err;  // file:line:column of e
+    EXPECT_NE(r.err.find("beam.segments[1].e"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("shear-centre offset"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.csv")));
+    const Process ok = rfem("run " + scene("uniform_spinup.toml") + " -q -o " + quotedPath("out.csv") +
+                            " --set model.coordinates=planar --set time.end=1");
+    EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
 // A bad key leaves an existing output file untouched.
 TEST_F(Cli, BadKeyLeavesExistingOutputUntouched) {
     const std::string previous = "t,U2,U3,theta,U\n0,1,2,3,4\n";
