@@ -20,6 +20,7 @@ struct Model::PlanarPacking {
     int blocks = 0;                      // ⌈n/2⌉
     std::vector<int> index;              // fullIndex of every reduced state, precomputed
     long id = 0;                         // unique per view, for the per-thread zeroed buffer
+    bool lean = false;                   // the in-plane assembly applies (planarSmallAngleDerivative)
 
     // the full state index of slot s (0..11) of block b, or −1 for the phantom RFE
     int fullIndex(int b, int s) const {
@@ -45,6 +46,12 @@ Model Model::planarView(int normalAxis) const {
     packing->id = ++views;
     for (int b = 0; b < packing->blocks; ++b)
         for (int s = 0; s < 12; ++s) packing->index.push_back(packing->fullIndex(b, s));
+    // the small-angle variants in the plane normal to axis 2 with SDE points on the axis (e = 0,
+    // as the condition asks there) have the in-plane assembly of their own
+    bool onAxis = true;
+    for (const SpringDampingElement& sde : div_.springs)
+        onAxis = onAxis && sde.etaL[0] == 0.0 && sde.etaL[1] == 0.0 && sde.etaP[0] == 0.0 && sde.etaP[1] == 0.0;
+    packing->lean = normalAxis == 1 && onAxis && def_.variant != Variant::Exact && def_.variant != Variant::Rigid;
     view.planarDofs_ = 6 * packing->blocks;
     view.planar_ = std::move(packing);
     return view;
@@ -71,6 +78,7 @@ void Model::projectPlanar(const double* full, double* reduced) const {
 }
 
 void Model::planarStateDerivative(double t, const double* y, double* ydot) const {
+    if (planar_->lean) return planarSmallAngleDerivative(t, y, ydot);
     const size_t size = 12 * static_cast<size_t>(planar_->n);
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarStates, 2 * size);
     // the out-of-plane entries of the full state are zeroed once per thread and view (nothing
@@ -83,6 +91,111 @@ void Model::planarStateDerivative(double t, const double* y, double* ydot) const
     scatterPlanar(planar_->index, y, work.data());
     planar_->full->stateDerivative(t, work.data(), work.data() + size);
     projectPlanar(work.data() + size, ydot);
+}
+
+namespace {
+
+// The forces of one SDE of (32)–(35) in the plane normal to axis 2, on [x1, x3, φ2] of l and p,
+// for SDE points on the link's axis (η = (0, 0, η3)): with φ = (0, φ2, 0), φ × η = (φ2 η3, 0, 0),
+// the J0ᵀ part η × s has only its axis-2 component η3 s1, and Ω's J1(φ)ᵀ s only −φ2 η3 s3
+// there. (sdeForce with the out-of-plane entries zero, written out.)
+struct InPlaneForce {
+    double onL[3], onP[3];
+};
+
+InPlaneForce inPlaneSdeForce(const SpringDampingElement& sde, const std::array<double, 3>& c,
+                             const std::array<double, 3>& k, const double* qL, const double* qP, bool withOmega) {
+    const double zl = sde.etaL[2], zp = sde.etaP[2];
+    const double xl1 = qL ? qL[0] : 0.0, xl3 = qL ? qL[1] : 0.0, fl = qL ? qL[2] : 0.0;
+    const double dx1 = (qP[0] + qP[2] * zp) - (xl1 + fl * zl), dx3 = qP[1] - xl3;
+    const double s1 = c[0] * dx1, s3 = c[2] * dx3, sf = k[1] * (qP[2] - fl);
+    double onP = zp * s1, onL = zl * s1;
+    if (withOmega) {
+        onP -= qP[2] * zp * s3;
+        onL -= fl * zl * s3;
+    }
+    return {{-s1, -s3, -sf - onL}, {s1, s3, sf + onP}};
+}
+
+}  // namespace
+
+void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) const {
+    const PlanarPacking& p = *planar_;
+    const int n = p.n;
+    // q and v of RFE i: [x1, x3, φ2] at y + 12⌊i/2⌋ + 3(i mod 2) (+ 6 for v)
+    auto at = [](int i) { return 12 * (i / 2) + 3 * (i % 2); };
+    std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarForces, 3 * static_cast<size_t>(n));
+    double* g = work.data();  // forces on [x1, x3, φ2] of each RFE
+    // Q: gravity in {r} axes, and point loads (their moment arm along axis 3)
+    std::fill(g, g + 3 * n, 0.0);
+    if (def_.gravity.squaredNorm() > 0.0) {
+        const Eigen::Matrix3d R0 = evaluateBase(def_.base, t).A0.topLeftCorner<3, 3>();
+        const Eigen::Vector3d gr = R0.transpose() * def_.gravity;
+        for (int i = 0; i < n; ++i) g[3 * i] += div_.elements[i + 1].m * gr[0], g[3 * i + 1] += div_.elements[i + 1].m * gr[2];
+    }
+    for (size_t k = 0; k < def_.loads.size(); ++k) {
+        const int i = loadElement_[k];
+        if (i == 0) continue;
+        const PointLoad& load = def_.loads[k];
+        const double arm = load.x3 - div_.elements[i].x3c;
+        g[3 * (i - 1)] += load.force[0], g[3 * (i - 1) + 1] += load.force[2];
+        g[3 * (i - 1) + 2] += arm * load.force[0] + load.moment[1];  // (η × F)_2 = η3 F1
+    }
+    // − (K q + Ω) − L q̇, SDE by SDE
+    const bool omega = hasOmega();
+    for (int i = 1; i <= n; ++i) {
+        const SpringDampingElement& sde = div_.springs[i - 1];
+        const double* qL = i > 1 ? y + at(i - 2) : nullptr;
+        const double* qP = y + at(i - 1);
+        InPlaneForce f = inPlaneSdeForce(sde, sde.c, sde.k, qL, qP, omega);
+        if (hasDamping_) {
+            const InPlaneForce d = inPlaneSdeForce(sde, sde.dc, sde.dk, qL ? qL + 6 : nullptr, qP + 6, false);
+            for (int j = 0; j < 3; ++j) f.onL[j] += d.onL[j], f.onP[j] += d.onP[j];
+        }
+        for (int j = 0; j < 3; ++j) {
+            if (qL) g[3 * (i - 2) + j] -= f.onL[j];
+            g[3 * (i - 1) + j] -= f.onP[j];
+        }
+    }
+    // − (B q̇ + C q + F): the in-plane rows of (21)–(22) for motion in the plane
+    const bool moving = movingBase();
+    Eigen::Matrix3d V = Eigen::Matrix3d::Zero(), W = Eigen::Matrix3d::Zero();
+    Eigen::RowVector3d w0 = Eigen::RowVector3d::Zero(), w1 = Eigen::RowVector3d::Zero();
+    if (moving) {
+        const BasePose base = basePose(t);
+        const Eigen::Matrix3d R = base.A0.topLeftCorner<3, 3>();
+        V = base.A0dot.topLeftCorner<3, 3>().transpose() * R;
+        W = base.A0ddot.topLeftCorner<3, 3>().transpose() * R;
+        w0 = base.A0ddot.topRightCorner<3, 1>().transpose() * R;
+        w1 = base.A0ddot.block<3, 1>(0, 2).transpose() * R;
+    }
+    for (int i = 0; i < n; ++i) {
+        const RigidElement& el = div_.elements[i + 1];
+        const double* q = y + at(i);
+        const double* v = q + 6;
+        double* gi = g + 3 * i;
+        if (moving) {
+            const double m = el.m;
+            for (int j = 0; j < 2; ++j) {
+                const int c = 2 * j;  // x1 or x3
+                gi[j] -= m * (2.0 * (V(0, c) * v[0] + V(2, c) * v[1]) + W(0, c) * q[0] + W(2, c) * q[1] + w0[c] + el.x3c * w1[c]);
+            }
+            gi[2] -= 2.0 * (el.h3 * V(0, 0) + el.h1 * V(2, 2)) * v[2] + (el.h3 * W(0, 0) + el.h1 * W(2, 2)) * q[2] +
+                     el.h3 * W(2, 0) - el.h1 * W(0, 2);
+        }
+        const double mass[3] = {el.m, el.m, el.h1 + el.h3};
+        if (def_.rayleigh.alpha != 0.0)
+            for (int j = 0; j < 3; ++j) gi[j] -= def_.rayleigh.alpha * mass[j] * v[j];
+        double* out = ydot + at(i);
+        for (int j = 0; j < 3; ++j) {
+            out[j] = v[j];
+            out[6 + j] = gi[j] / mass[j];
+        }
+    }
+    if (n % 2 == 1) {  // the phantom at rest
+        double* out = ydot + 12 * (n / 2) + 3;
+        for (int j = 0; j < 3; ++j) out[j] = 0.0, out[6 + j] = 0.0;
+    }
 }
 
 void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) const {

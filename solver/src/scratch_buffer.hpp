@@ -17,6 +17,7 @@ enum class ScratchSlot {
     SampleCoordinates,      // integrate's output samples: q taken out of y
     PlanarStates,           // a planar view's full state and rate (planar_reduction.cpp)
     PlanarJacobianState,    //   and the full state its Jacobian is taken at
+    PlanarForces,           // a planar view's in-plane forces (its small-angle assembly)
     Count
 };
 

@@ -229,6 +229,7 @@ public:
 private:
     struct PlanarPacking;  // planar_reduction.cpp
     void planarStateDerivative(double t, const double* y, double* ydot) const;
+    void planarSmallAngleDerivative(double t, const double* y, double* ydot) const;
     void planarStateJacobian(double t, const double* y, BlockJacobian& out) const;
     bool hasOmega() const;
     // the exact variant (exact_dynamics.cpp)
