@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "render/png_image.hpp"
+#include "render/png_text.hpp"
+#include "rfem/studies/provenance.hpp"
 #include "rfem/analysis.hpp"
 #include "rfem/scene.hpp"
 #include "rfem/studies/atomic_file.hpp"
@@ -133,7 +135,11 @@ int sweepCommand(const SweepCommandOptions& options) {
     if (session) setup = session->agree(setup);
     if (setup != 0) return setup;
 
-    const studies::SweepStudy study(scene, options.scenePath, plan, metrics);
+    studies::SweepStudy study(scene, options.scenePath, plan, metrics);
+    const studies::Provenance provenance = studies::provenanceOf(options.scenePath, options.overrides, scene);
+    std::string comments = studies::csvComments(provenance);
+    for (const std::string& vary : options.varies) comments += "# vary: " + vary + (options.zip ? " (zip)" : "") + "\n";
+    study.setProvenanceComments(comments);
     studies::SweepStore store(study, csvPath);
     size_t resumed = 0;
     if (root) {
@@ -200,7 +206,8 @@ int sweepCommand(const SweepCommandOptions& options) {
             if (!options.quiet) std::printf("period    first natural period of the link at rest %.4g s\n", period);
         }
         try {
-            studies::writeFileAtomically(pngPath, render::encodePng(sweep::sweepChart(plan, table, chart)));
+            studies::writeFileAtomically(pngPath, render::withPngText(render::encodePng(sweep::sweepChart(plan, table, chart)),
+                                                                         studies::pngText(provenance)));
         } catch (const std::exception& e) {
             return fail(4, std::string("cannot draw ") + pngPath + ": " + e.what());
         }

@@ -98,7 +98,7 @@ std::string SweepStore::text() const {
 }
 
 std::string SweepStore::textLocked() const {
-    std::string text = study_.preamble() + "\n" + study_.header() + "\n";
+    std::string text = study_.preamble() + "\n" + study_.provenanceComments() + study_.header() + "\n";
     for (size_t k = 0; k < lines_.size(); ++k)
         if (done_[k]) text += lines_[k] + "\n";
     return text;

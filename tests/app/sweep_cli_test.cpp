@@ -162,6 +162,13 @@ TEST_F(SweepCli, RowsOfATwoKeyGridEqualSingleRuns) {
     }
     const std::string png = readFile(out / "sweep.png");
     EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");  // the heat map
+    // provenance: the CSV's comment lines and the chart's text chunks say how the sweep was made
+    const std::string csv = readFile(out / "sweep.csv");
+    EXPECT_NE(csv.find("\n# rfem "), std::string::npos) << csv.substr(0, 400);
+    EXPECT_NE(csv.find("\n# scene sha256: "), std::string::npos);
+    EXPECT_NE(csv.find("\n# overrides: time.end = 8; time.output_dt = 0.02\n"), std::string::npos);
+    EXPECT_NE(csv.find("\n# vary: " + kRate + "=[3,6]\n"), std::string::npos);
+    EXPECT_NE(png.find("rfem:scene-sha256"), std::string::npos);
 }
 
 TEST_F(SweepCli, BadSpecsExit2NamingTheVary) {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rfem/scene.hpp"
@@ -36,13 +37,17 @@ public:
     /// the rows it finds are of this scene.
     std::string preamble() const;
     std::string digest() const { return digest_; }
+    /// Comment lines ("# …\n" each) written after the preamble: how the sweep was made (the
+    /// provenance of its scene, its --vary options); not part of the resume check.
+    void setProvenanceComments(std::string lines) { provenanceComments_ = std::move(lines); }
+    const std::string& provenanceComments() const { return provenanceComments_; }
     std::string header() const;
 
     /// Runs point `point` (< size()) and returns its CSV row (no newline).
     std::string runPoint(size_t point, const std::atomic<bool>* cancel = nullptr) const;
 
 private:
-    std::string sceneText_, sceneName_, digest_;
+    std::string sceneText_, sceneName_, digest_, provenanceComments_;
     SweepPlan plan_;
     std::vector<std::string> metrics_;
 };
