@@ -78,6 +78,15 @@ PlotFrame drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight
 
     drawList->PushClipRect(map.min, map.max, true);
     for (const PlotSeries& s : series) drawCurve(drawList, map, s);
+    for (std::size_t k = 0; k < axes.markers.size(); ++k) {
+        const PlotMarker& m = axes.markers[k];
+        if (m.x < map.xLo || m.x > map.xHi) continue;
+        const float x = map(m.x, 0.0).x;
+        drawList->AddLine(ImVec2(x, map.min.y), ImVec2(x, map.max.y), m.color, 2.0f);
+        const ImVec2 size = ImGui::CalcTextSize(m.text.c_str());
+        const float textX = x + 0.3f * font + size.x <= map.max.x ? x + 0.3f * font : std::max(map.min.x, x - 0.3f * font - size.x);
+        drawList->AddText(ImVec2(textX, map.min.y + (1.2f + 1.1f * static_cast<float>(k)) * font), m.color, m.text.c_str());
+    }
     if (axes.showCursor && axes.cursorX >= map.xLo && axes.cursorX <= map.xHi) {
         const float x = map(axes.cursorX, 0.0).x;
         drawList->AddLine(ImVec2(x, map.min.y), ImVec2(x, map.max.y), colors.cursor, 1.5f);

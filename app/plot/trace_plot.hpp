@@ -20,6 +20,13 @@ struct PlotSeries {
     ImU32 color = IM_COL32(255, 255, 255, 255);
 };
 
+/// A vertical line at x with a note beside it, e.g. where a run diverged.
+struct PlotMarker {
+    double x = 0.0;
+    ImU32 color = IM_COL32(255, 90, 90, 255);
+    std::string text;  ///< Drawn right of the line (left of it near the right edge), clipped to the chart.
+};
+
 struct PlotAxes {
     std::string title;   ///< Above the chart.
     std::string xLabel;  ///< With unit, e.g. "t [s]".
@@ -28,6 +35,7 @@ struct PlotAxes {
     bool showCursor = false;
     double cursorX = 0.0;  ///< A vertical line with its value, e.g. the current time.
     std::string cursorUnit = "s";
+    std::vector<PlotMarker> markers;
 };
 
 struct PlotColors {

@@ -9,7 +9,7 @@ target_link_libraries(rfem_view_figures PUBLIC rfem_solver PRIVATE rfem_warnings
 # The threaded hand-off and the state around it
 set(_view_handoff_sources solver_handoff.cpp solver_worker.cpp)
 find_package(Threads REQUIRED)
-add_library(rfem_view_logic STATIC ${_view_handoff_sources} playback.cpp viewer_state.cpp)
+add_library(rfem_view_logic STATIC ${_view_handoff_sources} playback.cpp run_overlays.cpp viewer_state.cpp)
 target_include_directories(rfem_view_logic PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(rfem_view_logic PUBLIC rfem_view_figures rfem_solver Threads::Threads PRIVATE rfem_warnings)
 

@@ -337,6 +337,33 @@ void ViewerApp::frameCamera(const render::ManipulatorDrawing& drawing) {
     state_.resetViewRequested = false;
 }
 
+// Each shown kept run's link at time t, as the edges of its RFE boxes in the run's colour:
+// a ghost beside the current link, at the same magnification (nothing past the run's end).
+void ViewerApp::addKeptRunGhosts(render::DrawList& list, double t) const {
+    for (const KeptRun& run : state_.overlays.runs()) {
+        const ResultsView& r = run.results;
+        if (!run.shown || !r.model || r.samples.empty() || t > r.frontTime() + 1e-9) continue;
+        const ViewSample& s = *r.samples[sampleIndexAt(r.samples, t)];
+        if (s.q.size() != static_cast<std::size_t>(r.model->dofs()) || s.q.empty()) continue;
+        render::ManipulatorStyle style;
+        style.magnify = state_.magnify;
+        style.gridStep = 0.0;
+        style.showSprings = false;
+        style.ghost = false;
+        const render::ManipulatorDrawing ghost = render::buildManipulatorDrawing(*r.model, s.t, s.q.data(), style);
+        const Eigen::Vector4f color = overlayColor(run.colorSlot);
+        for (std::size_t i = 0; i < ghost.elementCount; ++i) {
+            const render::Box& box = ghost.list.boxes[ghost.firstElementBox + i];
+            const Eigen::Vector3d& h = box.halfExtents;
+            for (int corner = 0; corner < 4; ++corner) {
+                const double x = (corner & 1 ? 1 : -1) * h.x(), y = (corner & 2 ? 1 : -1) * h.y();
+                list.lines.push_back({(box.pose * Eigen::Vector4d(x, y, -h.z(), 1.0)).head<3>(),
+                                      (box.pose * Eigen::Vector4d(x, y, h.z(), 1.0)).head<3>(), color});
+            }
+        }
+    }
+}
+
 render::DrawList ViewerApp::sceneDrawList() {
     const ResultsView& r = state_.results;
     if (!r.model) return {};
@@ -378,8 +405,9 @@ render::DrawList ViewerApp::sceneDrawList() {
         trail = render::trailInFrame(state_.cameraFrame, *r.model, tips, evaluateBase(r.model->definition().base, t).A0);
         style.tipTrail = &trail;
     }
-    const render::ManipulatorDrawing drawing = render::buildManipulatorDrawing(*r.model, t, q, style);
+    render::ManipulatorDrawing drawing = render::buildManipulatorDrawing(*r.model, t, q, style);
     if (!state_.cameraFramed || state_.resetViewRequested) frameCamera(drawing);
+    addKeptRunGhosts(drawing.list, state_.playback.time);
     render::DrawList list = render::expressedIn(drawing.list, render::cameraFrameToWorld(state_.cameraFrame, drawing));
     render::addFramedGrid(list, state_.cameraFrame, state_.framedSubject, style.gridColor);
     return list;

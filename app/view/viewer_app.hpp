@@ -41,6 +41,7 @@ private:
     void handleCameraInput();
     void frameCamera(const render::ManipulatorDrawing& drawing);
     void drawColorBar();
+    void addKeptRunGhosts(render::DrawList& list, double t) const;
     void drawViewOverlay();
     void drawPlaybackBar();
     void drawRunEstimate();

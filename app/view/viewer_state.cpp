@@ -6,16 +6,6 @@
 
 namespace rfem::view {
 
-void TraceColumns::clear() { t.clear(), U2.clear(), U3.clear(), theta.clear(), U.clear(); }
-
-void TraceColumns::append(const ViewSample& s) {
-    t.push_back(s.t);
-    U2.push_back(s.tip.U2);
-    U3.push_back(s.tip.U3);
-    theta.push_back(s.tip.theta);
-    U.push_back(s.tip.U);
-}
-
 void ViewerState::submitEditedScene() {
     for (std::size_t j = 0; j < editedScene.model.base.joints.size(); ++j) {
         const std::string problem = validateProfile(editedScene.model.base.joints[j].profile);
@@ -46,15 +36,21 @@ void ViewerState::confirmLargeRun() {
     handoff->submit(editedScene);
 }
 
+void ViewerState::submitRefinedRun() {
+    editedScene = refinedScene(editedScene);
+    keepCurrentRun = true;
+    submitEditedScene();
+    if (!editError.empty()) keepCurrentRun = false;  // nothing replaces the current run
+}
+
 void ViewerState::pullResults() {
     const std::uint64_t before = results.generation;
     ResultsView incoming = results;  // cheap: shared pointers
     handoff->copyNewResults(incoming);
     if (incoming.generation != before) {
-        if (!results.samples.empty()) {  // keep the finished (or cancelled) run to compare
-            previous = std::move(results);
-            previousTraces = std::move(traces);
-        }
+        // keep the finished (or cancelled) run to compare
+        overlays.keep(std::move(results), std::move(traces), keepCurrentRun);
+        keepCurrentRun = false;
         traces.clear();
         peakRotation = 0.0;
         peakTipDisplacement = 0.0;

@@ -11,22 +11,14 @@
 #include "render/link_fields.hpp"
 #include "rfem/scene.hpp"
 #include "view/playback.hpp"
+#include "view/run_overlays.hpp"
 #include "view/solver_handoff.hpp"
 
 namespace rfem::view {
 
-/// The traces of one run as columns, for the plot widget (which takes arrays).
-struct TraceColumns {
-    std::vector<double> t, U2, U3, theta, U;
-    void clear();
-    void append(const ViewSample& s);
-    std::size_t size() const { return t.size(); }
-};
-
 /// Which traces the tip-trace panel shows and over which time range.
 struct TracesPanelState {
     bool showU2 = true, showU3 = true, showTheta = false, showU = false;
-    bool showPrevious = true;  ///< Overlay of the run before the current one.
     bool followFront = true;   ///< The time axis spans [0, max(front, end)] until zoomed.
     double tMin = 0.0, tMax = 30.0;  ///< Shown time range when zoomed [s].
 };
@@ -50,8 +42,8 @@ struct ViewerState {
 
     ResultsView results;       ///< Current run (copied from the hand-off each frame).
     TraceColumns traces;       ///< Its traces as columns.
-    ResultsView previous;      ///< The run before, for the overlay.
-    TraceColumns previousTraces;
+    RunOverlays overlays;      ///< Runs kept beside the current one, to compare (run_overlays.hpp).
+    bool keepCurrentRun = false;  ///< Pin the current run in `overlays` once a new run replaces it.
     double peakRotation = 0.0; ///< Largest |φ| of the current run so far [rad].
 
     Playback playback;
@@ -84,11 +76,10 @@ struct ViewerState {
     void submitEditedScene();
     /// Submits the run that submitEditedScene() held back as large.
     void confirmLargeRun();
-    /// Copies the worker's new results; moves the current run to `previous` on a new one.
+    /// Submits the edited scene again at twice the RFEs, keeping the current run to compare.
+    void submitRefinedRun();
+    /// Copies the worker's new results; on a new run, keeps the current one in `overlays`.
     void pullResults();
 };
-
-/// A run before the current one exists, with traces to overlay.
-inline bool hasPreviousRun(const ViewerState& state) { return state.previousTraces.size() >= 2; }
 
 }  // namespace rfem::view

@@ -1,7 +1,7 @@
 # The viewer (app/view): its logic without GL (hand-off between threads, camera, playback,
 # editing), and the real window.
 foreach(view_test solver_handoff_test solver_handoff_stress_test orbit_camera_input_test profile_editor_test
-                  viewer_logic_test text_wrap_test)
+                  viewer_logic_test text_wrap_test run_overlays_test)
   rfem_test(${view_test} LIBS rfem_view_logic)
 endforeach()
 

@@ -218,8 +218,7 @@ TEST(ViewerState, AnEditKeepsTheFormerRunForTheOverlay) {
     state.submitEditedScene();
     ASSERT_TRUE(pullUntil(state, [&] { return state.results.phase == RunPhase::Finished; }));
     EXPECT_EQ(state.traces.size(), 51u);
-    EXPECT_TRUE(state.previous.samples.empty());
-    EXPECT_FALSE(hasPreviousRun(state)) << "issue 19: 'previous run' is not offered (nor ticked) with none";
+    EXPECT_TRUE(state.overlays.empty()) << "issue 19: no former run is offered with none";
     EXPECT_LE(state.magnify, 10.0);
     EXPECT_GE(state.magnify, 1.0);
 
@@ -228,11 +227,13 @@ TEST(ViewerState, AnEditKeepsTheFormerRunForTheOverlay) {
     ASSERT_TRUE(pullUntil(state, [&] {
         return state.results.generation == 2 && state.results.phase == RunPhase::Finished;
     }));
-    EXPECT_EQ(state.previous.generation, 1u);
-    EXPECT_EQ(state.previousTraces.size(), 51u) << "the first run is there to compare";
-    EXPECT_TRUE(hasPreviousRun(state));
+    ASSERT_EQ(state.overlays.runs().size(), 1u);
+    const KeptRun& former = state.overlays.runs()[0];
+    EXPECT_EQ(former.results.generation, 1u);
+    EXPECT_FALSE(former.pinned);
+    EXPECT_EQ(former.traces.size(), 51u) << "the first run is there to compare";
     EXPECT_EQ(state.traces.size(), 51u);
-    EXPECT_NE(state.traces.U2.back(), state.previousTraces.U2.back()) << "a slower spin bends the link less";
+    EXPECT_NE(state.traces.U2.back(), former.traces.U2.back()) << "a slower spin bends the link less";
 }
 
 TEST(ViewerState, AnInvalidProfileIsNotSubmitted) {
