@@ -111,20 +111,23 @@ PlotFrame drawTracePlot(ImDrawList* drawList, ImVec2 topLeft, ImVec2 bottomRight
     drawList->AddText(ImVec2(0.5f * (map.min.x + map.max.x - xLabelSize.x), map.max.y + 1.5f * font), colors.text,
                       axes.xLabel.c_str());
 
-    // legend: a swatch and the label per series, in the data area's top-right corner
+    // legend: a swatch and the label per labelled series, in the data area's top-right corner
+    std::vector<const PlotSeries*> listed;
+    for (const PlotSeries& s : series)
+        if (!s.label.empty()) listed.push_back(&s);
     float legendWidth = 0.0f;
-    for (const PlotSeries& s : series) legendWidth = std::max(legendWidth, ImGui::CalcTextSize(s.label.c_str()).x);
-    if (!series.empty()) {
+    for (const PlotSeries* s : listed) legendWidth = std::max(legendWidth, ImGui::CalcTextSize(s->label.c_str()).x);
+    if (!listed.empty()) {
         const float swatch = 1.5f * font, line = 1.2f * font;
         const ImVec2 boxMin(map.max.x - legendWidth - swatch - 1.2f * font, map.min.y + 0.4f * font);
-        const ImVec2 boxMax(map.max.x - 0.4f * font, boxMin.y + line * static_cast<float>(series.size()) + 0.4f * font);
+        const ImVec2 boxMax(map.max.x - 0.4f * font, boxMin.y + line * static_cast<float>(listed.size()) + 0.4f * font);
         drawList->AddRectFilled(boxMin, boxMax, (colors.background & 0x00FFFFFFu) | 0xD0000000u);
         drawList->AddRect(boxMin, boxMax, colors.grid);
-        for (std::size_t k = 0; k < series.size(); ++k) {
+        for (std::size_t k = 0; k < listed.size(); ++k) {
             const float y = boxMin.y + 0.2f * font + line * static_cast<float>(k);
             drawList->AddLine(ImVec2(boxMin.x + 0.4f * font, y + 0.5f * line), ImVec2(boxMin.x + 0.4f * font + swatch, y + 0.5f * line),
-                              series[k].color, 2.5f);
-            drawList->AddText(ImVec2(boxMin.x + 0.8f * font + swatch, y), colors.text, series[k].label.c_str());
+                              listed[k]->color, 2.5f);
+            drawList->AddText(ImVec2(boxMin.x + 0.8f * font + swatch, y), colors.text, listed[k]->label.c_str());
         }
     }
     return PlotFrame{map.min, map.max, map.xLo, map.xHi, map.yLo, map.yHi};

@@ -13,7 +13,7 @@ namespace rfem::plot {
 
 /// One curve: `count` points (x[i], y[i]); the arrays must outlive the draw call.
 struct PlotSeries {
-    std::string label;  ///< Legend text, ASCII (ImGui's default font has no Greek).
+    std::string label;  ///< Legend text, ASCII (ImGui's default font has no Greek); empty: not in the legend.
     const double* x = nullptr;
     const double* y = nullptr;
     std::size_t count = 0;

@@ -60,7 +60,8 @@ void drawRunsTable(ViewerState& state) {
     ImGui::TextDisabled("(differences to the current run in brackets)");
     // at most some four rows high (it scrolls beyond), so that the charts keep their room
     const ImGuiTableFlags flags =
-        ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY;
+        ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollX |
+                                  ImGuiTableFlags_ScrollY;
     const float rows = static_cast<float>(std::min<std::size_t>(state.overlays.runs().size() + 2, 5));
     if (!ImGui::BeginTable("runs", 8, flags, ImVec2(0.0f, rows * ImGui::GetFrameHeightWithSpacing()))) return;
     ImGui::TableSetupScrollFreeze(0, 1);
@@ -81,7 +82,8 @@ void drawRunsTable(ViewerState& state) {
                 ImGui::Text("stopped at t = %.4g s", r.frontTime());
             return;
         }
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s", failureNote(f).c_str());
+        // short here (the charts carry the cause beside the mark); the whole report on hover
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.45f, 1.0f), "%s at t = %.4g s", statusName(f.status).c_str(), f.time);
         if (ImGui::IsItemHovered()) {
             ImGui::BeginTooltip();
             ImGui::PushTextWrapPos(ImGui::GetFontSize() * 50.0f);
@@ -168,12 +170,12 @@ void drawTracesPanel(ViewerState& state) {
         std::vector<plot::PlotSeries> series;
         plot::PlotAxes axes;
         for (const OverlayCurve& c : overlayCurves(state.overlays, q.column)) {
-            series.push_back({c.label, c.t, c.y, c.count, toImColor(c.color)});
+            series.push_back({"", c.t, c.y, c.count, toImColor(c.color)});  // the runs table is their key
             if (c.failure) axes.markers.push_back({c.failure->time, toImColor(c.color), c.label + ": " + failureNote(*c.failure)});
         }
         series.push_back({q.label, state.traces.t.data(), (state.traces.*q.column).data(), state.traces.size(), q.color});
         const RunFailure currentFailure = failureOf(state.results);
-        if (currentFailure.failed) axes.markers.push_back({currentFailure.time, IM_COL32(255, 90, 90, 255), failureNote(currentFailure)});
+        if (currentFailure.failed) axes.markers.push_back({currentFailure.time, IM_COL32(255, 90, 90, 255), runLabel(state.results.scene) + " (current): " + failureNote(currentFailure)});
         axes.title = std::string("tip ") + q.label;
         axes.xLabel = "t [s]";
         axes.yLabel = std::string(q.label) + " [" + q.unit + "]";
