@@ -53,7 +53,9 @@ void drawRunsTable(ViewerState& state) {
     ImGui::SameLine();
     char refine[48];
     std::snprintf(refine, sizeof refine, "again at 2n = %d", 2 * state.editedScene.model.n);
+    ImGui::BeginDisabled(state.editedScene.model.n < 1);  // rigid: nothing to refine
     if (ImGui::Button(refine)) state.submitRefinedRun();
+    ImGui::EndDisabled();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("keeps this run and solves the setting again with twice the RFEs (convergence)");
     if (state.overlays.empty()) return;
     ImGui::SameLine();

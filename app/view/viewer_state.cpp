@@ -37,6 +37,7 @@ void ViewerState::confirmLargeRun() {
 }
 
 void ViewerState::submitRefinedRun() {
+    if (editedScene.model.n < 1) return;  // a rigid link has no n to refine
     editedScene = refinedScene(editedScene);
     keepCurrentRun = true;
     submitEditedScene();

@@ -200,6 +200,13 @@ TEST(RunOverlays, AgainAt2nKeepsTheRunItRefines) {
     ASSERT_EQ(state.overlays.runs().size(), 3u);
     EXPECT_EQ(state.overlays.runs()[2].results.scene.model.n, 12);
     EXPECT_FALSE(state.overlays.runs()[2].pinned);
+    state.editedScene.model.n = 0;  // rigid: nothing to refine, nothing submitted
+    const std::uint64_t before = state.results.latestSubmitted;
+    state.submitRefinedRun();
+    state.pullResults();
+    EXPECT_EQ(state.editedScene.model.n, 0);
+    EXPECT_EQ(state.results.latestSubmitted, before);
+    EXPECT_FALSE(state.keepCurrentRun);
     std::set<int> slots;
     for (const KeptRun& r : state.overlays.runs()) slots.insert(r.colorSlot);
     EXPECT_EQ(slots.size(), 3u);
