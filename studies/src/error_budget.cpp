@@ -82,7 +82,7 @@ int methodOrder(Method method) {
         case Method::CvodeBdf:
         case Method::ArkodeDirk:
         case Method::Modal:
-        case Method::Static: return 0;  // no time step: nothing to halve
+        case Method::Static: return 0;  // no time steps: no integration order
     }
     return 0;
 }
