@@ -44,6 +44,7 @@ add_library(rfem_solver STATIC
   src/rotation_vector.cpp
   src/exact_sde.cpp
   src/exact_dynamics.cpp
+  src/exact_sde_jacobian.cpp
   src/exact_spring_tangent.cpp
   src/integrator_rk4.cpp
   src/integrator_dopri5.cpp

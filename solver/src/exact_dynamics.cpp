@@ -1,13 +1,15 @@
 // The exact variant: each RFE a rigid body with a finite rotation, Newton–Euler equations in the
 // moving base frame {r}, SDE forces from exact_sde.hpp. O(n) right-hand side (each element's
-// rotation maps formed once per evaluation, their trigonometry shared); the Jacobian by
-// difference quotients on three interleaved colours of RFEs (RFE i couples only to i ± 1).
+// rotation maps formed once per evaluation, their trigonometry shared); the Jacobian block
+// tridiagonal (RFE i couples only to i ± 1): the SDE terms exact, the rotational kinetic terms
+// of each RFE by difference quotients of that RFE alone (exactStateJacobian).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "exact_sde.hpp"
+#include "exact_sde_jacobian.hpp"
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
 #include "scratch_buffer.hpp"
@@ -48,6 +50,12 @@ struct ChainState {
     std::vector<Wrench> load;
 };
 
+std::vector<Mat3>& torqueMaps(int n) {
+    thread_local std::vector<Mat3> maps;
+    maps.resize(n + 1);
+    return maps;
+}
+
 ChainState& chainState(int n) {
     thread_local ChainState s;
     s.maps.resize(n + 1);
@@ -87,8 +95,33 @@ void sdeLoads(const LinkDivision& div, bool withDampers, SdeRotation measure, Ch
     }
 }
 
-}  // namespace
+// φ̈ of RFE i from its torque (SDEs and point loads, body axes): Euler's equations in the
+// absolute angular velocity a = RᵀΩ + w (body axes), ȧ = RᵀΩ̇ − w × RᵀΩ + ẇ
+Vec3 rotationalAcceleration(const RigidElement& el, const RotationVectorMaps& maps, const Mat3& R, const Vec3& w,
+                            const Vec3& phi, const Vec3& phidot, Vec3 torque, double alpha, const FrameMotion& base) {
+    const Vec3 inertia = principalInertia(el);
+    if (alpha != 0.0) torque -= alpha * inertia.cwiseProduct(w);
+    const Vec3 omegaBody = R.transpose() * base.omega;
+    const Vec3 a = omegaBody + w;
+    const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseQuotient(inertia);
+    const Vec3 wdot = adot - R.transpose() * base.omegaDot + w.cross(omegaBody);
+    return maps.Jinv * (wdot - rightJacobianRate(maps, phi, phidot));
+}
 
+// The torque of RFE i's point loads (body axes) at rotation R
+Vec3 pointLoadTorque(const ModelDefinition& def, const std::vector<int>& loadElement, const LinkDivision& div, int i,
+                     const Mat3& R) {
+    Vec3 torque = Vec3::Zero();
+    for (size_t k = 0; k < def.loads.size(); ++k) {
+        if (loadElement[k] != i) continue;
+        const PointLoad& load = def.loads[k];
+        const Vec3 eta(0.0, 0.0, load.x3 - div.elements[i].x3c);
+        torque += R.transpose() * load.moment + eta.cross(R.transpose() * load.force);
+    }
+    return torque;
+}
+
+}  // namespace
 void Model::exactStateDerivative(double t, const double* y, double* ydot) const {
     const int n = div_.n;
     ChainState& s = chainState(n);
@@ -110,24 +143,15 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
         const ElementPose& pose = s.pose[i];
         const ElementVelocity& vel = s.velocity[i];
         const Vec3 x = pose.u + Vec3(0.0, 0.0, el.x3c);
-        const Vec3 inertia = principalInertia(el);
-        Vec3 force = s.load[i].force + el.m * gravity, torque = s.load[i].torque;
-        if (def_.rayleigh.alpha != 0.0) {
-            force -= def_.rayleigh.alpha * el.m * vel.v;
-            torque -= def_.rayleigh.alpha * inertia.cwiseProduct(vel.w);
-        }
+        Vec3 force = s.load[i].force + el.m * gravity;
+        if (def_.rayleigh.alpha != 0.0) force -= def_.rayleigh.alpha * el.m * vel.v;
         // translation in {r}: m(a_O + Ω̇×x + Ω×(Ω×x) + 2Ω×ẋ + ẍ) = f
         const Vec3 xdd = force / el.m - base.acceleration - base.omegaDot.cross(x) -
                          base.omega.cross(base.omega.cross(x)) - 2.0 * base.omega.cross(vel.v);
-        // rotation: Euler's equations in the absolute angular velocity a = RᵀΩ + w (body axes),
-        // ȧ = RᵀΩ̇ − w × RᵀΩ + ẇ
-        const Vec3 omegaBody = pose.R.transpose() * base.omega;
-        const Vec3 a = omegaBody + vel.w;
-        const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseQuotient(inertia);
-        const Vec3 wdot = adot - pose.R.transpose() * base.omegaDot + vel.w.cross(omegaBody);
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = s.maps[i].Jinv * (wdot - rightJacobianRate(s.maps[i], phi, phidot));
+        const Vec3 phidd = rotationalAcceleration(el, s.maps[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
+                                                  def_.rayleigh.alpha, base);
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
         for (int j = 0; j < 3; ++j) {
@@ -138,30 +162,86 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
 }
 
 void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) const {
+    // The SDE wrenches' derivatives exactly (exact_sde_jacobian.hpp), mapped to q̈ by 1/m and
+    // J(φ)⁻¹ diag(1/I); the translational kinetic terms exactly (linear in u, u̇); the
+    // rotational ones of each RFE, ∂φ̈_i/∂(φ_i, φ̇_i) at its wrench held fixed, by central
+    // difference quotients of that RFE's Euler equations alone (12 evaluations per RFE, no
+    // right-hand side)
     const int n = div_.n;
-    const size_t N = static_cast<size_t>(stateSize());
-    std::vector<double>& f0 = scratchBuffer(ScratchSlot::JacobianBase, N);
-    std::vector<double>& f1 = scratchBuffer(ScratchSlot::JacobianPerturbed, N);
-    std::vector<double>& yp = scratchBuffer(ScratchSlot::JacobianState, N);
-    exactStateDerivative(t, y, f0.data());
-    const double root = std::sqrt(std::numeric_limits<double>::epsilon());
-    // RFEs of one colour (i mod 3) are perturbed together: each ẏ_m depends only on
-    // y_{m−1}, y_m, y_{m+1}, exactly one of which has the colour
-    for (int colour = 0; colour < std::min(3, n); ++colour)
-        for (int c = 0; c < 12; ++c) {
-            std::copy(y, y + N, yp.begin());
-            for (int i = colour; i < n; i += 3) yp[12 * i + c] += root * std::max(1.0, std::abs(y[12 * i + c]));
-            exactStateDerivative(t, yp.data(), f1.data());
-            for (int m = 0; m < n; ++m) {
-                const int j = m - 1 + ((colour - (m - 1)) % 3 + 3) % 3;  // the coloured one of m−1, m, m+1
-                if (j < 0 || j >= n) continue;
-                const double h = yp[12 * j + c] - y[12 * j + c];
-                Eigen::Matrix<double, 12, 12>& block = j == m ? out.diag[m] : (j < m ? out.lower[m] : out.upper[m]);
-                for (int r = 6; r < 12; ++r) block(r, c) = (f1[12 * m + r] - f0[12 * m + r]) / h;
+    ChainState& s = chainState(n);
+    readChain(div_, y, true, s);
+    sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
+    const FrameMotion base = frameMotion(basePose(t));
+    const double alpha = def_.rayleigh.alpha;
+    for (int m = 0; m < n; ++m) {
+        out.diag[m].setZero();
+        out.lower[m].setZero();
+        out.upper[m].setZero();
+        out.diag[m].block<6, 6>(0, 6).setIdentity();  // the kinematic rows
+    }
+    auto block = [&](int row, int col) -> Eigen::Matrix<double, 12, 12>& {  // RFEs 1..n
+        return col == row ? out.diag[row - 1] : (col < row ? out.lower[row - 1] : out.upper[row - 1]);
+    };
+    auto end = [&](int i) {
+        ExactSdeEnd e;
+        e.pose = &s.pose[i];
+        e.velocity = s.velocity[i];
+        if (i > 0) {
+            const double* q = y + 12 * (i - 1);
+            e.maps = &s.maps[i];
+            e.phi = Vec3(q[3], q[4], q[5]);
+            e.phidot = Vec3(q[9], q[10], q[11]);
+        }
+        return e;
+    };
+    std::vector<Mat3>& torqueToPhidd = torqueMaps(n);
+    for (int i = 1; i <= n; ++i)
+        torqueToPhidd[i] = s.maps[i].Jinv * principalInertia(div_.elements[i]).cwiseInverse().asDiagonal();
+    for (int k = 1; k <= n; ++k) {
+        const int l = k - 1, p = k;
+        const Eigen::Matrix<double, 12, 24> G =
+            exactSdeWrenchJacobian(div_.springs[k - 1], end(l), end(p), hasDamping_, def_.sdeRotation);
+        for (int r = 0; r < 2; ++r) {
+            const int rfe = r == 0 ? l : p;
+            if (rfe == 0) continue;
+            const double invMass = 1.0 / div_.elements[rfe].m;
+            for (int c = 0; c < 2; ++c) {
+                const int col = c == 0 ? l : p;
+                if (col == 0) continue;
+                Eigen::Matrix<double, 12, 12>& B = block(rfe, col);
+                B.block<3, 12>(6, 0) += invMass * G.block<3, 12>(6 * r, 12 * c);
+                B.block<3, 12>(9, 0) += torqueToPhidd[rfe] * G.block<3, 12>(6 * r + 3, 12 * c);
             }
         }
-    // the kinematic rows q̇ are exact
-    for (int m = 0; m < n; ++m) out.diag[m].block<6, 6>(0, 6).setIdentity();
+    }
+    const double step = std::cbrt(std::numeric_limits<double>::epsilon());
+    for (int i = 1; i <= n; ++i) {
+        const RigidElement& el = div_.elements[i];
+        Eigen::Matrix<double, 12, 12>& D = out.diag[i - 1];
+        // ẍ = f/m − a_O − Ω̇×x − Ω×(Ω×x) − 2Ω×ẋ, f ∋ −α m ẋ
+        const Mat3 W = crossMatrix(base.omega);
+        D.block<3, 3>(6, 0) -= crossMatrix(base.omegaDot) + W * W;
+        D.block<3, 3>(6, 6) -= 2.0 * W + alpha * Mat3::Identity();
+        const double* q = y + 12 * (i - 1);
+        const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
+        const Vec3 sdeTorque = s.load[i].torque;
+        auto phidd = [&](const Vec3& f, const Vec3& fd, const RotationVectorMaps& maps) {
+            const Mat3 R = Mat3::Identity() + maps.turn;
+            const Vec3 torque = sdeTorque + pointLoadTorque(def_, loadElement_, div_, i, R);
+            return rotationalAcceleration(el, maps, R, maps.J * fd, f, fd, torque, alpha, base);
+        };
+        for (int c = 0; c < 6; ++c) {
+            const bool rate = c >= 3;
+            const int j = c % 3;
+            const double h = step * std::max(1.0, std::abs(rate ? phidot[j] : phi[j]));
+            Vec3 fp = phi, fm = phi, dp = phidot, dm = phidot;
+            (rate ? dp : fp)[j] += h;
+            (rate ? dm : fm)[j] -= h;
+            const Vec3 plus = rate ? phidd(fp, dp, s.maps[i]) : phidd(fp, dp, rotationVectorMaps(fp));
+            const Vec3 minus = rate ? phidd(fm, dm, s.maps[i]) : phidd(fm, dm, rotationVectorMaps(fm));
+            D.block<3, 1>(9, rate ? 9 + j : 3 + j) += (plus - minus) / (2.0 * h);
+        }
+    }
 }
 
 void Model::exactElasticForces(const double* q, double* out) const {

@@ -103,7 +103,7 @@ RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
     m.turn = sinc * S + k.a * S * S;
     m.J = Eigen::Matrix3d::Identity() - k.a * S + k.b * S * S;
     m.Jinv = Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
-    m.b = k.b, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
+    m.a = k.a, m.b = k.b, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
     return m;
 }
 

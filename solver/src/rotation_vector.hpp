@@ -40,7 +40,7 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
 /// (the separate functions above, called one by one, repeat it). Bit for bit their values.
 struct RotationVectorMaps {
     Eigen::Matrix3d turn, J, Jinv;
-    double b = 0.0, aPrimeOverTheta = 0.0, bPrimeOverTheta = 0.0;  ///< As in rightJacobianRate.
+    double a = 0.0, b = 0.0, aPrimeOverTheta = 0.0, bPrimeOverTheta = 0.0;  ///< J's coefficients and a′/|φ|, b′/|φ|.
 };
 RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi);
 /// J̇ φ̇ from the maps of φ (rightJacobianRate without its own trigonometry).
