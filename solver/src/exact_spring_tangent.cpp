@@ -18,6 +18,9 @@ Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
 void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
+    // a planar view's state and blocks are the in-plane ones, not the 12n this reads; its
+    // collocation Newton goes without T (a fresh Jacobian, as on the other variants)
+    if (model.isPlanarView()) return;
     const LinkDivision& div = model.division();
     const SdeRotation measure = model.definition().sdeRotation;
     const int n = div.n;
