@@ -81,7 +81,8 @@ int methodOrder(Method method) {
         case Method::Dopri5:     // adaptive unless solver.fixed_step (then 5: the caller knows)
         case Method::CvodeBdf:
         case Method::ArkodeDirk:
-        case Method::Modal: return 0;
+        case Method::Modal:
+        case Method::Static: return 0;  // no time steps
     }
     return 0;
 }
