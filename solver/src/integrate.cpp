@@ -21,14 +21,15 @@ double threadCpuSeconds() {
     return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState) {
+// planeNormal ≥ 0: y's coordinates out of the plane normal to that axis are zero (a planar run)
+Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState, int planeNormal = -1) {
     Sample s;
     s.t = t;
     std::vector<double>& q = scratchBuffer(ScratchSlot::SampleCoordinates, static_cast<size_t>(model.dofs()));
     for (int i = 0; i < model.rfeCount(); ++i)
         for (int j = 0; j < 6; ++j) q[6 * i + j] = y[12 * i + j];
     s.tip = model.tipDisplacement(q.data());
-    s.energy = model.energies(t, y.data());
+    s.energy = planeNormal >= 0 ? model.inPlaneEnergies(t, y.data(), planeNormal) : model.energies(t, y.data());
     if (keepState) s.y = y;
     return s;
 }
@@ -203,6 +204,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     }
     const bool stepping = model.stateSize() > 0;
     const std::vector<double>& y = simulation->state();
+    const int planeNormal = simulation->planeNormal();
 
     std::vector<double> lastGood = y;  // the state of the last accepted sample, for diagnoses
     long reparametrizations = 0;
@@ -210,7 +212,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
     // the last accepted sample: the back of result.samples, or `latest` when they are not kept
     const bool keep = control.keepSamples;
-    Sample latest = makeSample(model, 0.0, y, keepStates);
+    Sample latest = makeSample(model, 0.0, y, keepStates, planeNormal);
     if (keep) {
         result.samples.reserve(static_cast<size_t>(outputs) + 1);
         result.samples.push_back(std::move(latest));
@@ -249,7 +251,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             }
         }
         const bool finite = finiteState(y);
-        Sample s = makeSample(model, tout, y, keepStates);
+        Sample s = makeSample(model, tout, y, keepStates, planeNormal);
         const double tipDisplacement = std::hypot(s.tip.U2, s.tip.U3, s.tip.U);
         if (!finite || !(tipDisplacement <= limit)) {
             result.status = RunStatus::Diverged;

@@ -60,7 +60,7 @@ Model Model::planarView(int normalAxis) const {
 namespace {
 
 // writes the in-plane entries of `full` only: its out-of-plane ones must be zero already
-void scatterPlanar(const std::vector<int>& index, const double* reduced, double* full) {
+void writeInPlane(const std::vector<int>& index, const double* reduced, double* full) {
     for (size_t r = 0; r < index.size(); ++r)
         if (index[r] >= 0) full[index[r]] = reduced[r];
 }
@@ -69,8 +69,10 @@ void scatterPlanar(const std::vector<int>& index, const double* reduced, double*
 
 void Model::embedPlanar(const double* reduced, double* full) const {
     std::fill(full, full + 12 * planar_->n, 0.0);
-    scatterPlanar(planar_->index, reduced, full);
+    writeInPlane(planar_->index, reduced, full);
 }
+
+void Model::scatterPlanar(const double* reduced, double* full) const { writeInPlane(planar_->index, reduced, full); }
 
 void Model::projectPlanar(const double* full, double* reduced) const {
     const std::vector<int>& index = planar_->index;
@@ -88,7 +90,7 @@ void Model::planarStateDerivative(double t, const double* y, double* ydot) const
         std::fill(work.begin(), work.begin() + static_cast<std::ptrdiff_t>(size), 0.0);
         zeroedFor = planar_->id;
     }
-    scatterPlanar(planar_->index, y, work.data());
+    writeInPlane(planar_->index, y, work.data());
     planar_->full->stateDerivative(t, work.data(), work.data() + size);
     projectPlanar(work.data() + size, ydot);
 }

@@ -55,7 +55,8 @@ Simulation::Simulation(const Model& model, const SolverOptions& options, double 
     if (model.definition().coordinates == Coordinates::Planar) {
         // validate() passed, so the plane exists; the view is built once per simulation
         const PlanarMotion plane = planarMotion(model.definition(), TimeGrid{outputInterval, outputInterval});
-        planar_ = std::make_unique<Model>(model.planarView(plane.normalAxis < 0 ? 1 : plane.normalAxis));
+        planeNormal_ = plane.normalAxis < 0 ? 1 : plane.normalAxis;
+        planar_ = std::make_unique<Model>(model.planarView(planeNormal_));
         enterPlanar(y_);
     }
     try {
@@ -88,7 +89,8 @@ void Simulation::advanceTo(double t) {
         try {
             if (planar_) {
                 stepper_->advanceTo(t, z_.data());
-                planar_->embedPlanar(z_.data(), y_.data());
+                // y_'s out-of-plane entries are zero already (enterPlanar, reparametrize keep them so)
+                planar_->scatterPlanar(z_.data(), y_.data());
             } else {
                 stepper_->advanceTo(t, y_.data());
             }

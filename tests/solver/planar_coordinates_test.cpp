@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -97,6 +98,40 @@ TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnes) {
         // the reduced run's samples are full states with the out-of-plane ones zero
         ASSERT_EQ(b.samples.back().y.size(), static_cast<size_t>(fullModel.stateSize()));
         for (int i = 0; i < fullModel.rfeCount(); ++i) EXPECT_EQ(b.samples.back().y[12 * i + 1], 0.0);
+        // the samples' energies (from the in-plane entries only) equal the full run's
+        double peakKinetic = 0.0, peakElastic = 0.0, worstKinetic = 0.0, worstElastic = 0.0;
+        for (const Sample& s : a.samples)
+            peakKinetic = std::max(peakKinetic, s.energy.kinetic), peakElastic = std::max(peakElastic, s.energy.elastic);
+        for (size_t k = 0; k < std::min(a.samples.size(), b.samples.size()); ++k) {
+            worstKinetic = std::max(worstKinetic, std::abs(a.samples[k].energy.kinetic - b.samples[k].energy.kinetic));
+            worstElastic = std::max(worstElastic, std::abs(a.samples[k].energy.elastic - b.samples[k].energy.elastic));
+        }
+        ASSERT_GT(peakKinetic, 0.0);
+        ASSERT_GT(peakElastic, 0.0);
+        EXPECT_LE(worstKinetic / peakKinetic, 1e-8) << c[0];
+        EXPECT_LE(worstElastic / peakElastic, 1e-8) << c[0];
+    }
+}
+
+TEST(PlanarCoordinates, InPlaneEnergiesAreTheEnergiesOfAnInPlaneState) {
+    // random states with the out-of-plane entries zero, for either plane, at several base poses
+    // of the spin-up: the in-plane formula against Model::energies on the same state
+    const Scene scene = uniformSpinUp();
+    const Model model(scene.model);
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    for (int normal = 0; normal <= 1; ++normal) {
+        const std::array<int, 3> kept = normal == 1 ? std::array<int, 3>{0, 2, 4} : std::array<int, 3>{1, 2, 3};
+        for (double t : {0.0, 3.7, 11.0, 20.0}) {
+            std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
+            for (int i = 0; i < model.rfeCount(); ++i)
+                for (int j : kept) y[static_cast<size_t>(12 * i + j)] = u(rng), y[static_cast<size_t>(12 * i + 6 + j)] = 10.0 * u(rng);
+            const Energies full = model.energies(t, y.data()), inPlane = model.inPlaneEnergies(t, y.data(), normal);
+            ASSERT_GT(full.kinetic, 0.0);
+            ASSERT_GT(full.elastic, 0.0);
+            EXPECT_NEAR(inPlane.kinetic, full.kinetic, 1e-13 * full.kinetic) << "normal " << normal << ", t " << t;
+            EXPECT_NEAR(inPlane.elastic, full.elastic, 1e-13 * full.elastic) << "normal " << normal << ", t " << t;
+        }
     }
 }
 

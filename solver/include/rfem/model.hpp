@@ -192,6 +192,8 @@ public:
     /// coordinates dropped).
     void embedPlanar(const double* reduced, double* full) const;
     void projectPlanar(const double* full, double* reduced) const;
+    /// embedPlanar writing the in-plane entries only: `full`'s others must be zero already.
+    void scatterPlanar(const double* reduced, double* full) const;
     static constexpr int kUpperBandwidth = 17;
     static constexpr int kLowerBandwidth = 23;
 
@@ -216,6 +218,10 @@ public:
     TipDisplacement tipDisplacement(const double* q) const;
     /// Kinetic and elastic energy at (t, y).
     Energies energies(double t, const double* y) const;
+    /// energies() for a state whose out-of-plane coordinates (for the plane normal to axis
+    /// `normalAxis`, 0 or 1, of {r}) are zero, reading only the in-plane ones: the output
+    /// samples of a planar run (planar_energies.cpp). The exact variant: energies().
+    Energies inPlaneEnergies(double t, const double* y, int normalAxis) const;
     /// Exact variant: re-expresses every rotation vector with |φ| > 5π/4 by the equivalent one
     /// of |φ| < 3π/4 (φ(1 − 2π/|φ|): the same rotation, with φ̇ giving the same angular
     /// velocity), so that φ stays far from the singularity at |φ| = 2π; the margin beyond π keeps

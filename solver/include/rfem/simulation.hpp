@@ -54,6 +54,9 @@ public:
     const Model& model() const { return model_; }
     const SolverOptions& options() const { return options_; }
     RunStats stats() const;  ///< Counters so far (cpuSeconds left 0: the caller times).
+    /// model.coordinates = "planar": the axis of {r} (0 or 1) normal to the plane the state
+    /// stays in (its other coordinates are zero, see Model::inPlaneEnergies); else −1.
+    int planeNormal() const { return planeNormal_; }
 
 private:
     const Model& model_;
@@ -65,6 +68,7 @@ private:
     // is its embedding (the out-of-plane coordinates zero)
     std::unique_ptr<Model> planar_;
     std::vector<double> z_;
+    int planeNormal_ = -1;
     void enterPlanar(const std::vector<double>& y);
 };
 
