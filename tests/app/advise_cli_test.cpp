@@ -12,16 +12,14 @@
 #include <string>
 
 #include "rfem/scene.hpp"
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Process {
-    int status = -1;
-    std::string out, err;
-};
+using rfem::test::Process;
 
 std::string readFile(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -30,28 +28,9 @@ std::string readFile(const fs::path& p) {
     return text.str();
 }
 
-class AdviseCli : public ::testing::Test {
+class AdviseCli : public rfem::test::RfemCliTest {
 protected:
-    void SetUp() override {
-        std::string templ = (fs::temp_directory_path() / "rfem-advise-test-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-        dir_ = templ;
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-    Process rfem(const std::string& args) const {
-        const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-        const std::string command = std::string(RFEM_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
-        const int raw = std::system(command.c_str());
-        Process r;
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        r.out = readFile(out), r.err = readFile(err);
-        return r;
-    }
     static std::string scene(const std::string& name) { return rfem::test::scenePath(name); }
-    fs::path dir_;
 };
 
 TEST_F(AdviseCli, BadOptionsExitTwoNamingTheOption) {

@@ -14,6 +14,7 @@
 
 #include "render/png_image.hpp"
 #include "render/png_text.hpp"
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -29,10 +30,7 @@ std::string readFile(const fs::path& p) {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
-struct Process {
-    int status = -1;
-    std::string out, err;
-};
+using rfem::test::Process;
 
 // CSV fields of one line; quoted fields may hold commas and doubled quotes.
 std::vector<std::string> csvFields(const std::string& line) {
@@ -68,31 +66,10 @@ std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p, std::
     return rows;
 }
 
-class BenchCli : public ::testing::Test {
+class BenchCli : public rfem::test::RfemCliTest {
 protected:
-    void SetUp() override {
-        std::string templ = (fs::temp_directory_path() / "rfem-bench-test-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-        dir_ = templ;
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-    Process rfem(const std::string& args) const {
-        const std::string out = dir_.string() + ".stdout", err = dir_.string() + ".stderr";
-        const std::string command = quoted(RFEM_BINARY) + " " + args + " > " + quoted(out) + " 2> " + quoted(err);
-        Process r;
-        const int raw = std::system(command.c_str());
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        r.out = readFile(out), r.err = readFile(err);
-        fs::remove(out), fs::remove(err);
-        return r;
-    }
     std::string spinup() const { return quoted(rfem::test::scenePath("spinup.toml")); }
     fs::path out() const { return dir_ / "bench"; }
-
-    fs::path dir_;
 };
 
 TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {

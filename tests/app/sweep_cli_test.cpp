@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -83,35 +84,12 @@ std::string withoutColumn(const fs::path& p, const std::string& drop) {
     return out;
 }
 
-struct Process {
-    int status = -1;
-    std::string out, err;
-};
+using rfem::test::Process;
 
-class SweepCli : public ::testing::Test {
+class SweepCli : public rfem::test::RfemCliTest {
 protected:
-    void SetUp() override {
-        std::string templ = (fs::temp_directory_path() / "rfem-sweep-cli-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-        dir_ = templ;
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
-    }
-    Process run(const std::string& command) const {
-        const std::string out = dir_.string() + ".stdout", err = dir_.string() + ".stderr";
-        Process r;
-        const int raw = std::system((command + " > " + quoted(out) + " 2> " + quoted(err)).c_str());
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        r.out = readFile(out), r.err = readFile(err);
-        fs::remove(out), fs::remove(err);
-        return r;
-    }
-    Process rfem(const std::string& args) const { return run(quoted(RFEM_BINARY) + " " + args); }
+    Process run(const std::string& command) const { return rfem::test::runCaptured(command, dir_); }
     std::string spinup() const { return quoted(rfem::test::scenePath("spinup.toml")); }
-
-    fs::path dir_;
 };
 
 // A short spin-up: rate × duration of joint 2, 2 × 2 points.

@@ -10,28 +10,16 @@
 #include <sstream>
 #include <string>
 
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Process {
-    int status = -1;
-    std::string out;
-};
+using rfem::test::Process;
 
-Process run(const std::string& arguments) {
-    Process p;
-    FILE* pipe = ::popen((std::string(RFEM_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
-    if (!pipe) return p;
-    char buffer[4096];
-    size_t got;
-    while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) p.out.append(buffer, got);
-    const int status = ::pclose(pipe);
-    p.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return p;
-}
+Process run(const std::string& arguments) { return rfem::test::runRfemMerged(arguments); }
 
 TEST(VerifyCli, WritesTheTableAndTheChart) {
     const fs::path dir = fs::temp_directory_path() / ("rfem_verify_cli_" + std::to_string(::getpid()));
