@@ -15,11 +15,13 @@ endif()
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
   rfem_test(nice_ticks_test LIBS rfem_plot)
   rfem_test(manipulator_draw_list_test LIBS rfem_draw)
+  rfem_test(camera_frames_test LIBS rfem_draw)  # framing at any n and length; the camera's frames
+  rfem_test(link_fields_test LIBS rfem_draw)  # the colour fields from the SDE forces
+endif()
+if(TARGET rfem_headless)  # absent with RFEM_BUILD_GRAPHICS=OFF (e.g. the asan preset)
   # the provenance text chunks of every PNG, checked against zlib's CRC
   find_package(ZLIB REQUIRED)
   rfem_test(png_text_test LIBS rfem_headless ZLIB::ZLIB)
-  rfem_test(camera_frames_test LIBS rfem_draw)  # framing at any n and length; the camera's frames
-  rfem_test(link_fields_test LIBS rfem_draw)  # the colour fields from the SDE forces
 endif()
 if(TARGET rfem_draw AND RFEM_TEST_GL)
   # Rendering: run under OSMesa, so they pass with DISPLAY unset.
