@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <regex>
 #include <set>
 #include <thread>
 
@@ -153,10 +152,11 @@ TEST(RunOverlays, ADivergedOverlayIsMarkedAtItsDivergenceTime) {
     EXPECT_EQ(linear.results.scene.model.variant, Variant::Linear);
     ASSERT_TRUE(linear.failure.failed);
     // the solver's own words name the output time at which it found the divergence
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(linear.failure.message, m, std::regex("diverged \\([a-z0-9]+\\) at t = ([0-9.]+) s")))
-        << linear.failure.message;
-    const double reported = std::stod(m[1]);
+    // (parsed by hand: std::regex trips GCC 12's maybe-uninitialized in the -O1 ASan build)
+    const std::string& message = linear.failure.message;
+    const size_t diverged = message.find("diverged ("), at = message.find(") at t = ", diverged);
+    ASSERT_TRUE(diverged != std::string::npos && at != std::string::npos) << message;
+    const double reported = std::stod(message.substr(at + 9));
     EXPECT_NEAR(linear.failure.time, reported, 1e-9);
     EXPECT_GT(reported, 9.0);
     EXPECT_LT(reported, 12.0);
