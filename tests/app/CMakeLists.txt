@@ -40,7 +40,7 @@ endif()
 # rfem sweep end to end: rows against single runs, bad specs, MPI ranks against one thread (it
 # draws its chart: gl)
 if(TARGET rfem AND RFEM_TEST_GL)
-  rfem_test(sweep_cli_test LABELS gl)
+  rfem_test(sweep_cli_test LIBS rfem_studies LABELS gl)
   add_dependencies(sweep_cli_test rfem)
   if(RFEM_SWEEP_WITH_MPI)
     target_compile_definitions(sweep_cli_test PRIVATE RFEM_SWEEP_MPI)

@@ -17,47 +17,31 @@
 #include <vector>
 
 #include "cli_process.hpp"
+#include "rfem/studies/sweep_csv.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using rfem::studies::csvFields;
+using rfem::test::fileText;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-std::vector<std::string> fieldsOf(const std::string& line) {
-    std::vector<std::string> fields(1);
-    bool inQuotes = false;
-    for (size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (c == '"' && inQuotes && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
-        else if (c == '"') inQuotes = !inQuotes;
-        else if (c == ',' && !inQuotes) fields.emplace_back();
-        else fields.back() += c;
-    }
-    return fields;
-}
+std::string quoted(const std::string& s) { return rfem::test::shellQuoted(s); }
 
 // Rows of a CSV as column -> field; lines starting with '#' (comments, provenance) are skipped.
 std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p) {
-    std::istringstream in(readFile(p));
+    std::istringstream in(fileText(p));
     std::string line;
     std::vector<std::string> header;
     std::vector<std::map<std::string, std::string>> rows;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
         if (header.empty()) {
-            header = fieldsOf(line);
+            header = csvFields(line);
             continue;
         }
-        const auto f = fieldsOf(line);
+        const auto f = csvFields(line);
         EXPECT_EQ(f.size(), header.size()) << line;
         std::map<std::string, std::string> row;
         for (size_t k = 0; k < f.size() && k < header.size(); ++k) row[header[k]] = f[k];
@@ -68,12 +52,12 @@ std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p) {
 
 // The CSV's text without its comment lines and without the column `drop`.
 std::string withoutColumn(const fs::path& p, const std::string& drop) {
-    std::istringstream in(readFile(p));
+    std::istringstream in(fileText(p));
     std::string line, out;
     int dropped = -1;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
-        const auto f = fieldsOf(line);
+        const auto f = csvFields(line);
         if (dropped < 0)
             for (size_t k = 0; k < f.size(); ++k)
                 if (f[k] == drop) dropped = static_cast<int>(k);
@@ -138,10 +122,10 @@ TEST_F(SweepCli, RowsOfATwoKeyGridEqualSingleRuns) {
         EXPECT_NEAR(std::stod(row.at("elastic_end_J")), elastic, 1e-9 * elastic);
         EXPECT_GT(std::stol(row.at("steps")), 0);
     }
-    const std::string png = readFile(out / "sweep.png");
+    const std::string png = fileText(out / "sweep.png");
     EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");  // the heat map
     // provenance: the CSV's comment lines and the chart's text chunks say how the sweep was made
-    const std::string csv = readFile(out / "sweep.csv");
+    const std::string csv = fileText(out / "sweep.csv");
     EXPECT_NE(csv.find("\n# rfem "), std::string::npos) << csv.substr(0, 400);
     EXPECT_NE(csv.find("\n# scene sha256: "), std::string::npos);
     EXPECT_NE(csv.find("\n# overrides: time.end = 8; time.output_dt = 0.02\n"), std::string::npos);
