@@ -16,13 +16,21 @@
 namespace rfem {
 namespace {
 
-const std::string kDir = "snapshot_video_output";
+const std::string kOutput = "snapshot_video_output";
 const std::string kSpinUp = test::scenePath("spinup.toml");
 
-std::string path(const std::string& name) {
-    ::mkdir(kDir.c_str(), 0755);
-    return kDir + "/" + name;
+std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
+// A directory of the running test's own: ctest -j runs these tests at once, and one test's
+// temporaries must not be counted by another's check for leftovers.
+std::string testDir() {
+    ::mkdir(kOutput.c_str(), 0755);
+    const std::string dir = kOutput + "/" + testName();
+    ::mkdir(dir.c_str(), 0755);
+    return dir;
 }
+
+std::string path(const std::string& name) { return testDir() + "/" + name; }
 
 bool exists(const std::string& p) {
     struct stat st {};
@@ -43,8 +51,6 @@ std::string shellQuoted(const std::string& text) {
     return q + "'";
 }
 
-std::string testName() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
-
 int snapshot(const std::string& arguments, std::string* errors = nullptr) {
     const std::string errorFile = path("stderr-" + testName() + ".txt");
     const int status = test::runCommand(std::string(RFEM_BINARY) + " snapshot " + arguments + " -q 2> " + errorFile);
@@ -63,10 +69,10 @@ std::string probe(const std::string& video) {
     return text;
 }
 
-// Files in the output directory whose names hold `part` (temporaries left behind).
+// Files in the test's directory whose names hold `part` (temporaries left behind).
 int filesContaining(const std::string& part) {
     int count = 0;
-    DIR* dir = ::opendir(kDir.c_str());
+    DIR* dir = ::opendir(testDir().c_str());
     if (!dir) return 0;
     while (const dirent* e = ::readdir(dir))
         if (std::string(e->d_name).find(part) != std::string::npos) ++count;
@@ -104,7 +110,7 @@ TEST(SnapshotVideo, AFileNameReachesFfmpegWholeAndRunsNothing) {
     EXPECT_EQ(probe(video), "32,32,4");
     EXPECT_FALSE(exists("x"));
     EXPECT_FALSE(exists("x.gif"));
-    EXPECT_FALSE(exists(kDir + "/x.gif"));
+    EXPECT_FALSE(exists(path("x.gif")));
 }
 
 TEST(SnapshotVideo, FailuresSayWhyAndLeaveNoVideo) {
