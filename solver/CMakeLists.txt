@@ -57,6 +57,7 @@ add_library(rfem_solver STATIC
   src/structured_linear_solver.cpp
   src/integrator_arkode.cpp
   src/integrator_modal.cpp
+  src/dense_spectrum.cpp
   src/analysis.cpp
   src/equilibrium_solve.cpp
   src/simulation.cpp

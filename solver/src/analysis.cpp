@@ -2,11 +2,12 @@
 #include "rfem/analysis.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "dense_spectrum.hpp"
 
 namespace rfem {
 
@@ -87,10 +88,11 @@ double lowestFrequency(const Model& model) {
         // Rayleigh–Ritz in span(X)
         const Eigen::MatrixXd Kr = 0.5 * (X.transpose() * KX + KX.transpose() * X);
         const Eigen::MatrixXd Mr = X.transpose() * mass.asDiagonal() * X;
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(Kr, Mr);
-        if (ritz.info() != Eigen::Success) return 0.0;
-        X = X * ritz.eigenvectors();  // M-orthonormal Ritz vectors, lowest first
-        const double next = ritz.eigenvalues()[0];
+        Eigen::VectorXd ritzValues;
+        Eigen::MatrixXd ritzVectors;
+        if (!generalizedSymmetricEigen(Kr, Mr, ritzValues, ritzVectors)) return 0.0;
+        X = X * ritzVectors;  // M-orthonormal Ritz vectors, lowest first
+        const double next = ritzValues[0];
         const bool converged = it > 3 && std::abs(next - lambda) < 1e-12 * std::abs(next);
         lambda = next;
         if (converged) break;
@@ -108,10 +110,13 @@ NaturalModes naturalModes(const Model& model, int count) {
     const Eigen::MatrixXd K(stiffnessMatrix(model));
     const Eigen::VectorXd invSqrtM = massDiagonal(model).cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd A = invSqrtM.asDiagonal() * (0.5 * (K + K.transpose())) * invSqrtM.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+    Eigen::VectorXd values;
+    Eigen::MatrixXd vectors;
+    if (!symmetricEigen(A, values, vectors))
+        throw std::runtime_error("natural modes: the symmetric eigen-decomposition did not converge");
     NaturalModes modes;
-    modes.omega = es.eigenvalues().head(count).cwiseMax(0.0).cwiseSqrt();
-    modes.shapes = invSqrtM.asDiagonal() * es.eigenvectors().leftCols(count);  // ΦᵀMΦ = I
+    modes.omega = values.head(count).cwiseMax(0.0).cwiseSqrt();
+    modes.shapes = invSqrtM.asDiagonal() * vectors.leftCols(count);  // ΦᵀMΦ = I
     return modes;
 }
 

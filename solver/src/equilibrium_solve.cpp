@@ -7,12 +7,13 @@
 #include "equilibrium_solve.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
+#include "dense_spectrum.hpp"
 #include "rfem/analysis.hpp"
 
 namespace rfem {
@@ -137,10 +138,9 @@ double lowestSquaredFrequency(const Model& model, double t0, const Eigen::Vector
     const Eigen::MatrixXd J(balance.tangent(q, evaluations));
     const Eigen::VectorXd invM = balance.mass().cwiseInverse();
     const Eigen::MatrixXd A = -(invM.asDiagonal() * J);
-    const Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-    double lowest = es.eigenvalues()[0].real();
-    for (int k = 1; k < es.eigenvalues().size(); ++k) lowest = std::min(lowest, es.eigenvalues()[k].real());
-    return lowest;
+    Eigen::VectorXcd values;
+    if (!generalEigenvalues(A, values)) return std::numeric_limits<double>::quiet_NaN();
+    return values.real().minCoeff();
 }
 
 std::string fraction(double share) {

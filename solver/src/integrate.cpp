@@ -1,6 +1,5 @@
 // The run driver: output grid, sampling, divergence checks, statistics and failure reports.
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <complex>
 #include <cmath>
 #include <ctime>
@@ -9,6 +8,7 @@
 #include "rfem/analysis.hpp"
 #include "rfem/simulation.hpp"
 #include "rfem/validation.hpp"
+#include "dense_spectrum.hpp"
 #include "equilibrium_solve.hpp"
 #include "scratch_buffer.hpp"
 
@@ -53,11 +53,11 @@ bool largestGrowthRate(const Model& model, double t, const std::vector<double>& 
         if (i > 0) J.block<12, 12>(12 * i, 12 * (i - 1)) = bj.lower[i];
         if (i + 1 < n) J.block<12, 12>(12 * i, 12 * (i + 1)) = bj.upper[i];
     }
-    const Eigen::EigenSolver<Eigen::MatrixXd> es(J, false);
-    if (es.info() != Eigen::Success) return false;
-    out = es.eigenvalues()[0];
-    for (int k = 1; k < es.eigenvalues().size(); ++k)
-        if (es.eigenvalues()[k].real() > out.real()) out = es.eigenvalues()[k];
+    Eigen::VectorXcd values;
+    if (!generalEigenvalues(J, values)) return false;
+    out = values[0];
+    for (int k = 1; k < values.size(); ++k)
+        if (values[k].real() > out.real()) out = values[k];
     return true;
 }
 
