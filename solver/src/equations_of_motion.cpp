@@ -214,6 +214,7 @@ void Model::stateJacobian(double t, const double* y, BlockJacobian& out) const {
     out.lower.assign(n, Block::Zero());
     out.diag.assign(n, Block::Zero());
     out.upper.assign(n, Block::Zero());
+    out.rfesPerBlock = 1;
     if (n == 0) return;
     if (def_.variant == Variant::Exact) return exactStateJacobian(t, y, out);
     const bool omega = hasOmega(), moving = movingBase();

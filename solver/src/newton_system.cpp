@@ -76,6 +76,8 @@ void copyStiffness(const BlockJacobian& J, std::vector<Block6>& lower, std::vect
 }  // namespace
 
 void NewtonSystem::factor(const BlockJacobian& J, double c1, double c2) {
+    inPlane_ = J.rfesPerBlock == 2;
+    if (inPlane_) return inPlaneSystem_.factor(J, c1, c2);
     n_ = static_cast<int>(J.diag.size());
     c1_ = c1;
     copyStiffness(J, aLower_, aDiag_, aUpper_);
@@ -94,12 +96,14 @@ void NewtonSystem::solveBlocks(std::vector<Vec6>& x) const {
 }
 
 void NewtonSystem::solveReduced(double* r) const {
+    if (inPlane_) return inPlaneSystem_.solveReduced(r);
     for (int i = 0; i < n_; ++i) work_[i] = Eigen::Map<const Vec6>(r + 6 * i);
     solveBlocks(work_);
     for (int i = 0; i < n_; ++i) Eigen::Map<Vec6>(r + 6 * i) = work_[i];
 }
 
 void NewtonSystem::solveFirstOrder(double* b) const {
+    if (inPlane_) return inPlaneSystem_.solveFirstOrder(b);
     // x_q − γ x_v = b_q and x_v − γ(A x_q + D x_v) = b_v give S x_v = b_v + γ A b_q
     const double gamma = c1_;
     for (int i = 0; i < n_; ++i) {
@@ -116,6 +120,8 @@ void NewtonSystem::solveFirstOrder(double* b) const {
 }
 
 void ComplexNewtonSystem::factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2) {
+    inPlane_ = J.rfesPerBlock == 2;
+    if (inPlane_) return inPlaneSystem_.factor(J, c1, c2);
     n_ = static_cast<int>(J.diag.size());
     gamma_ = c1;
     copyStiffness(J, aLower_, aDiag_, aUpper_);
@@ -150,6 +156,7 @@ void ComplexNewtonSystem::solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& 
 }
 
 void ComplexNewtonSystem::solveReduced(double* re, double* im) const {
+    if (inPlane_) return inPlaneSystem_.solveReduced(re, im);
     for (int i = 0; i < n_; ++i) {
         workRe_[i] = Eigen::Map<const Vec6>(re + 6 * i);
         workIm_[i] = Eigen::Map<const Vec6>(im + 6 * i);
@@ -162,6 +169,7 @@ void ComplexNewtonSystem::solveReduced(double* re, double* im) const {
 }
 
 void ComplexNewtonSystem::solveFirstOrder(double* re, double* im) const {
+    if (inPlane_) return inPlaneSystem_.solveFirstOrder(re, im);
     // as NewtonSystem::solveFirstOrder: S x_v = b_v + γ A b_q, x_q = b_q + γ x_v, in complex γ
     const double gr = gamma_.real(), gi = gamma_.imag();
     for (int i = 0; i < n_; ++i) {

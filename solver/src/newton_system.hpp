@@ -12,6 +12,7 @@
 #include <complex>
 #include <vector>
 
+#include "in_plane_newton_system.hpp"
 #include "rfem/model.hpp"
 
 namespace rfem {
@@ -39,6 +40,8 @@ private:
     std::vector<Block6> sUpper_, eliminator_;       // S_{i,i+1} and S_{i,i−1} P_{i−1}⁻¹
     std::vector<Block6> pivotInverses_;             // P_i⁻¹, P_i = S_ii − eliminator_i S_{i−1,i}
     mutable std::vector<Vec6> work_;
+    bool inPlane_ = false;  // a planar view's Jacobian: solved on 3×3 blocks per RFE
+    InPlaneNewtonSystem inPlaneSystem_;
 };
 
 /// S or I − γJ for complex c1, c2 or γ, solved on real and imaginary parts held apart (the
@@ -68,6 +71,8 @@ private:
     std::vector<Block6> aLower_, aDiag_, aUpper_;
     std::vector<Split> sUpper_, eliminator_, pivotInverses_;
     mutable std::vector<Vec6> workRe_, workIm_;
+    bool inPlane_ = false;
+    InPlaneComplexNewtonSystem inPlaneSystem_;
 };
 
 }  // namespace rfem

@@ -72,7 +72,16 @@ void Model::embedPlanar(const double* reduced, double* full) const {
     writeInPlane(planar_->index, reduced, full);
 }
 
-void Model::scatterPlanar(const double* reduced, double* full) const { writeInPlane(planar_->index, reduced, full); }
+void Model::scatterPlanar(const double* reduced, double* full) const {
+    // RFE by RFE (every output sample of a planar run does this): RFE i's [q, q̇] sit at
+    // 12⌊i/2⌋ + 3(i mod 2) and 6 further
+    const std::array<int, 3>& kept = planar_->kept;
+    for (int i = 0; i < planar_->n; ++i) {
+        const double* from = reduced + 12 * (i / 2) + 3 * (i % 2);
+        double* to = full + 12 * i;
+        for (int j = 0; j < 3; ++j) to[kept[j]] = from[j], to[6 + kept[j]] = from[6 + j];
+    }
+}
 
 void Model::projectPlanar(const double* full, double* reduced) const {
     const std::vector<int>& index = planar_->index;
@@ -124,75 +133,90 @@ InPlaneForce inPlaneSdeForce(const SpringDampingElement& sde, const std::array<d
 void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) const {
     const PlanarPacking& p = *planar_;
     const int n = p.n;
-    // q and v of RFE i: [x1, x3, φ2] at y + 12⌊i/2⌋ + 3(i mod 2) (+ 6 for v)
-    auto at = [](int i) { return 12 * (i / 2) + 3 * (i % 2); };
-    std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarForces, 3 * static_cast<size_t>(n));
-    double* g = work.data();  // forces on [x1, x3, φ2] of each RFE
-    // Q: gravity in {r} axes, and point loads (their moment arm along axis 3)
-    std::fill(g, g + 3 * n, 0.0);
-    if (def_.gravity.squaredNorm() > 0.0) {
-        const Eigen::Matrix3d R0 = evaluateBase(def_.base, t).A0.topLeftCorner<3, 3>();
-        const Eigen::Vector3d gr = R0.transpose() * def_.gravity;
-        for (int i = 0; i < n; ++i) g[3 * i] += div_.elements[i + 1].m * gr[0], g[3 * i + 1] += div_.elements[i + 1].m * gr[2];
-    }
-    for (size_t k = 0; k < def_.loads.size(); ++k) {
-        const int i = loadElement_[k];
-        if (i == 0) continue;
-        const PointLoad& load = def_.loads[k];
-        const double arm = load.x3 - div_.elements[i].x3c;
-        g[3 * (i - 1)] += load.force[0], g[3 * (i - 1) + 1] += load.force[2];
-        g[3 * (i - 1) + 2] += arm * load.force[0] + load.moment[1];  // (η × F)_2 = η3 F1
-    }
-    // − (K q + Ω) − L q̇, SDE by SDE
-    const bool omega = hasOmega();
-    for (int i = 1; i <= n; ++i) {
-        const SpringDampingElement& sde = div_.springs[i - 1];
-        const double* qL = i > 1 ? y + at(i - 2) : nullptr;
-        const double* qP = y + at(i - 1);
-        InPlaneForce f = inPlaneSdeForce(sde, sde.c, sde.k, qL, qP, omega);
-        if (hasDamping_) {
-            const InPlaneForce d = inPlaneSdeForce(sde, sde.dc, sde.dk, qL ? qL + 6 : nullptr, qP + 6, false);
-            for (int j = 0; j < 3; ++j) f.onL[j] += d.onL[j], f.onP[j] += d.onP[j];
+    // Q beyond the base motion: gravity in {r} axes (at the mass centres) and point loads (their
+    // moment arm along axis 3), kept per RFE only where there are loads
+    Eigen::Vector3d gr = Eigen::Vector3d::Zero();
+    if (def_.gravity.squaredNorm() > 0.0) gr = evaluateBase(def_.base, t).A0.topLeftCorner<3, 3>().transpose() * def_.gravity;
+    const double* loads = nullptr;
+    if (!def_.loads.empty()) {
+        std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarForces, 3 * static_cast<size_t>(n));
+        std::fill(work.begin(), work.begin() + 3 * n, 0.0);
+        for (size_t k = 0; k < def_.loads.size(); ++k) {
+            const int i = loadElement_[k];
+            if (i == 0) continue;
+            const PointLoad& load = def_.loads[k];
+            const double arm = load.x3 - div_.elements[i].x3c;
+            double* g = work.data() + 3 * (i - 1);
+            g[0] += load.force[0], g[1] += load.force[2];
+            g[2] += arm * load.force[0] + load.moment[1];  // (η × F)_2 = η3 F1
         }
-        for (int j = 0; j < 3; ++j) {
-            if (qL) g[3 * (i - 2) + j] -= f.onL[j];
-            g[3 * (i - 1) + j] -= f.onP[j];
-        }
+        loads = work.data();
     }
-    // − (B q̇ + C q + F): the in-plane rows of (21)–(22) for motion in the plane
-    const bool moving = movingBase();
-    Eigen::Matrix3d V = Eigen::Matrix3d::Zero(), W = Eigen::Matrix3d::Zero();
-    Eigen::RowVector3d w0 = Eigen::RowVector3d::Zero(), w1 = Eigen::RowVector3d::Zero();
-    if (moving) {
+    // B q̇ + C q + F, the in-plane rows of (21)–(22) for motion in the plane, by coefficients
+    // taken once per call: translation row j (x1, x3) of RFE i is
+    //   m (bv_j0 v1 + bv_j1 v3 + cq_j0 x1 + cq_j1 x3 + f_j + x3c f'_j)
+    // and the rotation row (h3 V00 + h1 V22)(2 φ̇2) + (h3 W00 + h1 W22) φ2 + h3 W20 − h1 W02
+    double bv[2][2] = {}, cq[2][2] = {}, f[2] = {}, fx[2] = {}, rv[2] = {}, rq[2] = {}, rf[2] = {};
+    if (movingBase()) {
         const BasePose base = basePose(t);
         const Eigen::Matrix3d R = base.A0.topLeftCorner<3, 3>();
-        V = base.A0dot.topLeftCorner<3, 3>().transpose() * R;
-        W = base.A0ddot.topLeftCorner<3, 3>().transpose() * R;
-        w0 = base.A0ddot.topRightCorner<3, 1>().transpose() * R;
-        w1 = base.A0ddot.block<3, 1>(0, 2).transpose() * R;
+        const Eigen::Matrix3d V = base.A0dot.topLeftCorner<3, 3>().transpose() * R;
+        const Eigen::Matrix3d W = base.A0ddot.topLeftCorner<3, 3>().transpose() * R;
+        const Eigen::RowVector3d w0 = base.A0ddot.topRightCorner<3, 1>().transpose() * R;
+        const Eigen::RowVector3d w1 = base.A0ddot.block<3, 1>(0, 2).transpose() * R;
+        for (int j = 0; j < 2; ++j) {
+            const int c = 2 * j;  // x1 or x3
+            bv[j][0] = 2.0 * V(0, c), bv[j][1] = 2.0 * V(2, c);
+            cq[j][0] = W(0, c), cq[j][1] = W(2, c);
+            f[j] = w0[c], fx[j] = w1[c];
+        }
+        rv[0] = 2.0 * V(0, 0), rv[1] = 2.0 * V(2, 2);  // times h3, h1
+        rq[0] = W(0, 0), rq[1] = W(2, 2);
+        rf[0] = W(2, 0), rf[1] = -W(0, 2);
     }
-    for (int i = 0; i < n; ++i) {
-        const RigidElement& el = div_.elements[i + 1];
-        const double* q = y + at(i);
-        const double* v = q + 6;
-        double* gi = g + 3 * i;
-        if (moving) {
-            const double m = el.m;
-            for (int j = 0; j < 2; ++j) {
-                const int c = 2 * j;  // x1 or x3
-                gi[j] -= m * (2.0 * (V(0, c) * v[0] + V(2, c) * v[1]) + W(0, c) * q[0] + W(2, c) * q[1] + w0[c] + el.x3c * w1[c]);
+    const double alpha = def_.rayleigh.alpha;
+    const bool omega = hasOmega(), damped = hasDamping_;
+    // RFE by RFE, the SDE before it first: SDE i (between RFE i − 1, or the clamp, and RFE i)
+    // completes the forces on RFE i − 1, whose rates are then written. RFE i's [x1, x3, φ2] sit
+    // at y + 12⌊i/2⌋ + 3(i mod 2), its rates 6 further.
+    double previous[3] = {};  // the forces on RFE i − 1 so far
+    const double* qL = nullptr;
+    for (int i = 0, at = 0; i <= n; ++i, at += (i % 2 == 1) ? 3 : 9) {
+        double current[3] = {};
+        const double* qP = i < n ? y + at : nullptr;
+        if (qP) {
+            const SpringDampingElement& sde = div_.springs[i];
+            InPlaneForce s = inPlaneSdeForce(sde, sde.c, sde.k, qL, qP, omega);
+            if (damped) {
+                const InPlaneForce d = inPlaneSdeForce(sde, sde.dc, sde.dk, qL ? qL + 6 : nullptr, qP + 6, false);
+                for (int j = 0; j < 3; ++j) s.onL[j] += d.onL[j], s.onP[j] += d.onP[j];
             }
-            gi[2] -= 2.0 * (el.h3 * V(0, 0) + el.h1 * V(2, 2)) * v[2] + (el.h3 * W(0, 0) + el.h1 * W(2, 2)) * q[2] +
-                     el.h3 * W(2, 0) - el.h1 * W(0, 2);
+            for (int j = 0; j < 3; ++j) previous[j] -= s.onL[j], current[j] = -s.onP[j];
+            // RFE i's own terms
+            const RigidElement& el = div_.elements[i + 1];
+            const double* v = qP + 6;
+            const double m = el.m;
+            for (int j = 0; j < 2; ++j)
+                current[j] += m * (gr[2 * j] - (bv[j][0] * v[0] + bv[j][1] * v[1] + cq[j][0] * qP[0] + cq[j][1] * qP[1] + f[j] +
+                                                el.x3c * fx[j]));
+            current[2] -= (el.h3 * rv[0] + el.h1 * rv[1]) * v[2] + (el.h3 * rq[0] + el.h1 * rq[1]) * qP[2] + el.h3 * rf[0] +
+                          el.h1 * rf[1];
+            if (loads)
+                for (int j = 0; j < 3; ++j) current[j] += loads[3 * i + j];
         }
-        const double mass[3] = {el.m, el.m, el.h1 + el.h3};
-        if (def_.rayleigh.alpha != 0.0)
-            for (int j = 0; j < 3; ++j) gi[j] -= def_.rayleigh.alpha * mass[j] * v[j];
-        double* out = ydot + at(i);
-        for (int j = 0; j < 3; ++j) {
-            out[j] = v[j];
-            out[6 + j] = gi[j] / mass[j];
+        if (qL) {  // RFE i − 1 is complete
+            const RigidElement& el = div_.elements[i];
+            const double mass[3] = {el.m, el.m, el.h1 + el.h3};
+            const double* v = qL + 6;
+            double* out = ydot + (qL - y);
+            for (int j = 0; j < 3; ++j) {
+                if (alpha != 0.0) previous[j] -= alpha * mass[j] * v[j];
+                out[j] = v[j];
+                out[6 + j] = previous[j] / mass[j];
+            }
         }
+        for (int j = 0; j < 3; ++j) previous[j] = current[j];
+        qL = qP;
     }
     if (n % 2 == 1) {  // the phantom at rest
         double* out = ydot + 12 * (n / 2) + 3;
@@ -211,6 +235,7 @@ void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) c
     out.lower.assign(p.blocks, Block::Zero());
     out.diag.assign(p.blocks, Block::Zero());
     out.upper.assign(p.blocks, Block::Zero());
+    out.rfesPerBlock = 2;
     // ∂ẏ_full[r, i]/∂y_full[c, j], zero beyond the neighbours
     auto fullEntry = [&](int r, int i, int c, int j) -> double {
         if (c == r) return full.diag[r](i, j);

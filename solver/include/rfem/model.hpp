@@ -154,6 +154,9 @@ struct BlockJacobian {
     std::vector<Eigen::Matrix<double, 12, 12>> lower;  ///< ∂ẏ_i/∂y_{i−1}; lower[0] unused.
     std::vector<Eigen::Matrix<double, 12, 12>> diag;   ///< ∂ẏ_i/∂y_i.
     std::vector<Eigen::Matrix<double, 12, 12>> upper;  ///< ∂ẏ_i/∂y_{i+1}; upper[n−1] unused.
+    /// 2 on a planar view (Model::planarView): each 12-block holds two RFEs' in-plane
+    /// coordinates, [q_a, q_b, q̇_a, q̇_b] (3 each), tridiagonal in RFEs within the blocks.
+    int rfesPerBlock = 1;
 };
 
 /// The compiled, immutable model. State y = [q_1, q̇_1, q_2, q̇_2, …] (12 per RFE,
