@@ -114,6 +114,24 @@ void runSpinup(benchmark::State& state, const std::vector<std::string>& override
         state.counters["rhs"] = static_cast<double>(r.stats.rhsEvaluations);
     }
 }
+// Kane's uniform beam (scenes/uniform_spinup.toml) at n = 60, 30 s, on all coordinates and on
+// the planar ones (issue 13: the planar run against the full one, same method).
+void runUniformSpinup(benchmark::State& state, const std::vector<std::string>& overrides) {
+    std::vector<std::string> all = {"beam.n=60"};
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    const rfem::Scene scene = rfem::loadScene(std::string(RFEM_SCENES_DIR) + "/uniform_spinup.toml", all);
+    const rfem::Model model(scene.model);
+    for (auto _ : state) {
+        const rfem::RunResult r = rfem::integrate(model, scene.solver, scene.time);
+        if (r.status != rfem::RunStatus::Ok) state.SkipWithError(r.message.c_str());
+        state.counters["rhs"] = static_cast<double>(r.stats.rhsEvaluations);
+    }
+}
+BENCHMARK_CAPTURE(runUniformSpinup, gauss6_full, {"model.coordinates=full"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runUniformSpinup, gauss6_planar, {"model.coordinates=planar"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runUniformSpinup, radau5_full, {"model.coordinates=full", "solver.method=radau5"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runUniformSpinup, radau5_planar, {"model.coordinates=planar", "solver.method=radau5"})->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.method=cvode-bdf", "solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
     ->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@
 // of the reduced state, so that every method's block-tridiagonal algebra applies unchanged on
 // half as many blocks.
 #include <Eigen/Core>
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 
@@ -236,31 +237,22 @@ void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) c
     out.diag.assign(p.blocks, Block::Zero());
     out.upper.assign(p.blocks, Block::Zero());
     out.rfesPerBlock = 2;
-    // ∂ẏ_full[r, i]/∂y_full[c, j], zero beyond the neighbours
-    auto fullEntry = [&](int r, int i, int c, int j) -> double {
-        if (c == r) return full.diag[r](i, j);
-        if (c == r - 1) return full.lower[r](i, j);
-        if (c == r + 1) return full.upper[r](i, j);
-        return 0.0;
-    };
-    for (int b = 0; b < p.blocks; ++b)
-        for (int s = 0; s < 12; ++s) {
-            const int row = p.fullIndex(b, s);
-            for (int nb = b - 1; nb <= b + 1; ++nb) {
-                if (nb < 0 || nb >= p.blocks) continue;
-                Block& target = nb == b ? out.diag[b] : nb < b ? out.lower[b] : out.upper[b];
-                for (int s2 = 0; s2 < 12; ++s2) {
-                    const int col = p.fullIndex(nb, s2);
-                    if (row < 0) {
-                        // the phantom RFE: q̇ = q̇ and q̈ = 0, at rest
-                        if (nb == b && s < 6 && s2 == s + 6) target(s, s2) = 1.0;
-                        continue;
-                    }
-                    if (col < 0) continue;
-                    target(s, s2) = fullEntry(row / 12, row % 12, col / 12, col % 12);
-                }
-            }
+    // RFE r's rows, RFE c's columns (|r − c| ≤ 1): the in-plane rows and columns of the full
+    // 12×12 block, into the pairs' block at [q_a, q_b, q̇_a, q̇_b] slots
+    for (int r = 0; r < p.n; ++r)
+        for (int c = std::max(0, r - 1); c <= std::min(p.n - 1, r + 1); ++c) {
+            const Block& from = c == r ? full.diag[r] : c < r ? full.lower[r] : full.upper[r];
+            const int pr = r / 2, pc = c / 2;
+            Block& to = pc == pr ? out.diag[pr] : pc < pr ? out.lower[pr] : out.upper[pr];
+            const int rowAt = 3 * (r % 2), colAt = 3 * (c % 2);
+            for (int hr = 0; hr < 12; hr += 6)
+                for (int i = 0; i < 3; ++i)
+                    for (int hc = 0; hc < 12; hc += 6)
+                        for (int j = 0; j < 3; ++j)
+                            to(hr + rowAt + i, hc + colAt + j) = from(hr + p.kept[i], hc + p.kept[j]);
         }
+    if (p.n % 2 == 1)  // the phantom RFE: q̇ = q̇ and q̈ = 0, at rest
+        for (int i = 0; i < 3; ++i) out.diag[p.blocks - 1](3 + i, 9 + i) = 1.0;
 }
 
 }  // namespace rfem

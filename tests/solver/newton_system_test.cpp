@@ -36,5 +36,68 @@ TEST(NewtonSystem, MatchesDenseSolveForAllVariantsAndStepSizes) {
     }
 }
 
+// A planar view's Jacobian (two RFEs' in-plane coordinates per 12-block, BlockJacobian::
+// rfesPerBlock = 2) is solved on 3×3 blocks per RFE: against dense solves of the same matrix,
+// for the real and the complex system, first-order and reduced, with an odd n (a phantom RFE).
+TEST(NewtonSystem, PlanarViewsThreeByThreeBlocksMatchDenseSolves) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int n : {7, 8}) {
+        const Scene scene = loadScene(test::scenePath("uniform_spinup.toml"),
+                                      {"beam.n=" + std::to_string(n), "model.coordinates=planar"});
+        const Model full(scene.model);
+        const Model view = full.planarView(1);
+        Eigen::VectorXd y(view.stateSize());
+        for (int k = 0; k < y.size(); ++k) y[k] = 1e-2 * u(rng);
+        BlockJacobian J;
+        view.stateJacobian(3.0, y.data(), J);
+        ASSERT_EQ(J.rfesPerBlock, 2);
+        const int blocks = static_cast<int>(J.diag.size()), size = 12 * blocks;
+        Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(size, size);
+        for (int i = 0; i < blocks; ++i) {
+            dense.block<12, 12>(12 * i, 12 * i) = J.diag[i];
+            if (i > 0) dense.block<12, 12>(12 * i, 12 * (i - 1)) = J.lower[i];
+            if (i + 1 < blocks) dense.block<12, 12>(12 * i, 12 * (i + 1)) = J.upper[i];
+        }
+        // S = I − c1 D − c2 A on the q̈ rows (6 per block, in the reduced vectors' order)
+        Eigen::MatrixXd A(6 * blocks, 6 * blocks), D(6 * blocks, 6 * blocks);
+        for (int i = 0; i < blocks; ++i)
+            for (int j = 0; j < blocks; ++j) {
+                A.block<6, 6>(6 * i, 6 * j) = dense.block<6, 6>(12 * i + 6, 12 * j);
+                D.block<6, 6>(6 * i, 6 * j) = dense.block<6, 6>(12 * i + 6, 12 * j + 6);
+            }
+        const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(size, [&] { return u(rng); });
+        const Eigen::VectorXd c = Eigen::VectorXd::NullaryExpr(size, [&] { return u(rng); });
+        for (double gamma : {1e-4, 1e-2}) {
+            NewtonSystem real;
+            real.factorFirstOrder(J, gamma);
+            Eigen::VectorXd x = b;
+            real.solveFirstOrder(x.data());
+            const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(size, size) - gamma * dense;
+            EXPECT_LT((M * x - b).norm() / (M.norm() * x.norm()), 1e-14) << "n = " << n << " γ = " << gamma;
+            const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(6 * blocks, 6 * blocks) - gamma * D - gamma * gamma * A;
+            Eigen::VectorXd r = b.head(6 * blocks);
+            real.solveReduced(r.data());
+            EXPECT_LT((S * r - b.head(6 * blocks)).norm() / (S.norm() * r.norm()), 1e-14) << "n = " << n << " γ = " << gamma;
+
+            const std::complex<double> g(gamma, 0.7 * gamma);
+            ComplexNewtonSystem complex;
+            complex.factorFirstOrder(J, g);
+            Eigen::VectorXd re = b, im = c;
+            complex.solveFirstOrder(re.data(), im.data());
+            const Eigen::MatrixXcd Mc = Eigen::MatrixXcd::Identity(size, size) - g * dense.cast<std::complex<double>>();
+            const Eigen::VectorXcd rhs = b.cast<std::complex<double>>() + std::complex<double>(0, 1) * c.cast<std::complex<double>>();
+            const Eigen::VectorXcd xc = re.cast<std::complex<double>>() + std::complex<double>(0, 1) * im.cast<std::complex<double>>();
+            EXPECT_LT((Mc * xc - rhs).norm() / (Mc.norm() * xc.norm()), 1e-14) << "n = " << n << " γ = " << g;
+            const Eigen::MatrixXcd Sc = Eigen::MatrixXcd::Identity(6 * blocks, 6 * blocks) - g * D.cast<std::complex<double>>() -
+                                        g * g * A.cast<std::complex<double>>();
+            Eigen::VectorXd rr = b.head(6 * blocks), ri = c.head(6 * blocks);
+            complex.solveReduced(rr.data(), ri.data());
+            const Eigen::VectorXcd xr = rr.cast<std::complex<double>>() + std::complex<double>(0, 1) * ri.cast<std::complex<double>>();
+            EXPECT_LT((Sc * xr - rhs.head(6 * blocks)).norm() / (Sc.norm() * xr.norm()), 1e-14) << "n = " << n << " γ = " << g;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace rfem

@@ -113,6 +113,35 @@ TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnes) {
     }
 }
 
+// Issue 13's figure: the scene itself at n = 60 (30 s), gauss6 (its method) and radau5. U2
+// differs by ~5e-10 of its peak; U, whose peak is 0.25 mm, by ~1.3e-8 of it (3e-12 m: the
+// scene's Newton rtol 1e-7), i.e. ~4e-12 of the largest trace's peak.
+TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnesAtSixtyRfes) {
+    for (const char* method : {"gauss6", "radau5"}) {
+        const std::vector<std::string> common = {"beam.n=60", std::string("solver.method=") + method};
+        std::vector<std::string> planarOverrides = common;
+        planarOverrides.push_back("model.coordinates=planar");
+        const Scene full = loadScene(test::scenePath("uniform_spinup.toml"), common);
+        const Scene planar = loadScene(test::scenePath("uniform_spinup.toml"), planarOverrides);
+        const RunResult a = integrate(Model(full.model), full.solver, full.time);
+        const RunResult b = integrate(Model(planar.model), planar.solver, planar.time);
+        ASSERT_EQ(a.status, RunStatus::Ok) << a.message;
+        ASSERT_EQ(b.status, RunStatus::Ok) << b.message;
+        ASSERT_EQ(a.samples.size(), b.samples.size());
+        const Peaks p = peaksOf(a);
+        const double largest = std::max(p.U2, p.U);
+        double u2 = 0.0, u = 0.0;
+        for (size_t k = 0; k < a.samples.size(); ++k) {
+            u2 = std::max(u2, std::abs(a.samples[k].tip.U2 - b.samples[k].tip.U2));
+            u = std::max(u, std::abs(a.samples[k].tip.U - b.samples[k].tip.U));
+        }
+        EXPECT_GT(p.U2, 0.5) << method;
+        EXPECT_LE(u2, 1e-8 * p.U2) << method;
+        EXPECT_LE(u, 1e-8 * largest) << method;
+        EXPECT_LE(u, 2e-8 * p.U) << method;
+    }
+}
+
 TEST(PlanarCoordinates, InPlaneEnergiesAreTheEnergiesOfAnInPlaneState) {
     // random states with the out-of-plane entries zero, for either plane, at several base poses
     // of the spin-up: the in-plane formula against Model::energies on the same state
