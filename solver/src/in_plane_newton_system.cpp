@@ -80,6 +80,7 @@ struct BlockLu3 {
 
 // the q entries of RFE k in a planar view's state (12 per pair): the v entries are 6 further
 inline int stateOffset(int k) { return 12 * (k / 2) + 3 * (k % 2); }
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "a vector of Vec3 is read as contiguous doubles");
 
 // [[Mr, −Mi], [Mi, Mr]]
 Eigen::Matrix<double, 6, 6> realForm(const Block3Of<std::complex<double>>& M) {
@@ -103,18 +104,15 @@ void InPlaneNewtonSystem::factor(const BlockJacobian& J, double c1, double c2) {
     work_.resize(n_);
 }
 
-void InPlaneNewtonSystem::solveBlocks() const {
-    std::vector<Vec3>& x = work_;
-    for (int k = 1; k < n_; ++k) x[k] -= eliminator_[k] * x[k - 1];
-    x[n_ - 1] = pivotInverses_[n_ - 1] * x[n_ - 1];
-    for (int k = n_ - 2; k >= 0; --k) x[k] = pivotInverses_[k] * (x[k] - sUpper_[k] * x[k + 1]);
+void InPlaneNewtonSystem::solveBlocks(double* r) const {
+    auto x = [r](int k) { return Eigen::Map<Vec3>(r + 3 * k); };
+    for (int k = 1; k < n_; ++k) x(k) -= eliminator_[k] * x(k - 1);
+    x(n_ - 1) = pivotInverses_[n_ - 1] * x(n_ - 1);
+    for (int k = n_ - 2; k >= 0; --k) x(k) = pivotInverses_[k] * (x(k) - sUpper_[k] * x(k + 1));
 }
 
 void InPlaneNewtonSystem::solveReduced(double* r) const {
-    if (n_ == 0) return;
-    for (int k = 0; k < n_; ++k) work_[k] = Eigen::Map<const Vec3>(r + 3 * k);
-    solveBlocks();
-    for (int k = 0; k < n_; ++k) Eigen::Map<Vec3>(r + 3 * k) = work_[k];
+    if (n_ > 0) solveBlocks(r);  // in place: the reduced vector holds RFE k at 3k already
 }
 
 void InPlaneNewtonSystem::solveFirstOrder(double* b) const {
@@ -126,7 +124,7 @@ void InPlaneNewtonSystem::solveFirstOrder(double* b) const {
         if (k + 1 < n_) aq += aUpper_[k] * Eigen::Map<const Vec3>(b + stateOffset(k + 1));
         work_[k] = Eigen::Map<const Vec3>(b + stateOffset(k) + 6) + gamma_ * aq;
     }
-    solveBlocks();
+    solveBlocks(work_.front().data());  // Vec3s lie contiguously: 3 doubles each
     for (int k = 0; k < n_; ++k) {
         Eigen::Map<Vec3>(b + stateOffset(k)) += gamma_ * work_[k];
         Eigen::Map<Vec3>(b + stateOffset(k) + 6) = work_[k];

@@ -25,7 +25,7 @@ public:
     void solveReduced(double* r) const;
 
 private:
-    void solveBlocks() const;
+    void solveBlocks(double* x) const;  // S x = r in place, 3 per RFE
 
     double gamma_ = 0.0;
     int n_ = 0;  // RFEs, the phantom of an odd count included

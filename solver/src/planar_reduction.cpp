@@ -22,6 +22,13 @@ struct Model::PlanarPacking {
     std::vector<int> index;              // fullIndex of every reduced state, precomputed
     long id = 0;                         // unique per view, for the per-thread zeroed buffer
     bool lean = false;                   // the in-plane assembly applies (planarSmallAngleDerivative)
+    // what the in-plane assembly reads of RFE i and of SDE i (before it), side by side
+    struct LeanRfe {
+        double m, x3c, h1, h3, rotary;  // rotary = h1 + h3, the inertia about axis 2
+        double zl, zp, c1, c3, k2;      // SDE i: η3 on RFE i − 1 and on RFE i, stiffnesses
+        double dc1, dc3, dk2;           //   and its dampers
+    };
+    std::vector<LeanRfe> rfes;
 
     // the full state index of slot s (0..11) of block b, or −1 for the phantom RFE
     int fullIndex(int b, int s) const {
@@ -53,6 +60,12 @@ Model Model::planarView(int normalAxis) const {
     for (const SpringDampingElement& sde : div_.springs)
         onAxis = onAxis && sde.etaL[0] == 0.0 && sde.etaL[1] == 0.0 && sde.etaP[0] == 0.0 && sde.etaP[1] == 0.0;
     packing->lean = normalAxis == 1 && onAxis && def_.variant != Variant::Exact && def_.variant != Variant::Rigid;
+    for (int i = 0; i < div_.n; ++i) {
+        const RigidElement& el = div_.elements[i + 1];
+        const SpringDampingElement& sde = div_.springs[i];
+        packing->rfes.push_back({el.m, el.x3c, el.h1, el.h3, el.h1 + el.h3, sde.etaL[2], sde.etaP[2], sde.c[0], sde.c[2],
+                                 sde.k[1], sde.dc[0], sde.dc[2], sde.dk[1]});
+    }
     view.planarDofs_ = 6 * packing->blocks;
     view.planar_ = std::move(packing);
     return view;
@@ -76,11 +89,12 @@ void Model::embedPlanar(const double* reduced, double* full) const {
 void Model::scatterPlanar(const double* reduced, double* full) const {
     // RFE by RFE (every output sample of a planar run does this): RFE i's [q, q̇] sit at
     // 12⌊i/2⌋ + 3(i mod 2) and 6 further
-    const std::array<int, 3>& kept = planar_->kept;
+    const int k0 = planar_->kept[0], k1 = planar_->kept[1], k2 = planar_->kept[2];
     for (int i = 0; i < planar_->n; ++i) {
-        const double* from = reduced + 12 * (i / 2) + 3 * (i % 2);
+        const double* from = reduced + 12 * (i >> 1) + 3 * (i & 1);
         double* to = full + 12 * i;
-        for (int j = 0; j < 3; ++j) to[kept[j]] = from[j], to[6 + kept[j]] = from[6 + j];
+        to[k0] = from[0], to[k1] = from[1], to[k2] = from[2];
+        to[6 + k0] = from[6], to[6 + k1] = from[7], to[6 + k2] = from[8];
     }
 }
 
@@ -105,32 +119,10 @@ void Model::planarStateDerivative(double t, const double* y, double* ydot) const
     projectPlanar(work.data() + size, ydot);
 }
 
-namespace {
-
 // The forces of one SDE of (32)–(35) in the plane normal to axis 2, on [x1, x3, φ2] of l and p,
 // for SDE points on the link's axis (η = (0, 0, η3)): with φ = (0, φ2, 0), φ × η = (φ2 η3, 0, 0),
 // the J0ᵀ part η × s has only its axis-2 component η3 s1, and Ω's J1(φ)ᵀ s only −φ2 η3 s3
-// there. (sdeForce with the out-of-plane entries zero, written out.)
-struct InPlaneForce {
-    double onL[3], onP[3];
-};
-
-InPlaneForce inPlaneSdeForce(const SpringDampingElement& sde, const std::array<double, 3>& c,
-                             const std::array<double, 3>& k, const double* qL, const double* qP, bool withOmega) {
-    const double zl = sde.etaL[2], zp = sde.etaP[2];
-    const double xl1 = qL ? qL[0] : 0.0, xl3 = qL ? qL[1] : 0.0, fl = qL ? qL[2] : 0.0;
-    const double dx1 = (qP[0] + qP[2] * zp) - (xl1 + fl * zl), dx3 = qP[1] - xl3;
-    const double s1 = c[0] * dx1, s3 = c[2] * dx3, sf = k[1] * (qP[2] - fl);
-    double onP = zp * s1, onL = zl * s1;
-    if (withOmega) {
-        onP -= qP[2] * zp * s3;
-        onL -= fl * zl * s3;
-    }
-    return {{-s1, -s3, -sf - onL}, {s1, s3, sf + onP}};
-}
-
-}  // namespace
-
+// there (sdeForce with the out-of-plane entries zero, written out in the loop below).
 void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) const {
     const PlanarPacking& p = *planar_;
     const int n = p.n;
@@ -177,48 +169,52 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
     }
     const double alpha = def_.rayleigh.alpha;
     const bool omega = hasOmega(), damped = hasDamping_;
+    // the constant parts of the translation rows, per unit mass
+    const double f0 = gr[0] - f[0], f1 = gr[2] - f[1];
+    // RFE i's rates from the forces on it: q̇ = v, q̈ = force / mass (Rayleigh's α M q̇ taken off)
+    auto writeRates = [&](const double* force, const Model::PlanarPacking::LeanRfe& r, const double* v, double* out) {
+        const double mass[3] = {r.m, r.m, r.rotary};
+        for (int j = 0; j < 3; ++j) {
+            out[j] = v[j];
+            out[6 + j] = (alpha != 0.0 ? force[j] - alpha * mass[j] * v[j] : force[j]) / mass[j];
+        }
+    };
     // RFE by RFE, the SDE before it first: SDE i (between RFE i − 1, or the clamp, and RFE i)
     // completes the forces on RFE i − 1, whose rates are then written. RFE i's [x1, x3, φ2] sit
-    // at y + 12⌊i/2⌋ + 3(i mod 2), its rates 6 further.
-    double previous[3] = {};  // the forces on RFE i − 1 so far
-    const double* qL = nullptr;
-    for (int i = 0, at = 0; i <= n; ++i, at += (i % 2 == 1) ? 3 : 9) {
-        double current[3] = {};
-        const double* qP = i < n ? y + at : nullptr;
-        if (qP) {
-            const SpringDampingElement& sde = div_.springs[i];
-            InPlaneForce s = inPlaneSdeForce(sde, sde.c, sde.k, qL, qP, omega);
-            if (damped) {
-                const InPlaneForce d = inPlaneSdeForce(sde, sde.dc, sde.dk, qL ? qL + 6 : nullptr, qP + 6, false);
-                for (int j = 0; j < 3; ++j) s.onL[j] += d.onL[j], s.onP[j] += d.onP[j];
-            }
-            for (int j = 0; j < 3; ++j) previous[j] -= s.onL[j], current[j] = -s.onP[j];
-            // RFE i's own terms
-            const RigidElement& el = div_.elements[i + 1];
-            const double* v = qP + 6;
-            const double m = el.m;
-            for (int j = 0; j < 2; ++j)
-                current[j] += m * (gr[2 * j] - (bv[j][0] * v[0] + bv[j][1] * v[1] + cq[j][0] * qP[0] + cq[j][1] * qP[1] + f[j] +
-                                                el.x3c * fx[j]));
-            current[2] -= (el.h3 * rv[0] + el.h1 * rv[1]) * v[2] + (el.h3 * rq[0] + el.h1 * rq[1]) * qP[2] + el.h3 * rf[0] +
-                          el.h1 * rf[1];
-            if (loads)
-                for (int j = 0; j < 3; ++j) current[j] += loads[3 * i + j];
+    // at y + 12⌊i/2⌋ + 3(i mod 2), its rates 6 further. SDE i (inPlaneSdeForce): Δx1 = x1P + φP zP
+    // − x1L − φL zL, Δx3 = x3P − x3L, s = (c1 Δx1, c3 Δx3), and the moment k2 Δφ; it pushes RFE i
+    // by −(s1, s3, k2 Δφ + zP s1 − Ω φP zP s3) and RFE i − 1 by (s1, s3, k2 Δφ + zL s1 − Ω φL zL s3).
+    const double omegaFactor = omega ? 1.0 : 0.0;
+    double previous[3] = {};        // the forces on RFE i − 1 so far
+    double xL[3] = {}, vL[3] = {};  // RFE i − 1's coordinates and rates (the clamp's: zero)
+    int atL = 0;
+    for (int i = 0, at = 0; i < n; ++i, at += (i % 2 == 1) ? 3 : 9) {
+        const Model::PlanarPacking::LeanRfe& r = p.rfes[i];
+        const double* q = y + at;
+        const double* v = q + 6;
+        const double dx1 = (q[0] + q[2] * r.zp) - (xL[0] + xL[2] * r.zl), dx3 = q[1] - xL[1];
+        double s1 = r.c1 * dx1, s3 = r.c3 * dx3, sf = r.k2 * (q[2] - xL[2]);
+        double onP = sf + r.zp * s1 - omegaFactor * q[2] * r.zp * s3, onL = sf + r.zl * s1 - omegaFactor * xL[2] * r.zl * s3;
+        if (damped) {
+            const double d1 = r.dc1 * ((v[0] + v[2] * r.zp) - (vL[0] + vL[2] * r.zl)), d3 = r.dc3 * (v[1] - vL[1]);
+            const double df = r.dk2 * (v[2] - vL[2]);
+            s1 += d1, s3 += d3;
+            onP += df + r.zp * d1, onL += df + r.zl * d1;
         }
-        if (qL) {  // RFE i − 1 is complete
-            const RigidElement& el = div_.elements[i];
-            const double mass[3] = {el.m, el.m, el.h1 + el.h3};
-            const double* v = qL + 6;
-            double* out = ydot + (qL - y);
-            for (int j = 0; j < 3; ++j) {
-                if (alpha != 0.0) previous[j] -= alpha * mass[j] * v[j];
-                out[j] = v[j];
-                out[6 + j] = previous[j] / mass[j];
-            }
+        if (i > 0) {  // RFE i − 1 is complete
+            previous[0] += s1, previous[1] += s3, previous[2] += onL;
+            writeRates(previous, p.rfes[i - 1], vL, ydot + atL);
         }
-        for (int j = 0; j < 3; ++j) previous[j] = current[j];
-        qL = qP;
+        // the forces on RFE i so far: SDE i's and its own (base motion, gravity, loads)
+        previous[0] = r.m * (f0 - (bv[0][0] * v[0] + bv[0][1] * v[1] + cq[0][0] * q[0] + cq[0][1] * q[1] + r.x3c * fx[0])) - s1;
+        previous[1] = r.m * (f1 - (bv[1][0] * v[0] + bv[1][1] * v[1] + cq[1][0] * q[0] + cq[1][1] * q[1] + r.x3c * fx[1])) - s3;
+        previous[2] = -((r.h3 * rv[0] + r.h1 * rv[1]) * v[2] + (r.h3 * rq[0] + r.h1 * rq[1]) * q[2] + r.h3 * rf[0] + r.h1 * rf[1]) - onP;
+        if (loads)
+            for (int j = 0; j < 3; ++j) previous[j] += loads[3 * i + j];
+        for (int j = 0; j < 3; ++j) xL[j] = q[j], vL[j] = v[j];
+        atL = at;
     }
+    if (n > 0) writeRates(previous, p.rfes[n - 1], vL, ydot + atL);
     if (n % 2 == 1) {  // the phantom at rest
         double* out = ydot + 12 * (n / 2) + 3;
         for (int j = 0; j < 3; ++j) out[j] = 0.0, out[6 + j] = 0.0;
