@@ -1,10 +1,13 @@
 // model.coordinates = "planar": the model on the in-plane coordinates only (Model::planarView).
 // Where planarMotion() holds, the out-of-plane coordinates stay zero, so the reduced state is
 // embedded into the full one, the full equations are evaluated and their in-plane rows kept:
-// exact for every variant, with the variants' own code untouched. Two RFEs share a 12-block
-// of the reduced state, so that every method's block-tridiagonal algebra applies unchanged on
-// half as many blocks.
+// exact for every variant, with the variants' own code untouched (the small-angle variants in
+// the plane normal to axis 2 have an in-plane assembly of their own). Two RFEs share a 12-block
+// of the reduced state, so that every method's block-tridiagonal interfaces apply on half as
+// many blocks; the Newton systems solve such Jacobians (rfesPerBlock = 2) on 3×3 blocks per RFE
+// (in_plane_newton_system.hpp).
 #include <Eigen/Core>
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 
@@ -21,6 +24,13 @@ struct Model::PlanarPacking {
     std::vector<int> index;              // fullIndex of every reduced state, precomputed
     long id = 0;                         // unique per view, for the per-thread zeroed buffer
     bool lean = false;                   // the in-plane assembly applies (planarSmallAngleDerivative)
+    // what the in-plane assembly reads of RFE i and of SDE i (before it), side by side
+    struct LeanRfe {
+        double m, x3c, h1, h3, rotary;  // rotary = h1 + h3, the inertia about axis 2
+        double zl, zp, c1, c3, k2;      // SDE i: η3 on RFE i − 1 and on RFE i, stiffnesses
+        double dc1, dc3, dk2;           //   and its dampers
+    };
+    std::vector<LeanRfe> rfes;
 
     // the full state index of slot s (0..11) of block b, or −1 for the phantom RFE
     int fullIndex(int b, int s) const {
@@ -52,6 +62,12 @@ Model Model::planarView(int normalAxis) const {
     for (const SpringDampingElement& sde : div_.springs)
         onAxis = onAxis && sde.etaL[0] == 0.0 && sde.etaL[1] == 0.0 && sde.etaP[0] == 0.0 && sde.etaP[1] == 0.0;
     packing->lean = normalAxis == 1 && onAxis && def_.variant != Variant::Exact && def_.variant != Variant::Rigid;
+    for (int i = 0; i < div_.n; ++i) {
+        const RigidElement& el = div_.elements[i + 1];
+        const SpringDampingElement& sde = div_.springs[i];
+        packing->rfes.push_back({el.m, el.x3c, el.h1, el.h3, el.h1 + el.h3, sde.etaL[2], sde.etaP[2], sde.c[0], sde.c[2],
+                                 sde.k[1], sde.dc[0], sde.dc[2], sde.dk[1]});
+    }
     view.planarDofs_ = 6 * packing->blocks;
     view.planar_ = std::move(packing);
     return view;
@@ -72,7 +88,17 @@ void Model::embedPlanar(const double* reduced, double* full) const {
     writeInPlane(planar_->index, reduced, full);
 }
 
-void Model::scatterPlanar(const double* reduced, double* full) const { writeInPlane(planar_->index, reduced, full); }
+void Model::scatterPlanar(const double* reduced, double* full) const {
+    // RFE by RFE (every output sample of a planar run does this): RFE i's [q, q̇] sit at
+    // 12⌊i/2⌋ + 3(i mod 2) and 6 further
+    const int k0 = planar_->kept[0], k1 = planar_->kept[1], k2 = planar_->kept[2];
+    for (int i = 0; i < planar_->n; ++i) {
+        const double* from = reduced + 12 * (i >> 1) + 3 * (i & 1);
+        double* to = full + 12 * i;
+        to[k0] = from[0], to[k1] = from[1], to[k2] = from[2];
+        to[6 + k0] = from[6], to[6 + k1] = from[7], to[6 + k2] = from[8];
+    }
+}
 
 void Model::projectPlanar(const double* full, double* reduced) const {
     const std::vector<int>& index = planar_->index;
@@ -95,105 +121,102 @@ void Model::planarStateDerivative(double t, const double* y, double* ydot) const
     projectPlanar(work.data() + size, ydot);
 }
 
-namespace {
-
 // The forces of one SDE of (32)–(35) in the plane normal to axis 2, on [x1, x3, φ2] of l and p,
 // for SDE points on the link's axis (η = (0, 0, η3)): with φ = (0, φ2, 0), φ × η = (φ2 η3, 0, 0),
 // the J0ᵀ part η × s has only its axis-2 component η3 s1, and Ω's J1(φ)ᵀ s only −φ2 η3 s3
-// there. (sdeForce with the out-of-plane entries zero, written out.)
-struct InPlaneForce {
-    double onL[3], onP[3];
-};
-
-InPlaneForce inPlaneSdeForce(const SpringDampingElement& sde, const std::array<double, 3>& c,
-                             const std::array<double, 3>& k, const double* qL, const double* qP, bool withOmega) {
-    const double zl = sde.etaL[2], zp = sde.etaP[2];
-    const double xl1 = qL ? qL[0] : 0.0, xl3 = qL ? qL[1] : 0.0, fl = qL ? qL[2] : 0.0;
-    const double dx1 = (qP[0] + qP[2] * zp) - (xl1 + fl * zl), dx3 = qP[1] - xl3;
-    const double s1 = c[0] * dx1, s3 = c[2] * dx3, sf = k[1] * (qP[2] - fl);
-    double onP = zp * s1, onL = zl * s1;
-    if (withOmega) {
-        onP -= qP[2] * zp * s3;
-        onL -= fl * zl * s3;
-    }
-    return {{-s1, -s3, -sf - onL}, {s1, s3, sf + onP}};
-}
-
-}  // namespace
-
+// there (sdeForce with the out-of-plane entries zero, written out in the loop below).
 void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) const {
     const PlanarPacking& p = *planar_;
     const int n = p.n;
-    // q and v of RFE i: [x1, x3, φ2] at y + 12⌊i/2⌋ + 3(i mod 2) (+ 6 for v)
-    auto at = [](int i) { return 12 * (i / 2) + 3 * (i % 2); };
-    std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarForces, 3 * static_cast<size_t>(n));
-    double* g = work.data();  // forces on [x1, x3, φ2] of each RFE
-    // Q: gravity in {r} axes, and point loads (their moment arm along axis 3)
-    std::fill(g, g + 3 * n, 0.0);
-    if (def_.gravity.squaredNorm() > 0.0) {
-        const Eigen::Matrix3d R0 = evaluateBase(def_.base, t).A0.topLeftCorner<3, 3>();
-        const Eigen::Vector3d gr = R0.transpose() * def_.gravity;
-        for (int i = 0; i < n; ++i) g[3 * i] += div_.elements[i + 1].m * gr[0], g[3 * i + 1] += div_.elements[i + 1].m * gr[2];
-    }
-    for (size_t k = 0; k < def_.loads.size(); ++k) {
-        const int i = loadElement_[k];
-        if (i == 0) continue;
-        const PointLoad& load = def_.loads[k];
-        const double arm = load.x3 - div_.elements[i].x3c;
-        g[3 * (i - 1)] += load.force[0], g[3 * (i - 1) + 1] += load.force[2];
-        g[3 * (i - 1) + 2] += arm * load.force[0] + load.moment[1];  // (η × F)_2 = η3 F1
-    }
-    // − (K q + Ω) − L q̇, SDE by SDE
-    const bool omega = hasOmega();
-    for (int i = 1; i <= n; ++i) {
-        const SpringDampingElement& sde = div_.springs[i - 1];
-        const double* qL = i > 1 ? y + at(i - 2) : nullptr;
-        const double* qP = y + at(i - 1);
-        InPlaneForce f = inPlaneSdeForce(sde, sde.c, sde.k, qL, qP, omega);
-        if (hasDamping_) {
-            const InPlaneForce d = inPlaneSdeForce(sde, sde.dc, sde.dk, qL ? qL + 6 : nullptr, qP + 6, false);
-            for (int j = 0; j < 3; ++j) f.onL[j] += d.onL[j], f.onP[j] += d.onP[j];
+    // Q beyond the base motion: gravity in {r} axes (at the mass centres) and point loads (their
+    // moment arm along axis 3), kept per RFE only where there are loads
+    Eigen::Vector3d gr = Eigen::Vector3d::Zero();
+    if (def_.gravity.squaredNorm() > 0.0) gr = evaluateBase(def_.base, t).A0.topLeftCorner<3, 3>().transpose() * def_.gravity;
+    const double* loads = nullptr;
+    if (!def_.loads.empty()) {
+        std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarForces, 3 * static_cast<size_t>(n));
+        std::fill(work.begin(), work.begin() + 3 * n, 0.0);
+        for (size_t k = 0; k < def_.loads.size(); ++k) {
+            const int i = loadElement_[k];
+            if (i == 0) continue;
+            const PointLoad& load = def_.loads[k];
+            const double arm = load.x3 - div_.elements[i].x3c;
+            double* g = work.data() + 3 * (i - 1);
+            g[0] += load.force[0], g[1] += load.force[2];
+            g[2] += arm * load.force[0] + load.moment[1];  // (η × F)_2 = η3 F1
         }
-        for (int j = 0; j < 3; ++j) {
-            if (qL) g[3 * (i - 2) + j] -= f.onL[j];
-            g[3 * (i - 1) + j] -= f.onP[j];
-        }
+        loads = work.data();
     }
-    // − (B q̇ + C q + F): the in-plane rows of (21)–(22) for motion in the plane
-    const bool moving = movingBase();
-    Eigen::Matrix3d V = Eigen::Matrix3d::Zero(), W = Eigen::Matrix3d::Zero();
-    Eigen::RowVector3d w0 = Eigen::RowVector3d::Zero(), w1 = Eigen::RowVector3d::Zero();
-    if (moving) {
+    // B q̇ + C q + F, the in-plane rows of (21)–(22) for motion in the plane, by coefficients
+    // taken once per call: translation row j (x1, x3) of RFE i is
+    //   m (bv_j0 v1 + bv_j1 v3 + cq_j0 x1 + cq_j1 x3 + f_j + x3c f'_j)
+    // and the rotation row (h3 V00 + h1 V22)(2 φ̇2) + (h3 W00 + h1 W22) φ2 + h3 W20 − h1 W02
+    double bv[2][2] = {}, cq[2][2] = {}, f[2] = {}, fx[2] = {}, rv[2] = {}, rq[2] = {}, rf[2] = {};
+    if (movingBase()) {
         const BasePose base = basePose(t);
         const Eigen::Matrix3d R = base.A0.topLeftCorner<3, 3>();
-        V = base.A0dot.topLeftCorner<3, 3>().transpose() * R;
-        W = base.A0ddot.topLeftCorner<3, 3>().transpose() * R;
-        w0 = base.A0ddot.topRightCorner<3, 1>().transpose() * R;
-        w1 = base.A0ddot.block<3, 1>(0, 2).transpose() * R;
-    }
-    for (int i = 0; i < n; ++i) {
-        const RigidElement& el = div_.elements[i + 1];
-        const double* q = y + at(i);
-        const double* v = q + 6;
-        double* gi = g + 3 * i;
-        if (moving) {
-            const double m = el.m;
-            for (int j = 0; j < 2; ++j) {
-                const int c = 2 * j;  // x1 or x3
-                gi[j] -= m * (2.0 * (V(0, c) * v[0] + V(2, c) * v[1]) + W(0, c) * q[0] + W(2, c) * q[1] + w0[c] + el.x3c * w1[c]);
-            }
-            gi[2] -= 2.0 * (el.h3 * V(0, 0) + el.h1 * V(2, 2)) * v[2] + (el.h3 * W(0, 0) + el.h1 * W(2, 2)) * q[2] +
-                     el.h3 * W(2, 0) - el.h1 * W(0, 2);
+        const Eigen::Matrix3d V = base.A0dot.topLeftCorner<3, 3>().transpose() * R;
+        const Eigen::Matrix3d W = base.A0ddot.topLeftCorner<3, 3>().transpose() * R;
+        const Eigen::RowVector3d w0 = base.A0ddot.topRightCorner<3, 1>().transpose() * R;
+        const Eigen::RowVector3d w1 = base.A0ddot.block<3, 1>(0, 2).transpose() * R;
+        for (int j = 0; j < 2; ++j) {
+            const int c = 2 * j;  // x1 or x3
+            bv[j][0] = 2.0 * V(0, c), bv[j][1] = 2.0 * V(2, c);
+            cq[j][0] = W(0, c), cq[j][1] = W(2, c);
+            f[j] = w0[c], fx[j] = w1[c];
         }
-        const double mass[3] = {el.m, el.m, el.h1 + el.h3};
-        if (def_.rayleigh.alpha != 0.0)
-            for (int j = 0; j < 3; ++j) gi[j] -= def_.rayleigh.alpha * mass[j] * v[j];
-        double* out = ydot + at(i);
+        rv[0] = 2.0 * V(0, 0), rv[1] = 2.0 * V(2, 2);  // times h3, h1
+        rq[0] = W(0, 0), rq[1] = W(2, 2);
+        rf[0] = W(2, 0), rf[1] = -W(0, 2);
+    }
+    const double alpha = def_.rayleigh.alpha;
+    const bool omega = hasOmega(), damped = hasDamping_;
+    // the constant parts of the translation rows, per unit mass
+    const double f0 = gr[0] - f[0], f1 = gr[2] - f[1];
+    // RFE i's rates from the forces on it: q̇ = v, q̈ = force / mass (Rayleigh's α M q̇ taken off)
+    auto writeRates = [&](const double* force, const Model::PlanarPacking::LeanRfe& r, const double* v, double* out) {
+        const double mass[3] = {r.m, r.m, r.rotary};
         for (int j = 0; j < 3; ++j) {
             out[j] = v[j];
-            out[6 + j] = gi[j] / mass[j];
+            out[6 + j] = (alpha != 0.0 ? force[j] - alpha * mass[j] * v[j] : force[j]) / mass[j];
         }
+    };
+    // RFE by RFE, the SDE before it first: SDE i (between RFE i − 1, or the clamp, and RFE i)
+    // completes the forces on RFE i − 1, whose rates are then written. RFE i's [x1, x3, φ2] sit
+    // at y + 12⌊i/2⌋ + 3(i mod 2), its rates 6 further. SDE i (inPlaneSdeForce): Δx1 = x1P + φP zP
+    // − x1L − φL zL, Δx3 = x3P − x3L, s = (c1 Δx1, c3 Δx3), and the moment k2 Δφ; it pushes RFE i
+    // by −(s1, s3, k2 Δφ + zP s1 − Ω φP zP s3) and RFE i − 1 by (s1, s3, k2 Δφ + zL s1 − Ω φL zL s3).
+    const double omegaFactor = omega ? 1.0 : 0.0;
+    double previous[3] = {};        // the forces on RFE i − 1 so far
+    double xL[3] = {}, vL[3] = {};  // RFE i − 1's coordinates and rates (the clamp's: zero)
+    int atL = 0;
+    for (int i = 0, at = 0; i < n; ++i, at += (i % 2 == 1) ? 3 : 9) {
+        const Model::PlanarPacking::LeanRfe& r = p.rfes[i];
+        const double* q = y + at;
+        const double* v = q + 6;
+        const double dx1 = (q[0] + q[2] * r.zp) - (xL[0] + xL[2] * r.zl), dx3 = q[1] - xL[1];
+        double s1 = r.c1 * dx1, s3 = r.c3 * dx3, sf = r.k2 * (q[2] - xL[2]);
+        double onP = sf + r.zp * s1 - omegaFactor * q[2] * r.zp * s3, onL = sf + r.zl * s1 - omegaFactor * xL[2] * r.zl * s3;
+        if (damped) {
+            const double d1 = r.dc1 * ((v[0] + v[2] * r.zp) - (vL[0] + vL[2] * r.zl)), d3 = r.dc3 * (v[1] - vL[1]);
+            const double df = r.dk2 * (v[2] - vL[2]);
+            s1 += d1, s3 += d3;
+            onP += df + r.zp * d1, onL += df + r.zl * d1;
+        }
+        if (i > 0) {  // RFE i − 1 is complete
+            previous[0] += s1, previous[1] += s3, previous[2] += onL;
+            writeRates(previous, p.rfes[i - 1], vL, ydot + atL);
+        }
+        // the forces on RFE i so far: SDE i's and its own (base motion, gravity, loads)
+        previous[0] = r.m * (f0 - (bv[0][0] * v[0] + bv[0][1] * v[1] + cq[0][0] * q[0] + cq[0][1] * q[1] + r.x3c * fx[0])) - s1;
+        previous[1] = r.m * (f1 - (bv[1][0] * v[0] + bv[1][1] * v[1] + cq[1][0] * q[0] + cq[1][1] * q[1] + r.x3c * fx[1])) - s3;
+        previous[2] = -((r.h3 * rv[0] + r.h1 * rv[1]) * v[2] + (r.h3 * rq[0] + r.h1 * rq[1]) * q[2] + r.h3 * rf[0] + r.h1 * rf[1]) - onP;
+        if (loads)
+            for (int j = 0; j < 3; ++j) previous[j] += loads[3 * i + j];
+        for (int j = 0; j < 3; ++j) xL[j] = q[j], vL[j] = v[j];
+        atL = at;
     }
+    if (n > 0) writeRates(previous, p.rfes[n - 1], vL, ydot + atL);
     if (n % 2 == 1) {  // the phantom at rest
         double* out = ydot + 12 * (n / 2) + 3;
         for (int j = 0; j < 3; ++j) out[j] = 0.0, out[6 + j] = 0.0;
@@ -211,31 +234,23 @@ void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) c
     out.lower.assign(p.blocks, Block::Zero());
     out.diag.assign(p.blocks, Block::Zero());
     out.upper.assign(p.blocks, Block::Zero());
-    // ∂ẏ_full[r, i]/∂y_full[c, j], zero beyond the neighbours
-    auto fullEntry = [&](int r, int i, int c, int j) -> double {
-        if (c == r) return full.diag[r](i, j);
-        if (c == r - 1) return full.lower[r](i, j);
-        if (c == r + 1) return full.upper[r](i, j);
-        return 0.0;
-    };
-    for (int b = 0; b < p.blocks; ++b)
-        for (int s = 0; s < 12; ++s) {
-            const int row = p.fullIndex(b, s);
-            for (int nb = b - 1; nb <= b + 1; ++nb) {
-                if (nb < 0 || nb >= p.blocks) continue;
-                Block& target = nb == b ? out.diag[b] : nb < b ? out.lower[b] : out.upper[b];
-                for (int s2 = 0; s2 < 12; ++s2) {
-                    const int col = p.fullIndex(nb, s2);
-                    if (row < 0) {
-                        // the phantom RFE: q̇ = q̇ and q̈ = 0, at rest
-                        if (nb == b && s < 6 && s2 == s + 6) target(s, s2) = 1.0;
-                        continue;
-                    }
-                    if (col < 0) continue;
-                    target(s, s2) = fullEntry(row / 12, row % 12, col / 12, col % 12);
-                }
-            }
+    out.rfesPerBlock = 2;
+    // RFE r's rows, RFE c's columns (|r − c| ≤ 1): the in-plane rows and columns of the full
+    // 12×12 block, into the pairs' block at [q_a, q_b, q̇_a, q̇_b] slots
+    for (int r = 0; r < p.n; ++r)
+        for (int c = std::max(0, r - 1); c <= std::min(p.n - 1, r + 1); ++c) {
+            const Block& from = c == r ? full.diag[r] : c < r ? full.lower[r] : full.upper[r];
+            const int pr = r / 2, pc = c / 2;
+            Block& to = pc == pr ? out.diag[pr] : pc < pr ? out.lower[pr] : out.upper[pr];
+            const int rowAt = 3 * (r % 2), colAt = 3 * (c % 2);
+            for (int hr = 0; hr < 12; hr += 6)
+                for (int i = 0; i < 3; ++i)
+                    for (int hc = 0; hc < 12; hc += 6)
+                        for (int j = 0; j < 3; ++j)
+                            to(hr + rowAt + i, hc + colAt + j) = from(hr + p.kept[i], hc + p.kept[j]);
         }
+    if (p.n % 2 == 1)  // the phantom RFE: q̇ = q̇ and q̈ = 0, at rest
+        for (int i = 0; i < 3; ++i) out.diag[p.blocks - 1](3 + i, 9 + i) = 1.0;
 }
 
 }  // namespace rfem
