@@ -26,15 +26,30 @@ include(GoogleTest)
 # ctest after the discovered tests' (TEST_INCLUDE_FILES), labels the names gtest_discover_tests
 # leaves in TEST_LIST. It matches the names ctest shows (…/40, …/"spinup.toml"), which
 # gtest_discover_tests' TEST_FILTER cannot: that filter sees gtest's own names (…/2, …/1).
-function(rfem_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LONG;TIMED" "LIBS;LABELS;PROPERTIES")
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE rfem_solver ${arg_LIBS} rfem_warnings GTest::gtest_main)
+# The compile settings every test executable shares (rfem_test_settings), and one precompiled
+# header of the third-party and standard headers they all include, built once by
+# rfem_test_pch_host and reused by each test (REUSE_FROM needs the same settings): parsing
+# GoogleTest and Eigen was ~10-15 % of every test's compile, twice in scripts/test.
+function(rfem_test_settings name)
+  target_link_libraries(${name} PRIVATE rfem_solver rfem_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/solver/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
   if(TARGET rfem)  # absent with RFEM_BUILD_APP=OFF (e.g. sanitizer builds of the solver)
     target_compile_definitions(${name} PRIVATE RFEM_BINARY="$<TARGET_FILE:rfem>")
   endif()
+endfunction()
+add_executable(rfem_test_pch_host pch_host.cpp)
+rfem_test_settings(rfem_test_pch_host)
+target_precompile_headers(rfem_test_pch_host PRIVATE
+  <gtest/gtest.h> <Eigen/Dense>
+  <algorithm> <cmath> <functional> <map> <memory> <random> <sstream> <string> <vector>)
+
+function(rfem_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LONG;TIMED" "LIBS;LABELS;PROPERTIES")
+  add_executable(${name} ${name}.cpp)
+  rfem_test_settings(${name})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS})
+  target_precompile_headers(${name} REUSE_FROM rfem_test_pch_host)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS PROPERTIES ${arg_PROPERTIES})
 
   if(NOT arg_LABELS)
