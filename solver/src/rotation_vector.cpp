@@ -10,22 +10,44 @@ namespace {
 
 constexpr double kSeriesBelow = 0.05;
 
-// The coefficients of J and its derivative as functions of θ = |φ|: J = I − a S + b S²,
-// da/dθ / θ and db/dθ / θ.
-struct JacobianCoefficients {
-    double a, b, aPrimeOverTheta, bPrimeOverTheta;
+// The coefficients of the maps as functions of θ = |φ|: R − I = sinc S + a S², J = I − a S + b S²,
+// J⁻¹ = I + S/2 + c S², with da/dθ / θ and db/dθ / θ for J̇. One sincos of θ/2 gives them all:
+// sin θ = 2 sin(θ/2) cos(θ/2) and 1 − cos θ = 2 sin²(θ/2), which also keeps 1 − cos θ's digits.
+struct MapCoefficients {
+    double sinc, a, b, c, aPrimeOverTheta, bPrimeOverTheta;
 };
 
-JacobianCoefficients coefficients(double theta) {
+MapCoefficients mapCoefficients(double theta) {
     const double t2 = theta * theta;
     if (theta < kSeriesBelow)
-        return {0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0,
+        return {1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0,
+                0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0,
                 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0,
+                1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0,
                 -1.0 / 12.0 + t2 / 180.0 - t2 * t2 / 6720.0 + t2 * t2 * t2 / 453600.0,
                 -1.0 / 60.0 + t2 / 1260.0 - t2 * t2 / 60480.0 + t2 * t2 * t2 / 4989600.0};
-    const double s = std::sin(theta), c = std::cos(theta), t4 = t2 * t2;
-    return {(1.0 - c) / t2, (theta - s) / (t2 * theta), (theta * s - 2.0 * (1.0 - c)) / t4,
-            (1.0 - c) / t4 - 3.0 * (theta - s) / (t4 * theta)};
+    const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
+    const double s = 2.0 * sh * ch, oneMinusCos = 2.0 * sh * sh, t4 = t2 * t2;
+    return {s / theta,
+            oneMinusCos / t2,
+            (theta - s) / (t2 * theta),
+            1.0 / t2 - ch / (2.0 * theta * sh),
+            (theta * s - 2.0 * oneMinusCos) / t4,
+            oneMinusCos / t4 - 3.0 * (theta - s) / (t4 * theta)};
+}
+
+// S² = φφᵀ − |φ|² I for S = [φ]×, without a matrix product
+Eigen::Matrix3d crossSquare(const Eigen::Vector3d& phi, double t2) {
+    Eigen::Matrix3d S2 = phi * phi.transpose();
+    S2.diagonal().array() -= t2;
+    return S2;
+}
+
+// x I + y S + z S², entry by entry
+Eigen::Matrix3d combination(double x, double y, const Eigen::Matrix3d& S, double z, const Eigen::Matrix3d& S2) {
+    Eigen::Matrix3d M = y * S + z * S2;
+    M.diagonal().array() += x;
+    return M;
 }
 
 }  // namespace
@@ -39,12 +61,9 @@ Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& w) {
 Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi) { return Eigen::Matrix3d::Identity() + turnOfVector(phi); }
 
 Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi) {
-    const double theta = phi.norm(), t2 = theta * theta;
-    const double sinc = theta < kSeriesBelow ? 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0
-                                             : std::sin(theta) / theta;
-    const double a = coefficients(theta).a;
-    const Eigen::Matrix3d S = crossMatrix(phi);
-    return sinc * S + a * S * S;
+    const double t2 = phi.squaredNorm();
+    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    return combination(0.0, k.sinc, crossMatrix(phi), k.a, crossSquare(phi, t2));
 }
 
 Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
@@ -65,23 +84,21 @@ Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
 }
 
 Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
-    const JacobianCoefficients k = coefficients(phi.norm());
-    const Eigen::Matrix3d S = crossMatrix(phi);
-    return Eigen::Matrix3d::Identity() - k.a * S + k.b * S * S;
+    const double t2 = phi.squaredNorm();
+    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    return combination(1.0, -k.a, crossMatrix(phi), k.b, crossSquare(phi, t2));
 }
 
 Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
-    const double theta = phi.norm(), t2 = theta * theta;
     // c = 1/θ² − cot(θ/2)/(2θ), finite through θ = π, singular at 2π
-    const double c = theta < kSeriesBelow ? 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0
-                                          : 1.0 / t2 - std::cos(0.5 * theta) / (2.0 * theta * std::sin(0.5 * theta));
-    const Eigen::Matrix3d S = crossMatrix(phi);
-    return Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
+    const double t2 = phi.squaredNorm();
+    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    return combination(1.0, 0.5, crossMatrix(phi), k.c, crossSquare(phi, t2));
 }
 
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
     // J̇ = −(a'θ̇) S − a Ṡ + (b'θ̇) S² + b (Ṡ S + S Ṡ) with θ̇ = φ·φ̇/θ; applied to φ̇ the Ṡ φ̇ terms vanish
-    const JacobianCoefficients k = coefficients(phi.norm());
+    const MapCoefficients k = mapCoefficients(phi.norm());
     const double p = phi.dot(phidot);
     const Eigen::Vector3d c = phi.cross(phidot);
     return -k.aPrimeOverTheta * p * c + k.bPrimeOverTheta * p * phi.cross(c) + k.b * phidot.cross(c);
@@ -89,20 +106,14 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
 
 RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
     // the expressions of turnOfVector, rightJacobian and rightJacobianInverse, term for term (so
-    // the values are theirs bit for bit), with sin |φ| shared and the half angle's pair once
-    const double theta = phi.norm(), t2 = theta * theta;
-    const JacobianCoefficients k = coefficients(theta);
-    double sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
-    double c = 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0;
-    if (theta >= kSeriesBelow) {
-        sinc = std::sin(theta) / theta;
-        c = 1.0 / t2 - std::cos(0.5 * theta) / (2.0 * theta * std::sin(0.5 * theta));
-    }
-    const Eigen::Matrix3d S = crossMatrix(phi);
+    // the values are theirs bit for bit), with the coefficients and S² formed once
+    const double t2 = phi.squaredNorm();
+    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    const Eigen::Matrix3d S = crossMatrix(phi), S2 = crossSquare(phi, t2);
     RotationVectorMaps m;
-    m.turn = sinc * S + k.a * S * S;
-    m.J = Eigen::Matrix3d::Identity() - k.a * S + k.b * S * S;
-    m.Jinv = Eigen::Matrix3d::Identity() + 0.5 * S + c * S * S;
+    m.turn = combination(0.0, k.sinc, S, k.a, S2);
+    m.J = combination(1.0, -k.a, S, k.b, S2);
+    m.Jinv = combination(1.0, 0.5, S, k.c, S2);
     m.a = k.a, m.b = k.b, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
     return m;
 }
