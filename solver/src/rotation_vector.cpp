@@ -77,6 +77,12 @@ Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
     const double sine = s.norm(), cosine = 1.0 + 0.5 * T.trace();
     // near a half turn the skew part loses the axis: take it from the symmetric part
     if (cosine < -0.5) return vectorOfRotation(Eigen::Matrix3d::Identity() + T);
+    // a small rotation (sin|φ| < 0.05, cos|φ| > 0, as an SDE's): |φ|/sin|φ| = asin(x)/x by its
+    // series in x = sin|φ| (truncation below 1e-17), without the atan2
+    if (sine < kSeriesBelow && cosine > 0.0) {
+        const double x2 = sine * sine;
+        return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))))) * s;
+    }
     const double angle = std::atan2(sine, cosine), a2 = angle * angle;
     const double angleOverSine =
         angle < kSeriesBelow ? 1.0 + a2 / 6.0 + 7.0 * a2 * a2 / 360.0 + 31.0 * a2 * a2 * a2 / 15120.0 : angle / sine;

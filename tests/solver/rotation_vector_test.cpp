@@ -38,14 +38,36 @@ TEST(RotationVector, VectorOfRotationInvertsTheExpMapUpToPi) {
 
 TEST(RotationVector, VectorOfTurnInvertsTheTurnKeepingTheDigitsOfSmallRotations) {
     // from the turn R − I (Rodrigues, angle-axis built independently) back to φ, to round-off
-    // relative to |φ| however small, through the series switch and beyond a half turn's 2/3
+    // relative to |φ| however small, through the series switches (|φ| = 0.05 and sin|φ| = 0.05,
+    // |φ| = 0.0500209) and beyond a half turn's 2/3
     std::mt19937 rng(8);
-    for (double angle : {1e-12, 1e-7, 0.01, 0.0499, 0.0501, 0.3, 1.5, 2.0, 2.2, 3.0, 3.14159}) {
+    for (double angle : {1e-12, 1e-7, 0.01, 0.0499, 0.0501, 0.050020, 0.050022, 0.07, 0.3, 1.5, 2.0, 2.2, 3.0, 3.14159}) {
         const Eigen::Vector3d phi = angle * randomUnit(rng);
         const Eigen::Vector3d n = phi.normalized();
         const Eigen::Matrix3d S = crossMatrix(n);
         const Eigen::Matrix3d turn = std::sin(angle) * S + (1.0 - std::cos(angle)) * S * S;
         EXPECT_LT((vectorOfTurn(turn) - phi).norm(), 1e-14 * angle + (angle > 3.0 ? 1e-9 : 0.0)) << angle;
+    }
+}
+
+TEST(RotationVector, VectorOfTurnOfASmallRotationIsRightToRounding) {
+    // the series of |φ|/sin|φ| in sin|φ| (below sin|φ| = 0.05) against the closed form in long
+    // double: within a few roundings (a series cut one term short is off by 2e-15 at 0.05)
+    std::mt19937 rng(9);
+    for (double angle : {0.01, 0.03, 0.045, 0.0499, 0.05, 0.050020, 0.0500208}) {
+        for (int k = 0; k < 20; ++k) {
+            const Eigen::Vector3d n = randomUnit(rng);
+            const long double sl = std::sin(static_cast<long double>(angle));
+            const long double cl = std::cos(static_cast<long double>(angle));
+            Eigen::Matrix3d turn;
+            const Eigen::Matrix3d S = crossMatrix(n);
+            const Eigen::Matrix3d S2 = S * S;
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    turn(r, c) = static_cast<double>(sl * S(r, c) + (1.0L - cl) * S2(r, c));
+            const Eigen::Vector3d phi = angle * n;
+            EXPECT_LT((vectorOfTurn(turn) - phi).norm(), 6e-16 * angle) << angle;
+        }
     }
 }
 
