@@ -21,12 +21,15 @@ Kinematics kinematics(const SpringDampingElement& sde, const ElementPose& l, con
     Kinematics k;
     k.etaL = vec(sde.etaL);
     k.etaP = vec(sde.etaP);
-    k.Q = l.R.transpose() * p.R;
     if (measure == SdeRotation::EulerXyz) {
+        k.Q = l.R.transpose() * p.R;
         k.theta = eulerXyzAngles(k.Q);
     } else {
-        // Q − I from the turns, so that small relative rotations keep their digits
-        k.theta = vectorOfTurn(l.turn.transpose() * p.R + p.turn);
+        // Q − I from the turns, so that small relative rotations keep their digits; Q from it
+        // (one 3 × 3 product, not two)
+        const Eigen::Matrix3d turn = l.turn.transpose() * p.R + p.turn;
+        k.theta = vectorOfTurn(turn);
+        k.Q = turn + Eigen::Matrix3d::Identity();
     }
     // o_M − o_F = (u_p − u_l) + (R_p − I)η_p − (R_l − I)η_l: the undeformed places of both
     // points are the SDE point, so they cancel exactly

@@ -17,13 +17,17 @@ struct MapCoefficients {
     double sinc, a, b, c, aPrimeOverTheta, bPrimeOverTheta;
 };
 
+// J⁻¹'s c = 1/θ² − cot(θ/2)/(2θ) alone (an SDE's E⁻¹ needs no more), sh, ch = sin, cos θ/2
+double inverseSeries(double t2) { return 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0; }
+double inverseClosed(double theta, double t2, double sh, double ch) { return 1.0 / t2 - ch / (2.0 * theta * sh); }
+
 MapCoefficients mapCoefficients(double theta) {
     const double t2 = theta * theta;
     if (theta < kSeriesBelow)
         return {1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0,
                 0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0,
                 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0,
-                1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0,
+                inverseSeries(t2),
                 -1.0 / 12.0 + t2 / 180.0 - t2 * t2 / 6720.0 + t2 * t2 * t2 / 453600.0,
                 -1.0 / 60.0 + t2 / 1260.0 - t2 * t2 / 60480.0 + t2 * t2 * t2 / 4989600.0};
     const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
@@ -31,7 +35,7 @@ MapCoefficients mapCoefficients(double theta) {
     return {s / theta,
             oneMinusCos / t2,
             (theta - s) / (t2 * theta),
-            1.0 / t2 - ch / (2.0 * theta * sh),
+            inverseClosed(theta, t2, sh, ch),
             (theta * s - 2.0 * oneMinusCos) / t4,
             oneMinusCos / t4 - 3.0 * (theta - s) / (t4 * theta)};
 }
@@ -97,9 +101,10 @@ Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
 
 Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
     // c = 1/θ² − cot(θ/2)/(2θ), finite through θ = π, singular at 2π
-    const double t2 = phi.squaredNorm();
-    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
-    return combination(1.0, 0.5, crossMatrix(phi), k.c, crossSquare(phi, t2));
+    const double t2 = phi.squaredNorm(), theta = std::sqrt(t2);
+    const double c = theta < kSeriesBelow ? inverseSeries(theta * theta)  // θ², as mapCoefficients has it
+                                          : inverseClosed(theta, theta * theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
+    return combination(1.0, 0.5, crossMatrix(phi), c, crossSquare(phi, t2));
 }
 
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
