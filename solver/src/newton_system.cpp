@@ -8,10 +8,8 @@ using Vec6 = NewtonSystem::Vec6;
 
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
-// The pivot's size: |x| for real entries, |Re| + |Im| for complex ones (within √2 of the modulus,
-// without its square root, which dominated the complex factorisation's cost).
+// (The complex matrices are factored on split parts: split_complex_block_lu.hpp.)
 inline double pivotSize(double x) { return std::abs(x); }
-inline double pivotSize(const std::complex<double>& x) { return std::abs(x.real()) + std::abs(x.imag()); }
 
 template <class Block>
 Block inverse6(Block M) {
@@ -119,13 +117,11 @@ void ComplexNewtonSystem::factor(const BlockJacobian& J, std::complex<double> c1
     n_ = static_cast<int>(J.diag.size());
     gamma_ = c1;
     copyStiffness(J, aLower_, aDiag_, aUpper_);
-    BlockLu<std::complex<double>> lu;
+    // split_complex_block_lu.hpp: the complex LU on real and imaginary parts apart
+    SplitComplexBlockLu lu;
+    lu.sUpper.swap(sUpper_), lu.eliminator.swap(eliminator_), lu.pivotInverses.swap(pivotInverses_);  // reuse storage
     lu.factor(J, c1, c2);
-    auto split = [&](const std::vector<Eigen::Matrix<std::complex<double>, 6, 6>>& from, std::vector<Split>& to) {
-        to.resize(from.size());
-        for (size_t i = 0; i < from.size(); ++i) to[i] = {from[i].real(), from[i].imag()};
-    };
-    split(lu.sUpper, sUpper_), split(lu.eliminator, eliminator_), split(lu.pivotInverses, pivotInverses_);
+    sUpper_.swap(lu.sUpper), eliminator_.swap(lu.eliminator), pivotInverses_.swap(lu.pivotInverses);
     workRe_.resize(n_), workIm_.resize(n_);
 }
 

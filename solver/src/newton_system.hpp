@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "rfem/model.hpp"
+#include "split_complex_block_lu.hpp"
 
 namespace rfem {
 
@@ -58,9 +59,7 @@ public:
     void solveReduced(double* re, double* im) const;
 
 private:
-    struct Split {
-        Block6 re, im;
-    };
+    using Split = SplitComplexBlock;
     void solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& xi) const;
 
     std::complex<double> gamma_ = 0.0;

@@ -24,6 +24,7 @@ rfem_test(rotating_beam_test)
 # the two 30-s maneuvers of RK4 against BDF (AgreementTest runs the same code on a shorter spin-up)
 rfem_test(dynamics_test LONG "^PaperManeuvers/ManeuverTest\\.Rk4AndBdfAgree/")
 rfem_test(newton_system_test)
+rfem_test(split_complex_block_lu_test)
 rfem_test(integrators_test)
 # gauss6 and radau5 against RK4 at 0.1 ms over the whole spin-up (the other collocation tests
 # cover the code)
