@@ -92,6 +92,33 @@ TEST_P(SpringTangent, CarriesTheJacobiansChangeAsTheElementsTurn) {
     EXPECT_GT(change.norm(), 0.01 * dense(jA).norm());
 }
 
+// The dampers' forces are exactly −Bᵀ diag(c_d, k_d) B q̇ (their rates are B q̇), so T's q̇ columns
+// carry exactly what Kelvin–Voigt damping adds to the Jacobian's (the rigid-body terms, the same
+// with and without dampers, cancel); undamped, T has no q̇ columns at all.
+TEST_P(SpringTangent, CarriesTheDampersVelocityColumnsExactly) {
+    Model undamped = exactLink(GetParam());
+    ModelDefinition def = undamped.definition();
+    for (auto& segment : def.segments) segment.retardation = 2e-3;
+    const Model damped(def);
+    const int n = damped.rfeCount();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Eigen::Vector3d> phi(n);
+    for (int i = 0; i < n; ++i) phi[i] = 0.5 * (i + 1) / n * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::VectorXd y = consistentState(damped, phi, 1e-6, rng);
+    BlockJacobian jd, ju, td = zeroJacobian(n), tu = zeroJacobian(n);
+    damped.stateJacobian(1.0, y.data(), jd);
+    undamped.stateJacobian(1.0, y.data(), ju);
+    addExactSpringTangent(damped, y.data(), 1.0, td);
+    addExactSpringTangent(undamped, y.data(), 1.0, tu);
+    Eigen::MatrixXd rateColumns = Eigen::MatrixXd::Zero(12 * n, 12 * n);  // selects the q̇ columns
+    for (int i = 0; i < n; ++i) rateColumns.block<6, 6>(12 * i + 6, 12 * i + 6).setIdentity();
+    const Eigen::MatrixXd change = (dense(jd) - dense(ju)) * rateColumns;
+    ASSERT_GT(change.norm(), 1e-3 * dense(jd).norm());
+    EXPECT_LT(((dense(td) - dense(tu)) * rateColumns - change).norm(), 1e-9 * change.norm());
+    EXPECT_EQ((dense(tu) * rateColumns).norm(), 0.0);
+}
+
 std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
     return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
 }
