@@ -134,8 +134,10 @@ BENCHMARK_CAPTURE(runSpinup, radau5_exact_euler_xyz, {"model.variant=exact", "mo
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, radau5_exact, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
     ->Unit(benchmark::kMillisecond);
-// the fastest exact setting within 1e-5 m of a tight exact run (issue 14's target, README), and
-// gauss6 at the scene's own settings
+// the fastest exact setting within 1e-5 m of a tight exact run (issue 14's target, README: dt
+// 80 ms, U2 within 5.3e-6 m), the previous one (dt 50 ms), and gauss6 at the scene's own settings
+BENCHMARK_CAPTURE(runSpinup, radau5_exact_dt0.08, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.08"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, radau5_exact_dt0.05, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.05"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, scene_exact, {"model.variant=exact"})->Unit(benchmark::kMillisecond);
@@ -169,6 +171,28 @@ void BM_CollocationSolves(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_CollocationSolves)->Arg(6)->Arg(60)->Arg(600);
+
+// The factorisations behind those solves, for the paper's model and the exact one (whose
+// collocation steps refactor whenever the turning tangent is added): the real S(h/γ) and the
+// complex S(h/μ), the latter on split real and imaginary parts (split_complex_block_lu.hpp).
+void collocationFactors(benchmark::State& state, const char* variant) {
+    const rfem::Model model(spinupScene(static_cast<int>(state.range(0)), variant).model);
+    const std::vector<double> y = smallState(model);
+    rfem::BlockJacobian J;
+    model.stateJacobian(6.0, y.data(), J);
+    const double h = 0.05, gamma = 3.6378342527444, alpha = 2.6810828736277, beta = 3.0504301992474;  // radau5's A⁻¹
+    const std::complex<double> c = h / std::complex<double>(alpha, -beta);
+    rfem::NewtonSystem real;
+    rfem::ComplexNewtonSystem complex;
+    for (auto _ : state) {
+        real.factor(J, h / gamma, (h / gamma) * (h / gamma));
+        complex.factor(J, c, c * c);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK_CAPTURE(collocationFactors, nonlinear, "nonlinear")->Arg(6)->Arg(60)->Arg(600);
+BENCHMARK_CAPTURE(collocationFactors, exact, "exact")->Arg(6)->Arg(60);
 
 }  // namespace
 
