@@ -298,9 +298,20 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
 }
 
 Energies Model::exactEnergies(double t, const double* y) const {
+    // per RFE its pose and angular velocity only (turnAndRate): an output sample needs no J⁻¹, J̇
     const int n = div_.n;
     ChainState& s = chainState(n);
-    readChain(div_, y, true, s);
+    s.pose[0] = {};
+    s.velocity[0] = {};
+    for (int i = 1; i <= n; ++i) {
+        const double* q = y + 12 * (i - 1);
+        const TurnAndRate tr = turnAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
+        s.pose[i].turn = tr.turn;
+        s.pose[i].R = Mat3::Identity() + tr.turn;
+        s.pose[i].u = Vec3(q[0], q[1], q[2]);
+        s.velocity[i].v = Vec3(q[6], q[7], q[8]);
+        s.velocity[i].w = tr.omega;
+    }
     const FrameMotion base = frameMotion(basePose(t));
     Energies e;
     for (int i = 0; i <= n; ++i) {

@@ -135,6 +135,22 @@ Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::V
     return -maps.aPrimeOverTheta * p * c + maps.bPrimeOverTheta * p * phi.cross(c) + maps.b * phidot.cross(c);
 }
 
+TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
+    // sinc, a and b of mapCoefficients only
+    const double t2 = phi.squaredNorm(), theta = std::sqrt(t2);
+    double sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
+    double a = 0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0;
+    double b = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0;
+    if (theta >= kSeriesBelow) {
+        const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta), s = 2.0 * sh * ch;
+        sinc = s / theta;
+        a = 2.0 * sh * sh / t2;
+        b = (theta - s) / (t2 * theta);
+    }
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return {combination(0.0, sinc, crossMatrix(phi), a, crossSquare(phi, t2)), phidot - a * c + b * phi.cross(c)};
+}
+
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {
     // R = Rx(θ1)Ry(θ2)Rz(θ3): R02 = sin θ2, R12 = −sin θ1 cos θ2, R22 = cos θ1 cos θ2,
     // R01 = −cos θ2 sin θ3, R00 = cos θ2 cos θ3

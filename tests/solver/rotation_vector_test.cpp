@@ -124,6 +124,21 @@ TEST(RotationVector, MapsAtOnceAreTheSeparateFunctionsBitForBit) {
     }
 }
 
+TEST(RotationVector, TurnAndRateAreTheMapsTurnAndJTimesTheRate) {
+    // the energies' shortcut against the maps (each checked against its definition above), to
+    // rounding, on both sides of the series switch
+    std::mt19937 rng(41);
+    for (double angle : {0.0, 1e-9, 0.01, 0.0499, 0.0501, 0.3, 1.0, 3.0, 5.5}) {
+        for (int k = 0; k < 5; ++k) {
+            const Eigen::Vector3d phi = angle * randomUnit(rng), phidot = 2.0 * randomUnit(rng);
+            const RotationVectorMaps m = rotationVectorMaps(phi);
+            const TurnAndRate tr = turnAndRate(phi, phidot);
+            EXPECT_LT((tr.turn - m.turn).norm(), 1e-15) << angle;
+            EXPECT_LT((tr.omega - m.J * phidot).norm(), 1e-14) << angle;
+        }
+    }
+}
+
 TEST(RotationVector, EulerXyzAnglesRoundTrip) {
     std::mt19937 rng(6);
     std::uniform_real_distribution<double> a(-3.1, 3.1), b(-1.5, 1.5);
