@@ -62,30 +62,27 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
         Eigen::Matrix<double, 6, 1> stiffness, damping;
         stiffness << vec(sde.c), vec(sde.k);
         damping << vec(sde.dc), vec(sde.dk);
-        const Eigen::Matrix<double, 12, 12> Ks = (B.transpose() * stiffness.asDiagonal()).lazyProduct(Bq);
-        // an SDE without dampers (the usual case) adds no velocity tangent
-        const bool damped = !damping.isZero(0.0);
-        Eigen::Matrix<double, 12, 12> Kd;
-        if (damped) Kd.noalias() = (B.transpose() * damping.asDiagonal()).lazyProduct(Bq);
-        // the generalised forces on (δx, δ) are −K δq; their rows to q̈ of RFE r
-        for (int r = 0; r < 2; ++r) {
-            const int rfe = r == 0 ? l : p;
-            if (rfe == 0) continue;
-            const RigidElement& el = div.elements[rfe];
-            for (int c = 0; c < 2; ++c) {
-                const int col = c == 0 ? l : p;
-                if (col == 0) continue;
-                Eigen::Matrix<double, 12, 12>& block =
-                    col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]);
-                const auto ks = Ks.block<6, 6>(6 * r, 6 * c);
-                block.block<3, 6>(6, 0) -= (sign / el.m) * ks.topRows<3>();
-                block.block<3, 6>(9, 0) -= sign * torqueToPhidd[rfe] * ks.bottomRows<3>();
-                if (!damped) continue;
-                const auto kd = Kd.block<6, 6>(6 * r, 6 * c);
-                block.block<3, 6>(6, 6) -= (sign / el.m) * kd.topRows<3>();
-                block.block<3, 6>(9, 6) -= sign * torqueToPhidd[rfe] * kd.bottomRows<3>();
+        // the generalised forces on (δx, δ) are −K δq; their rows to q̈ of RFE r, into the
+        // columns of q (column0 = 0: the springs' K) or of q̇ (6: the dampers')
+        auto scatter = [&](const Eigen::Matrix<double, 12, 12>& K, int column0) {
+            for (int r = 0; r < 2; ++r) {
+                const int rfe = r == 0 ? l : p;
+                if (rfe == 0) continue;
+                const RigidElement& el = div.elements[rfe];
+                for (int c = 0; c < 2; ++c) {
+                    const int col = c == 0 ? l : p;
+                    if (col == 0) continue;
+                    Eigen::Matrix<double, 12, 12>& block =
+                        col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]);
+                    const auto k = K.block<6, 6>(6 * r, 6 * c);
+                    block.block<3, 6>(6, column0) -= (sign / el.m) * k.topRows<3>();
+                    block.block<3, 6>(9, column0) -= sign * torqueToPhidd[rfe] * k.bottomRows<3>();
+                }
             }
-        }
+        };
+        scatter((B.transpose() * stiffness.asDiagonal()).lazyProduct(Bq), 0);
+        // an SDE without dampers (the usual case) adds no velocity tangent
+        if (!damping.isZero(0.0)) scatter((B.transpose() * damping.asDiagonal()).lazyProduct(Bq), 6);
     }
 }
 
