@@ -55,6 +55,7 @@ add_library(rfem_solver STATIC
   src/integrator_cvode.cpp
   src/newton_system.cpp
   src/in_plane_newton_system.cpp
+  src/split_complex_block_lu.cpp
   src/structured_linear_solver.cpp
   src/integrator_arkode.cpp
   src/integrator_modal.cpp
