@@ -17,21 +17,15 @@ find_package(GTest CONFIG QUIET)
 rfem_require_package(GTest libgtest-dev)
 include(GoogleTest)
 
-# rfem_test(name [LIBS target...] [LABELS label...] [LONG regex] [TIMED regex]
-#           [PROPERTIES property value...])
-# name.cpp of the calling folder, linked to rfem_solver and LIBS. Its test cases get LABELS
-# (default: unit); those whose ctest name matches LONG are labelled long instead of unit, and
-# those matching TIMED timed. gtest_discover_tests only learns the names when ctest runs (they
-# come from the built executable), so the labels are set then too: a script of our own, run by
-# ctest after the discovered tests' (TEST_INCLUDE_FILES), labels the names gtest_discover_tests
-# leaves in TEST_LIST. It matches the names ctest shows (…/40, …/"spinup.toml"), which
-# gtest_discover_tests' TEST_FILTER cannot: that filter sees gtest's own names (…/2, …/1).
 # The compile settings every test executable shares (rfem_test_settings), and one precompiled
 # header of the third-party and standard headers they all include, built once by
 # rfem_test_pch_host and reused by each test (REUSE_FROM needs the same settings): parsing
 # GoogleTest and Eigen was ~10-15 % of every test's compile, twice in scripts/test.
 function(rfem_test_settings name)
   target_link_libraries(${name} PRIVATE rfem_solver rfem_warnings GTest::gtest_main)
+  # The tests' own code at -O1 in Release (after the config's -O3, so it wins): it checks, the
+  # libraries it calls compute at -O3; a quarter less compile time for each test.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/solver/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE RFEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
   if(TARGET rfem)  # absent with RFEM_BUILD_APP=OFF (e.g. sanitizer builds of the solver)
@@ -44,6 +38,15 @@ target_precompile_headers(rfem_test_pch_host PRIVATE
   <gtest/gtest.h> <Eigen/Dense>
   <algorithm> <cmath> <functional> <map> <memory> <random> <sstream> <string> <vector>)
 
+# rfem_test(name [LIBS target...] [LABELS label...] [LONG regex] [TIMED regex]
+#           [PROPERTIES property value...])
+# name.cpp of the calling folder, linked to rfem_solver and LIBS. Its test cases get LABELS
+# (default: unit); those whose ctest name matches LONG are labelled long instead of unit, and
+# those matching TIMED timed. gtest_discover_tests only learns the names when ctest runs (they
+# come from the built executable), so the labels are set then too: a script of our own, run by
+# ctest after the discovered tests' (TEST_INCLUDE_FILES), labels the names gtest_discover_tests
+# leaves in TEST_LIST. It matches the names ctest shows (…/40, …/"spinup.toml"), which
+# gtest_discover_tests' TEST_FILTER cannot: that filter sees gtest's own names (…/2, …/1).
 function(rfem_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "LONG;TIMED" "LIBS;LABELS;PROPERTIES")
   add_executable(${name} ${name}.cpp)
