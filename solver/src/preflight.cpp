@@ -22,7 +22,7 @@ double bytesPerRfe(const ModelDefinition& model, const SolverOptions& solver) {
         case Method::Dopri5: bytes = 2076; break;   // seven stages and the dense output
         case Method::Newmark: bytes = 6447; break;  // block-tridiagonal Jacobian and its LU (6 × 6 blocks)
         case Method::Gauss6:
-        case Method::Radau5: bytes = 11720; break;  // Jacobian, real and complex S with their LU, stages
+        case Method::Radau5: bytes = 10431; break;  // Jacobian, real S and the split complex S with their LU, stages
         case Method::CvodeBdf: bytes = 1506; break; // banded matrix of the structured solver
         case Method::ArkodeDirk: bytes = 2663; break;
         case Method::Modal: bytes = 1117; break;    // plus the dense eigen-decomposition, below
