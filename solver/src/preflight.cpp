@@ -13,8 +13,8 @@ constexpr double kProcessBytes = 2.6e6;
 
 // Peak resident bytes per RFE of a run: the model, the state and the driver's copies, and the
 // method's work vectors, Jacobian and factorisations. Measured (GNU time's maximum resident set,
-// n = 20 000 and 40 000 against n = 10, linear to 0.1 %); tests/preflight_test.cpp measures
-// them again at another n.
+// n = 20 000 and 40 000 against n = 10, linear to 0.1 %); Cli.PreflightMemoryMatchesThePeakResidentSet
+// (tests/app/cli_test.cpp) measures them again at another n.
 double bytesPerRfe(const ModelDefinition& model, const SolverOptions& solver) {
     double bytes = 0.0;
     switch (solver.method) {
