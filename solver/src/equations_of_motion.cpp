@@ -1,4 +1,5 @@
 // Assembly of the equations of motion (38): O(n) right-hand side and block Jacobian.
+#include <atomic>
 #include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
@@ -24,6 +25,8 @@ Eigen::Matrix4d shiftAlongAxis3(const Eigen::Matrix4d& A, double x3c) {
 }  // namespace
 
 Model::Model(const ModelDefinition& definition) : def_(definition), base_(definition.base) {
+    static std::atomic<std::uint64_t> instances{0};
+    instance_ = ++instances;
     if (def_.variant == Variant::Rigid) def_.n = 0;
     div_ = divideLink(def_.segments, def_.n);
     // Rayleigh βK joins the SDE dampers: both are linear in the rates with K's pattern

@@ -5,6 +5,7 @@
 // of each RFE by difference quotients of that RFE alone (exactStateJacobian).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -38,6 +39,35 @@ FrameMotion frameMotion(const BasePose& b) {
     f.velocity = f.R0.transpose() * b.A0dot.topRightCorner<3, 1>();
     f.acceleration = f.R0.transpose() * b.A0ddot.topRightCorner<3, 1>();
     return f;
+}
+
+// The last few times' base motions of one model, per thread: a collocation step evaluates the
+// right-hand side at the same three stage times in every Newton iteration (and its Jacobian at
+// one of them), and the base kinematics at t is a chain of DH transforms and their derivatives
+class BaseMotionMemo {
+public:
+    template <class Evaluate>
+    const FrameMotion& at(std::uint64_t model, double t, Evaluate evaluate) {
+        for (int k = 0; k < kSlots; ++k)
+            if (model_[k] == model && t_[k] == t) return motion_[k];
+        next_ = (next_ + 1) % kSlots;
+        model_[next_] = model;
+        t_[next_] = t;
+        motion_[next_] = evaluate(t);
+        return motion_[next_];
+    }
+
+private:
+    static constexpr int kSlots = 4;
+    std::uint64_t model_[kSlots] = {};  // 0: empty (models count from 1)
+    double t_[kSlots] = {};
+    FrameMotion motion_[kSlots];
+    int next_ = 0;
+};
+
+BaseMotionMemo& baseMotionMemo() {
+    thread_local BaseMotionMemo memo;
+    return memo;
 }
 
 Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2}; }
@@ -127,7 +157,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
     ChainState& s = chainState(n);
     readChain(div_, y, true, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
-    const FrameMotion base = frameMotion(basePose(t));
+    const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
     for (size_t k = 0; k < def_.loads.size(); ++k) {
         const int i = loadElement_[k];
@@ -171,7 +201,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
     ChainState& s = chainState(n);
     readChain(div_, y, true, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
-    const FrameMotion base = frameMotion(basePose(t));
+    const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const double alpha = def_.rayleigh.alpha;
     for (int m = 0; m < n; ++m) {
         out.diag[m].setZero();
@@ -286,13 +316,15 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
     const int n = div_.n;
     const double* qn = q + 6 * (n - 1);
     const Vec3 phi(qn[3], qn[4], qn[5]);
-    const Mat3 R = rotationOfVector(phi);
+    // one turn for both the tip's place and its angle (R = I + turn), and of the X-Y-Z angles
+    // the third alone, θ3 = atan2(−R01, R00) as eulerXyzAngles has it
+    const Mat3 turn = turnOfVector(phi);
     const Vec3 eta(0.0, 0.0, div_.length - div_.elements[n].x3c);
-    const Vec3 u = Vec3(qn[0], qn[1], qn[2]) + turnOfVector(phi) * eta;
+    const Vec3 u = Vec3(qn[0], qn[1], qn[2]) + turn * eta;
     TipDisplacement tip;
     tip.U2 = -u[0];
     tip.U3 = -u[1];
-    tip.theta = eulerXyzAngles(R)[2];
+    tip.theta = std::atan2(-(0.0 + turn(0, 1)), 1.0 + turn(0, 0));  // 0.0 + as in I + turn: a −0 stays +0
     tip.U = u[2];
     return tip;
 }

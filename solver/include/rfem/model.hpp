@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -259,6 +260,9 @@ private:
     bool hasDamping_ = false;       // any SDE damper or Rayleigh term: else L q̇ is skipped
     std::shared_ptr<const PlanarPacking> planar_;  // set in a planar view only
     int planarDofs_ = 0;
+    // names this model's definition for per-thread memos keyed by it (a copy shares it, as it
+    // shares the definition): the exact variant's base motion per time (exact_dynamics.cpp)
+    std::uint64_t instance_ = 0;
 };
 
 }  // namespace rfem
