@@ -330,30 +330,32 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
 }
 
 Energies Model::exactEnergies(double t, const double* y) const {
-    // per RFE its pose and angular velocity only (turnAndRate): an output sample needs no J⁻¹, J̇
-    const int n = div_.n;
-    ChainState& s = chainState(n);
-    s.pose[0] = {};
-    s.velocity[0] = {};
-    for (int i = 1; i <= n; ++i) {
+    // per RFE its pose and angular velocity only (turnAndRate): an output sample needs no J⁻¹, J̇;
+    // the RFEs one after the other, each SDE between the last and this one; of the base's motion
+    // Ω and the origin's velocity alone (frameMotion's expressions)
+    const BasePose b = basePose(t);
+    const Mat3 R0 = b.A0.topLeftCorner<3, 3>(), Rd = b.A0dot.topLeftCorner<3, 3>();
+    const Vec3 omega = vee(R0.transpose() * Rd);
+    const Vec3 velocity = R0.transpose() * b.A0dot.topRightCorner<3, 1>();
+    Energies e;
+    auto kinetic = [&](const RigidElement& el, const ElementPose& pose, const Vec3& v, const Vec3& w) {
+        const Vec3 x = pose.u + Vec3(0.0, 0.0, el.x3c);
+        const Vec3 vAbs = velocity + omega.cross(x) + v;  // in {0}, {r} axes
+        const Vec3 a = pose.R.transpose() * omega + w;
+        e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
+    };
+    ElementPose pose[2];  // the last RFE's and this one's; RFE 0 is the clamp
+    kinetic(div_.elements[0], pose[0], Vec3::Zero(), Vec3::Zero());
+    for (int i = 1; i <= div_.n; ++i) {
         const double* q = y + 12 * (i - 1);
         const TurnAndRate tr = turnAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
-        s.pose[i].turn = tr.turn;
-        s.pose[i].R = Mat3::Identity() + tr.turn;
-        s.pose[i].u = Vec3(q[0], q[1], q[2]);
-        s.velocity[i].v = Vec3(q[6], q[7], q[8]);
-        s.velocity[i].w = tr.omega;
+        ElementPose& now = pose[i % 2];
+        now.turn = tr.turn;
+        now.R = Mat3::Identity() + tr.turn;
+        now.u = Vec3(q[0], q[1], q[2]);
+        kinetic(div_.elements[i], now, Vec3(q[6], q[7], q[8]), tr.omega);
+        e.elastic += exactSdeEnergy(div_.springs[i - 1], pose[(i - 1) % 2], now, def_.sdeRotation);
     }
-    const FrameMotion base = frameMotion(basePose(t));
-    Energies e;
-    for (int i = 0; i <= n; ++i) {
-        const RigidElement& el = div_.elements[i];
-        const Vec3 x = s.pose[i].u + Vec3(0.0, 0.0, el.x3c);
-        const Vec3 v = base.velocity + base.omega.cross(x) + s.velocity[i].v;  // in {0}, {r} axes
-        const Vec3 a = s.pose[i].R.transpose() * base.omega + s.velocity[i].w;
-        e.kinetic += 0.5 * el.m * v.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
-    }
-    for (int i = 1; i <= n; ++i) e.elastic += exactSdeEnergy(div_.springs[i - 1], s.pose[i - 1], s.pose[i], def_.sdeRotation);
     return e;
 }
 

@@ -1,5 +1,8 @@
 #include "newton_system.hpp"
 
+#include <cmath>
+#include <utility>
+
 namespace rfem {
 namespace {
 
@@ -9,29 +12,37 @@ using Vec6 = NewtonSystem::Vec6;
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
 // (The complex matrices are factored on split parts: split_complex_block_lu.hpp.)
-inline double pivotSize(double x) { return std::abs(x); }
-
-template <class Block>
-Block inverse6(Block M) {
-    Block X = Block::Identity();
+// Row by row on contiguous rows, and M's row operations only right of the pivot column: the
+// entries left of it are never read again (X's are the same operations as on the whole rows).
+Block6 inverse6(const Block6& A) {
+    double m[6][6], x[6][6];
+    for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) {
+            m[r][c] = A(r, c);
+            x[r][c] = r == c ? 1.0 : 0.0;
+        }
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         for (int r = c + 1; r < 6; ++r)
-            if (pivotSize(M(r, c)) > pivotSize(M(pivot, c))) pivot = r;
-        if (pivot != c) {
-            M.row(c).swap(M.row(pivot));
-            X.row(c).swap(X.row(pivot));
-        }
-        const auto scale = 1.0 / M(c, c);
-        M.row(c) *= scale;
-        X.row(c) *= scale;
+            if (std::abs(m[r][c]) > std::abs(m[pivot][c])) pivot = r;
+        if (pivot != c)
+            for (int j = 0; j < 6; ++j) {
+                std::swap(m[c][j], m[pivot][j]);
+                std::swap(x[c][j], x[pivot][j]);
+            }
+        const double scale = 1.0 / m[c][c];
+        for (int j = c + 1; j < 6; ++j) m[c][j] *= scale;
+        for (int j = 0; j < 6; ++j) x[c][j] *= scale;
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
-            const auto f = M(r, c);
-            M.row(r) -= f * M.row(c);
-            X.row(r) -= f * X.row(c);
+            const double f = m[r][c];
+            for (int j = c + 1; j < 6; ++j) m[r][j] -= f * m[c][j];
+            for (int j = 0; j < 6; ++j) x[r][j] -= f * x[c][j];
         }
     }
+    Block6 X;
+    for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) X(r, c) = x[r][c];
     return X;
 }
 
