@@ -25,8 +25,12 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
     const SdeRotation measure = model.definition().sdeRotation;
     const int n = div.n;
     // per RFE 0..n: pose, J(φ), and the map of body-axis wrenches to q̈ rows
-    std::vector<ElementPose> pose(n + 1);
-    std::vector<Mat3> jr(n + 1, Mat3::Identity()), torqueToPhidd(n + 1, Mat3::Zero());
+    // per thread, so that a turn allocates nothing
+    thread_local std::vector<ElementPose> pose;
+    thread_local std::vector<Mat3> jr, torqueToPhidd;
+    pose.assign(n + 1, ElementPose{});
+    jr.assign(n + 1, Mat3::Identity());
+    torqueToPhidd.assign(n + 1, Mat3::Zero());
     for (int i = 1; i <= n; ++i) {
         const double* q = y + 12 * (i - 1);
         const RotationVectorMaps maps = rotationVectorMaps(Vec3(q[3], q[4], q[5]));
