@@ -60,20 +60,28 @@ ExactSdeWrenches exactSdeWrenches(const SpringDampingElement& sde, const Element
                                   const ElementVelocity& vl, const ElementVelocity& vp, bool withDampers,
                                   SdeRotation measure) {
     const Kinematics k = kinematics(sde, l, p, measure);
-    const Eigen::Matrix3d Einv =
-        measure == SdeRotation::EulerXyz ? eulerXyzRateMatrix(k.theta) : rightJacobianInverse(k.theta);
+    // E⁻¹ as a matrix for the Euler angles; for the rotation vector J⁻¹ by its action (no 3 × 3)
+    const bool euler = measure == SdeRotation::EulerXyz;
+    const Eigen::Matrix3d eulerInverse = euler ? eulerXyzRateMatrix(k.theta) : Eigen::Matrix3d(Eigen::Matrix3d::Zero());
+    const RightJacobianInverseAction jacobianInverse(euler ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : k.theta);
+    auto Einv = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+        return euler ? Eigen::Vector3d(eulerInverse * v) : jacobianInverse.times(v);
+    };
+    auto EinvT = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
+        return euler ? Eigen::Vector3d(eulerInverse.transpose() * v) : jacobianInverse.transposeTimes(v);
+    };
     // the stresses conjugate to θ and d
     Eigen::Vector3d rotational = vec(sde.k).cwiseProduct(k.theta);
     Eigen::Vector3d translational = vec(sde.c).cwiseProduct(k.d);
     if (withDampers) {
-        const Eigen::Vector3d thetaRate = Einv * (vp.w - k.Q.transpose() * vl.w);
+        const Eigen::Vector3d thetaRate = Einv(vp.w - k.Q.transpose() * vl.w);
         const Eigen::Vector3d dRate =
             l.R.transpose() * (vp.v - vl.v) + k.Q * vp.w.cross(k.etaP) + (k.d + k.etaL).cross(vl.w);
         rotational += vec(sde.dk).cwiseProduct(thetaRate);
         translational += vec(sde.dc).cwiseProduct(dRate);
     }
     // ∂V/∂δ_p of the rotational part is E⁻ᵀ(kθ); of δ_l, −Q E⁻ᵀ(kθ)
-    const Eigen::Vector3d tauQ = Einv.transpose() * rotational;
+    const Eigen::Vector3d tauQ = EinvT(rotational);
     const Eigen::Vector3d force = l.R * translational;  // ∂V/∂x_p
     ExactSdeWrenches w;
     w.onP.force = -force;

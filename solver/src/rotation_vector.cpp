@@ -107,6 +107,20 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
     return combination(1.0, 0.5, crossMatrix(phi), c, crossSquare(phi, t2));
 }
 
+RightJacobianInverseAction::RightJacobianInverseAction(const Eigen::Vector3d& phi) : phi_(phi), t2_(phi.squaredNorm()) {
+    const double theta = std::sqrt(t2_);
+    c_ = theta < kSeriesBelow ? inverseSeries(theta * theta)
+                              : inverseClosed(theta, theta * theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
+}
+
+Eigen::Vector3d RightJacobianInverseAction::times(const Eigen::Vector3d& v) const {
+    return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v);
+}
+
+Eigen::Vector3d RightJacobianInverseAction::transposeTimes(const Eigen::Vector3d& v) const {
+    return v - 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v);
+}
+
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
     // J̇ = −(a'θ̇) S − a Ṡ + (b'θ̇) S² + b (Ṡ S + S Ṡ) with θ̇ = φ·φ̇/θ; applied to φ̇ the Ṡ φ̇ terms vanish
     const MapCoefficients k = mapCoefficients(phi.norm());

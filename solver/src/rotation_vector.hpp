@@ -32,6 +32,20 @@ Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi);
 /// J(φ)⁻¹ (finite for |φ| < 2π).
 Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
 
+/// J(φ)⁻¹ applied to vectors without forming it: J⁻¹ v = v + φ × v / 2 + c (φ(φ·v) − |φ|² v), with
+/// c of rightJacobianInverse, and J⁻ᵀ v the same with −φ × v / 2 ([φ]×² is symmetric). Within
+/// rounding of rightJacobianInverse(φ) v (an SDE's E⁻¹ acts on two or three vectors per call).
+class RightJacobianInverseAction {
+public:
+    explicit RightJacobianInverseAction(const Eigen::Vector3d& phi);
+    Eigen::Vector3d times(const Eigen::Vector3d& v) const;
+    Eigen::Vector3d transposeTimes(const Eigen::Vector3d& v) const;
+
+private:
+    Eigen::Vector3d phi_;
+    double t2_ = 0.0, c_ = 0.0;
+};
+
 /// J̇ φ̇ = d/dt[J(φ(t))] φ̇, the velocity-product term of ω̇ = J φ̈ + J̇ φ̇.
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
 

@@ -139,6 +139,24 @@ TEST(RotationVector, TurnAndRateAreTheMapsTurnAndJTimesTheRate) {
     }
 }
 
+TEST(RotationVector, InverseJacobianActionIsTheMatrixAndItsTransposeApplied) {
+    // an SDE's E⁻¹ by its action against the matrix (itself checked above), to rounding, on both
+    // sides of the series switch and up to near 2π, where J⁻¹ grows like 1/(2π − |φ|)
+    std::mt19937 rng(43);
+    for (double angle : kAngles) {
+        for (int k = 0; k < 5; ++k) {
+            const Eigen::Vector3d phi = angle * randomUnit(rng), v = 3.0 * randomUnit(rng);
+            const Eigen::Matrix3d Jinv = rightJacobianInverse(phi);
+            const RightJacobianInverseAction action(phi);
+            const double tolerance = 1e-14 * 3.0 * Jinv.norm();
+            EXPECT_LT((action.times(v) - Jinv * v).norm(), tolerance) << angle;
+            EXPECT_LT((action.transposeTimes(v) - Jinv.transpose() * v).norm(), tolerance) << angle;
+            // and J⁻ᵀ is not J⁻¹ off φ = 0: the two differ by φ × v
+            if (angle > 0.01) EXPECT_GT((action.times(v) - action.transposeTimes(v)).norm(), 1e-3) << angle;
+        }
+    }
+}
+
 TEST(RotationVector, EulerXyzAnglesRoundTrip) {
     std::mt19937 rng(6);
     std::uniform_real_distribution<double> a(-3.1, 3.1), b(-1.5, 1.5);
