@@ -12,8 +12,8 @@ using Vec6 = NewtonSystem::Vec6;
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
 // (The complex matrices are factored on split parts: split_complex_block_lu.hpp.)
-// Row by row on contiguous rows, and M's row operations only right of the pivot column: the
-// entries left of it are never read again (X's are the same operations as on the whole rows).
+// Row by row on contiguous rows, whole rows at a time (fixed trip counts vectorise; the entries
+// of M left of the pivot column are never read again).
 Block6 inverse6(const Block6& A) {
     double m[6][6], x[6][6];
     for (int r = 0; r < 6; ++r)
@@ -31,12 +31,12 @@ Block6 inverse6(const Block6& A) {
                 std::swap(x[c][j], x[pivot][j]);
             }
         const double scale = 1.0 / m[c][c];
-        for (int j = c + 1; j < 6; ++j) m[c][j] *= scale;
+        for (int j = 0; j < 6; ++j) m[c][j] *= scale;
         for (int j = 0; j < 6; ++j) x[c][j] *= scale;
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
             const double f = m[r][c];
-            for (int j = c + 1; j < 6; ++j) m[r][j] -= f * m[c][j];
+            for (int j = 0; j < 6; ++j) m[r][j] -= f * m[c][j];
             for (int j = 0; j < 6; ++j) x[r][j] -= f * x[c][j];
         }
     }

@@ -45,7 +45,7 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
         // row c /= its pivot p: times conj(p)/|p|²; columns left of c are zero in every row but their own
         const double pr = re[c][c], pi = im[c][c], norm2 = pr * pr + pi * pi;
         const double sr = pr / norm2, si = -pi / norm2;
-        for (int j = c; j < 12; ++j) {
+        for (int j = 0; j < 12; ++j) {
             const double a = re[c][j], b = im[c][j];
             re[c][j] = a * sr - b * si;
             im[c][j] = a * si + b * sr;
@@ -53,7 +53,7 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
             const double fr = re[r][c], fi = im[r][c];
-            for (int j = c; j < 12; ++j) {
+            for (int j = 0; j < 12; ++j) {
                 const double a = re[c][j], b = im[c][j];
                 re[r][j] -= fr * a - fi * b;
                 im[r][j] -= fr * b + fi * a;

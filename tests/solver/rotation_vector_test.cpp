@@ -152,7 +152,9 @@ TEST(RotationVector, InverseJacobianActionIsTheMatrixAndItsTransposeApplied) {
             EXPECT_LT((action.times(v) - Jinv * v).norm(), tolerance) << angle;
             EXPECT_LT((action.transposeTimes(v) - Jinv.transpose() * v).norm(), tolerance) << angle;
             // and J⁻ᵀ is not J⁻¹ off φ = 0: the two differ by φ × v
-            if (angle > 0.01) EXPECT_GT((action.times(v) - action.transposeTimes(v)).norm(), 1e-3) << angle;
+            if (angle > 0.01) {
+                EXPECT_GT((action.times(v) - action.transposeTimes(v)).norm(), 1e-3) << angle;
+            }
         }
     }
 }
