@@ -21,6 +21,14 @@ Kinematics kinematics(const SpringDampingElement& sde, const ElementPose& l, con
     Kinematics k;
     k.etaL = vec(sde.etaL);
     k.etaP = vec(sde.etaP);
+    // R_l = I exactly (the clamp's, RFE 0): the products with it are copies, skipped
+    const bool lUnturned = l.turn.isZero(0.0);
+    if (measure == SdeRotation::RotationVector && lUnturned) {
+        k.theta = vectorOfTurn(p.turn);
+        k.Q = p.R;
+        k.d = p.u - l.u + p.turn * k.etaP;
+        return k;
+    }
     if (measure == SdeRotation::EulerXyz) {
         k.Q = l.R.transpose() * p.R;
         k.theta = eulerXyzAngles(k.Q);
