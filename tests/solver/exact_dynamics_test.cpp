@@ -3,6 +3,8 @@
 // periods, and agreement with the paper's nonlinear model for small deflections.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <Eigen/Geometry>
 
 #include "exact_sde.hpp"
@@ -358,6 +360,37 @@ std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
 
 INSTANTIATE_TEST_SUITE_P(Measures, ExactDynamics, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
                          measureName);
+
+TEST(ExactDynamicsBaseMotion, ModelsEvaluatedInTurnOnOneThreadKeepTheirOwnBase) {
+    // the base motion is kept per stage time and model (exact_dynamics.cpp): two models whose
+    // bases spin at different rates, their right-hand sides at the same times in turn, each as it
+    // is alone (a memo keyed by the time alone, or by the model's address, would mix them up);
+    // a copy of a model is the same model
+    ModelDefinition a = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\""}).model, b = a;
+    b.base.joints[1].profile.rate = 2.0;
+    const Model modelA(a), modelB(b), copyOfA = modelA;
+    std::vector<double> y(static_cast<size_t>(modelA.stateSize()));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    for (double& v : y) v = u(rng);
+    auto rhs = [&](const Model& m, double t) {
+        std::vector<double> out(y.size());
+        m.stateDerivative(t, y.data(), out.data());
+        return out;
+    };
+    const std::vector<double> aloneA = rhs(Model(a), 3.0), aloneB = rhs(Model(b), 3.0);
+    ASSERT_GT(std::abs(aloneA[6] - aloneB[6]), 1e-3);  // the bases differ where it shows
+    for (int round = 0; round < 3; ++round)
+        for (double t : {3.0, 3.0, 1.0}) {
+            if (t == 3.0) {
+                EXPECT_EQ(rhs(modelA, t), aloneA);
+                EXPECT_EQ(rhs(modelB, t), aloneB);
+                EXPECT_EQ(rhs(copyOfA, t), aloneA);
+            } else {
+                EXPECT_EQ(rhs(modelB, t), rhs(Model(b), t));
+            }
+        }
+}
 
 TEST(ExactDynamicsScene, RotationVectorIsTheDefaultMeasure) {
     EXPECT_EQ(loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\""}).model.sdeRotation,
