@@ -5,6 +5,7 @@
 // of each RFE by difference quotients of that RFE alone (exactStateJacobian).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -38,6 +39,35 @@ FrameMotion frameMotion(const BasePose& b) {
     f.velocity = f.R0.transpose() * b.A0dot.topRightCorner<3, 1>();
     f.acceleration = f.R0.transpose() * b.A0ddot.topRightCorner<3, 1>();
     return f;
+}
+
+// The last few times' base motions of one model, per thread: a collocation step evaluates the
+// right-hand side at the same three stage times in every Newton iteration (and its Jacobian at
+// one of them), and the base kinematics at t is a chain of DH transforms and their derivatives
+class BaseMotionMemo {
+public:
+    template <class Evaluate>
+    const FrameMotion& at(std::uint64_t model, double t, Evaluate evaluate) {
+        for (int k = 0; k < kSlots; ++k)
+            if (model_[k] == model && t_[k] == t) return motion_[k];
+        next_ = (next_ + 1) % kSlots;
+        model_[next_] = model;
+        t_[next_] = t;
+        motion_[next_] = evaluate(t);
+        return motion_[next_];
+    }
+
+private:
+    static constexpr int kSlots = 4;
+    std::uint64_t model_[kSlots] = {};  // 0: empty (models count from 1)
+    double t_[kSlots] = {};
+    FrameMotion motion_[kSlots];
+    int next_ = 0;
+};
+
+BaseMotionMemo& baseMotionMemo() {
+    thread_local BaseMotionMemo memo;
+    return memo;
 }
 
 Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2}; }
@@ -127,7 +157,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
     ChainState& s = chainState(n);
     readChain(div_, y, true, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
-    const FrameMotion base = frameMotion(basePose(t));
+    const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
     for (size_t k = 0; k < def_.loads.size(); ++k) {
         const int i = loadElement_[k];
@@ -171,7 +201,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
     ChainState& s = chainState(n);
     readChain(div_, y, true, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
-    const FrameMotion base = frameMotion(basePose(t));
+    const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const double alpha = def_.rayleigh.alpha;
     for (int m = 0; m < n; ++m) {
         out.diag[m].setZero();
@@ -286,42 +316,46 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
     const int n = div_.n;
     const double* qn = q + 6 * (n - 1);
     const Vec3 phi(qn[3], qn[4], qn[5]);
-    const Mat3 R = rotationOfVector(phi);
+    // one turn for both the tip's place and its angle (R = I + turn), and of the X-Y-Z angles
+    // the third alone, θ3 = atan2(−R01, R00) as eulerXyzAngles has it
+    const Mat3 turn = turnOfVector(phi);
     const Vec3 eta(0.0, 0.0, div_.length - div_.elements[n].x3c);
-    const Vec3 u = Vec3(qn[0], qn[1], qn[2]) + turnOfVector(phi) * eta;
+    const Vec3 u = Vec3(qn[0], qn[1], qn[2]) + turn * eta;
     TipDisplacement tip;
     tip.U2 = -u[0];
     tip.U3 = -u[1];
-    tip.theta = eulerXyzAngles(R)[2];
+    tip.theta = std::atan2(-(0.0 + turn(0, 1)), 1.0 + turn(0, 0));  // 0.0 + as in I + turn: a −0 stays +0
     tip.U = u[2];
     return tip;
 }
 
 Energies Model::exactEnergies(double t, const double* y) const {
-    // per RFE its pose and angular velocity only (turnAndRate): an output sample needs no J⁻¹, J̇
-    const int n = div_.n;
-    ChainState& s = chainState(n);
-    s.pose[0] = {};
-    s.velocity[0] = {};
-    for (int i = 1; i <= n; ++i) {
+    // per RFE its pose and angular velocity only (turnAndRate): an output sample needs no J⁻¹, J̇;
+    // the RFEs one after the other, each SDE between the last and this one; of the base's motion
+    // Ω and the origin's velocity alone (frameMotion's expressions)
+    const BasePose b = basePose(t);
+    const Mat3 R0 = b.A0.topLeftCorner<3, 3>(), Rd = b.A0dot.topLeftCorner<3, 3>();
+    const Vec3 omega = vee(R0.transpose() * Rd);
+    const Vec3 velocity = R0.transpose() * b.A0dot.topRightCorner<3, 1>();
+    Energies e;
+    auto kinetic = [&](const RigidElement& el, const ElementPose& pose, const Vec3& v, const Vec3& w) {
+        const Vec3 x = pose.u + Vec3(0.0, 0.0, el.x3c);
+        const Vec3 vAbs = velocity + omega.cross(x) + v;  // in {0}, {r} axes
+        const Vec3 a = pose.R.transpose() * omega + w;
+        e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
+    };
+    ElementPose pose[2];  // the last RFE's and this one's; RFE 0 is the clamp
+    kinetic(div_.elements[0], pose[0], Vec3::Zero(), Vec3::Zero());
+    for (int i = 1; i <= div_.n; ++i) {
         const double* q = y + 12 * (i - 1);
         const TurnAndRate tr = turnAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
-        s.pose[i].turn = tr.turn;
-        s.pose[i].R = Mat3::Identity() + tr.turn;
-        s.pose[i].u = Vec3(q[0], q[1], q[2]);
-        s.velocity[i].v = Vec3(q[6], q[7], q[8]);
-        s.velocity[i].w = tr.omega;
+        ElementPose& now = pose[i % 2];
+        now.turn = tr.turn;
+        now.R = Mat3::Identity() + tr.turn;
+        now.u = Vec3(q[0], q[1], q[2]);
+        kinetic(div_.elements[i], now, Vec3(q[6], q[7], q[8]), tr.omega);
+        e.elastic += exactSdeEnergy(div_.springs[i - 1], pose[(i - 1) % 2], now, def_.sdeRotation);
     }
-    const FrameMotion base = frameMotion(basePose(t));
-    Energies e;
-    for (int i = 0; i <= n; ++i) {
-        const RigidElement& el = div_.elements[i];
-        const Vec3 x = s.pose[i].u + Vec3(0.0, 0.0, el.x3c);
-        const Vec3 v = base.velocity + base.omega.cross(x) + s.velocity[i].v;  // in {0}, {r} axes
-        const Vec3 a = s.pose[i].R.transpose() * base.omega + s.velocity[i].w;
-        e.kinetic += 0.5 * el.m * v.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
-    }
-    for (int i = 1; i <= n; ++i) e.elastic += exactSdeEnergy(div_.springs[i - 1], s.pose[i - 1], s.pose[i], def_.sdeRotation);
     return e;
 }
 
