@@ -55,7 +55,7 @@ endif()
 if(TARGET rfem_plot)
   rfem_test(log_axis_test LIBS rfem_plot)
   if(RFEM_TEST_GL AND RFEM_TEST_TIMED)  # it renders the charts and times CPU budgets
-    rfem_test(bench_cli_test LIBS rfem_headless LABELS gl timed)
+    rfem_test(bench_cli_test LIBS rfem_headless rfem_studies LABELS gl timed)
     add_dependencies(bench_cli_test rfem)
   endif()
 endif()

@@ -15,42 +15,23 @@
 #include "render/png_image.hpp"
 #include "render/png_text.hpp"
 #include "cli_process.hpp"
+#include "rfem/studies/sweep_csv.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
+using rfem::studies::csvFields;
+using rfem::test::fileText;
 using rfem::test::Process;
-
-// CSV fields of one line; quoted fields may hold commas and doubled quotes.
-std::vector<std::string> csvFields(const std::string& line) {
-    std::vector<std::string> fields(1);
-    bool inQuotes = false;
-    for (size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (c == '"' && inQuotes && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
-        else if (c == '"') inQuotes = !inQuotes;
-        else if (c == ',' && !inQuotes) fields.emplace_back();
-        else fields.back() += c;
-    }
-    return fields;
-}
+using rfem::test::shellQuoted;
 
 // Rows of the CSV as column name -> field; the `#` comment lines (the provenance) before the
 // header go to `comments`.
 std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p, std::vector<std::string>& header,
                                                         std::vector<std::string>* comments = nullptr) {
-    std::istringstream in(readFile(p));
+    std::istringstream in(fileText(p));
     std::string line;
     while (std::getline(in, line) && !line.empty() && line[0] == '#')
         if (comments) comments->push_back(line);
@@ -68,12 +49,12 @@ std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p, std::
 
 class BenchCli : public rfem::test::RfemCliTest {
 protected:
-    std::string spinup() const { return quoted(rfem::test::scenePath("spinup.toml")); }
+    std::string spinup() const { return shellQuoted(rfem::test::scenePath("spinup.toml")); }
     fs::path out() const { return dir_ / "bench"; }
 };
 
 TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
-    const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) +
+    const Process p = rfem("bench " + spinup() + " -o " + shellQuoted(out().string()) +
                            " --n 3 --methods rk4,newmark,arkode-dirk --set time.end=1 -q");
     ASSERT_EQ(p.status, 0) << p.err << p.out;
     std::vector<std::string> header, comments;
@@ -113,7 +94,7 @@ TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
         EXPECT_GT(image.height, 600) << png;
         // the same provenance in its text chunks (CRCs checked as they are read)
         std::map<std::string, std::string> text;
-        for (const auto& [key, value] : rfem::render::readPngText(readFile(out() / png))) text[key] = value;
+        for (const auto& [key, value] : rfem::render::readPngText(fileText(out() / png))) text[key] = value;
         EXPECT_EQ("# " + text["Software"], comments[0]) << png;
         EXPECT_EQ(text["rfem:scene"], rfem::test::scenePath("spinup.toml")) << png;
         EXPECT_EQ(text["rfem:scene-sha256"], sha) << png;
@@ -127,7 +108,7 @@ TEST_F(BenchCli, SmallStudyWritesTheCsvAndBothCharts) {
 
 TEST_F(BenchCli, RunsOverTheCpuBudgetAreCancelledAsTimeout) {
     // dopri5 is stability-limited: 30 s of the spin-up take far more than 0.05 s of CPU
-    const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) +
+    const Process p = rfem("bench " + spinup() + " -o " + shellQuoted(out().string()) +
                            " --n 3 --methods dopri5 --budget 0.05 -q");
     ASSERT_EQ(p.status, 0) << p.err << p.out;
     std::vector<std::string> header;
@@ -149,12 +130,12 @@ TEST_F(BenchCli, BadInputExits2WithAClearMessage) {
         {"--set beam.nn=3", "beam.nn"},
     };
     for (const Case& c : cases) {
-        const Process p = rfem("bench " + spinup() + " -o " + quoted(out().string()) + " " + c.args);
+        const Process p = rfem("bench " + spinup() + " -o " + shellQuoted(out().string()) + " " + c.args);
         EXPECT_EQ(p.status, 2) << c.args;
         EXPECT_NE(p.err.find(c.expected), std::string::npos) << c.args << ": " << p.err;
         EXPECT_FALSE(fs::exists(out() / "work_precision.csv")) << c.args;
     }
-    const Process missing = rfem("bench /nonexistent/scene.toml -o " + quoted(out().string()));
+    const Process missing = rfem("bench /nonexistent/scene.toml -o " + shellQuoted(out().string()));
     EXPECT_EQ(missing.status, 2);
     EXPECT_NE(missing.err.find("/nonexistent/scene.toml"), std::string::npos) << missing.err;
 }
