@@ -105,6 +105,18 @@ inline Eigen::VectorXd massVector(const Model& model) {
 
 /// The equations linearised about a state y at time t: M δq̈ + damping δq̇ + stiffness δq = 0,
 /// with stiffness = C + ∂(K q + Ω)/∂q and damping = B + L, read off the model's Jacobian.
+/// A block-tridiagonal Jacobian (12 × 12 blocks) as one dense matrix.
+inline Eigen::MatrixXd denseJacobian(const BlockJacobian& J) {
+    const int blocks = static_cast<int>(J.diag.size());
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(12 * blocks, 12 * blocks);
+    for (int i = 0; i < blocks; ++i) {
+        D.block<12, 12>(12 * i, 12 * i) = J.diag[i];
+        if (i > 0) D.block<12, 12>(12 * i, 12 * (i - 1)) = J.lower[i];
+        if (i + 1 < blocks) D.block<12, 12>(12 * i, 12 * (i + 1)) = J.upper[i];
+    }
+    return D;
+}
+
 struct Linearisation {
     Eigen::VectorXd M;
     Eigen::MatrixXd stiffness, damping;
@@ -117,12 +129,7 @@ inline Linearisation linearise(const Model& model, double t, const Eigen::Vector
     const int n = model.rfeCount();
     Linearisation lin;
     lin.M = massVector(model);
-    lin.stateMatrix = Eigen::MatrixXd::Zero(12 * n, 12 * n);
-    for (int i = 0; i < n; ++i) {
-        lin.stateMatrix.block<12, 12>(12 * i, 12 * i) = bj.diag[i];
-        if (i > 0) lin.stateMatrix.block<12, 12>(12 * i, 12 * (i - 1)) = bj.lower[i];
-        if (i + 1 < n) lin.stateMatrix.block<12, 12>(12 * i, 12 * (i + 1)) = bj.upper[i];
-    }
+    lin.stateMatrix = denseJacobian(bj);
     lin.stiffness.resize(6 * n, 6 * n);
     lin.damping.resize(6 * n, 6 * n);
     for (int i = 0; i < n; ++i)

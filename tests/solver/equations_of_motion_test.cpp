@@ -18,14 +18,7 @@ Eigen::VectorXd randomState(const Model& model, std::mt19937& rng, double scale)
 Eigen::MatrixXd denseJacobian(const Model& model, double t, const Eigen::VectorXd& y) {
     BlockJacobian bj;
     model.stateJacobian(t, y.data(), bj);
-    const int n = model.rfeCount();
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(12 * n, 12 * n);
-    for (int i = 0; i < n; ++i) {
-        J.block<12, 12>(12 * i, 12 * i) = bj.diag[i];
-        if (i > 0) J.block<12, 12>(12 * i, 12 * (i - 1)) = bj.lower[i];
-        if (i + 1 < n) J.block<12, 12>(12 * i, 12 * (i + 1)) = bj.upper[i];
-    }
-    return J;
+    return test::denseJacobian(bj);
 }
 
 class JacobianTest : public ::testing::TestWithParam<const char*> {};

@@ -45,17 +45,6 @@ Model exactLink(const JacobianCase& c, int n) {
     return Model(def);
 }
 
-Eigen::MatrixXd dense(const BlockJacobian& J) {
-    const int n = static_cast<int>(J.diag.size());
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(12 * n, 12 * n);
-    for (int i = 0; i < n; ++i) {
-        D.block<12, 12>(12 * i, 12 * i) = J.diag[i];
-        if (i > 0) D.block<12, 12>(12 * i, 12 * (i - 1)) = J.lower[i];
-        if (i + 1 < n) D.block<12, 12>(12 * i, 12 * (i + 1)) = J.upper[i];
-    }
-    return D;
-}
-
 // column j of ∂ẏ/∂y by central differences at h and h/2, extrapolated: error O(h⁴)
 Eigen::MatrixXd differenceQuotients(const Model& model, double t, const Eigen::VectorXd& y) {
     const int N = model.stateSize();
@@ -116,7 +105,7 @@ TEST_P(ExactJacobian, MatchesDifferenceQuotientsAtLargeRotations) {
         J.lower = J.diag;
         J.upper = J.diag;
         model.stateJacobian(t, y.data(), J);
-        const Eigen::MatrixXd A = dense(J), D = differenceQuotients(model, t, y);
+        const Eigen::MatrixXd A = test::denseJacobian(J), D = differenceQuotients(model, t, y);
         for (int r = 0; r < N; ++r) {
             const double scale = D.row(r).cwiseAbs().maxCoeff();
             ASSERT_GT(scale, 0.0) << "row " << r;

@@ -46,17 +46,6 @@ Eigen::VectorXd consistentState(const Model& model, const std::vector<Eigen::Vec
     return y;
 }
 
-Eigen::MatrixXd dense(const BlockJacobian& J) {
-    const int n = static_cast<int>(J.diag.size());
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(12 * n, 12 * n);
-    for (int i = 0; i < n; ++i) {
-        D.block<12, 12>(12 * i, 12 * i) = J.diag[i];
-        if (i > 0) D.block<12, 12>(12 * i, 12 * (i - 1)) = J.lower[i];
-        if (i + 1 < n) D.block<12, 12>(12 * i, 12 * (i + 1)) = J.upper[i];
-    }
-    return D;
-}
-
 BlockJacobian zeroJacobian(int n) {
     BlockJacobian J;
     J.lower.assign(n, Eigen::Matrix<double, 12, 12>::Zero());
@@ -84,12 +73,12 @@ TEST_P(SpringTangent, CarriesTheJacobiansChangeAsTheElementsTurn) {
     BlockJacobian t = zeroJacobian(n);
     addExactSpringTangent(model, yB.data(), 1.0, t);
     addExactSpringTangent(model, yA.data(), -1.0, t);
-    const Eigen::MatrixXd change = dense(jB) - dense(jA);
-    const double missed = (change - dense(t)).norm() / change.norm();
+    const Eigen::MatrixXd change = test::denseJacobian(jB) - test::denseJacobian(jA);
+    const double missed = (change - test::denseJacobian(t)).norm() / change.norm();
     // measured 0.6 %: the soft terms (stresses times second derivatives, the rigid-body terms)
     EXPECT_LT(missed, 0.02);
     // a turn of 0.02 rad changes the Jacobian by a good part of itself (frozen, it misses that)
-    EXPECT_GT(change.norm(), 0.01 * dense(jA).norm());
+    EXPECT_GT(change.norm(), 0.01 * test::denseJacobian(jA).norm());
 }
 
 // The dampers' forces are exactly −Bᵀ diag(c_d, k_d) B q̇ (their rates are B q̇), so T's q̇ columns
@@ -113,10 +102,10 @@ TEST_P(SpringTangent, CarriesTheDampersVelocityColumnsExactly) {
     addExactSpringTangent(undamped, y.data(), 1.0, tu);
     Eigen::MatrixXd rateColumns = Eigen::MatrixXd::Zero(12 * n, 12 * n);  // selects the q̇ columns
     for (int i = 0; i < n; ++i) rateColumns.block<6, 6>(12 * i + 6, 12 * i + 6).setIdentity();
-    const Eigen::MatrixXd change = (dense(jd) - dense(ju)) * rateColumns;
-    ASSERT_GT(change.norm(), 1e-3 * dense(jd).norm());
-    EXPECT_LT(((dense(td) - dense(tu)) * rateColumns - change).norm(), 1e-9 * change.norm());
-    EXPECT_EQ((dense(tu) * rateColumns).norm(), 0.0);
+    const Eigen::MatrixXd change = (test::denseJacobian(jd) - test::denseJacobian(ju)) * rateColumns;
+    ASSERT_GT(change.norm(), 1e-3 * test::denseJacobian(jd).norm());
+    EXPECT_LT(((test::denseJacobian(td) - test::denseJacobian(tu)) * rateColumns - change).norm(), 1e-9 * change.norm());
+    EXPECT_EQ((test::denseJacobian(tu) * rateColumns).norm(), 0.0);
 }
 
 std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {

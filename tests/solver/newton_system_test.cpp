@@ -53,12 +53,7 @@ TEST(NewtonSystem, PlanarViewsThreeByThreeBlocksMatchDenseSolves) {
         view.stateJacobian(3.0, y.data(), J);
         ASSERT_EQ(J.rfesPerBlock, 2);
         const int blocks = static_cast<int>(J.diag.size()), size = 12 * blocks;
-        Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(size, size);
-        for (int i = 0; i < blocks; ++i) {
-            dense.block<12, 12>(12 * i, 12 * i) = J.diag[i];
-            if (i > 0) dense.block<12, 12>(12 * i, 12 * (i - 1)) = J.lower[i];
-            if (i + 1 < blocks) dense.block<12, 12>(12 * i, 12 * (i + 1)) = J.upper[i];
-        }
+        const Eigen::MatrixXd dense = test::denseJacobian(J);
         // S = I − c1 D − c2 A on the q̈ rows (6 per block, in the reduced vectors' order)
         Eigen::MatrixXd A(6 * blocks, 6 * blocks), D(6 * blocks, 6 * blocks);
         for (int i = 0; i < blocks; ++i)
