@@ -1,8 +1,10 @@
-// Convergence in n of the exact variant on WII (a long test: ctest label "long", ~5 s).
+// Convergence in n of the exact variant on WII (a long test: ctest label "long", ~5 s), and the
+// largest radau5 step that keeps it within 1e-5 m of a tight run.
 // The rotation-vector measure is second order in every trace; the euler-xyz measure converges
 // to the same limit, at first order in the traces twist couples into (U3, θ).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -86,6 +88,34 @@ TEST(LongExactConvergence, BothMeasuresHaveTheSameLimitEulerAnglesAtFirstOrder) 
         previous = d;
     }
     EXPECT_LT(previous[1], 0.02);  // U3 at n = 96: measured 1.0e-2
+}
+
+// The step of the README's speed table (issue 14) and of spinup.toml's comment: exact radau5 at
+// dt 90 ms, the scene's tolerances, keeps U2, U3 and U within 1e-5 m of a tight exact run over
+// the whole 30 s (measured 8.3e-6 m in U2), where dt 100 ms does not (1.35e-5 m).
+TEST(LongExactStep, Radau5At90MsStaysWithinTenMicronsOfATightRun) {
+    const auto run = [](const std::vector<std::string>& settings) {
+        std::vector<std::string> overrides{"model.variant=\"exact\"", "solver.method=\"radau5\""};
+        overrides.insert(overrides.end(), settings.begin(), settings.end());
+        const Scene scene = loadScene(test::scenePath("spinup.toml"), overrides);
+        const RunResult r = integrate(Model(scene.model), scene.solver, scene.time);
+        EXPECT_EQ(r.status, RunStatus::Ok) << r.message;
+        return r;
+    };
+    const RunResult tight = run({"solver.dt=0.0025", "solver.rtol=1e-11", "solver.atol=1e-13"});
+    const auto tipError = [&](const RunResult& r) {
+        EXPECT_EQ(r.samples.size(), tight.samples.size());
+        double worst = 0.0;
+        for (size_t k = 0; k < std::min(r.samples.size(), tight.samples.size()); ++k) {
+            const TipDisplacement &a = r.samples[k].tip, &b = tight.samples[k].tip;
+            worst = std::max({worst, std::abs(a.U2 - b.U2), std::abs(a.U3 - b.U3), std::abs(a.U - b.U)});
+        }
+        return worst;
+    };
+    const double at90 = tipError(run({"solver.dt=0.09"})), at100 = tipError(run({"solver.dt=0.1"}));
+    std::printf("exact radau5: max tip error %.3e m at dt 90 ms, %.3e m at dt 100 ms\n", at90, at100);
+    EXPECT_LT(at90, 1e-5);
+    EXPECT_GT(at100, 1e-5);
 }
 
 }  // namespace
