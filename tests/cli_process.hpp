@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,10 +20,20 @@ struct Process {
     int status = -1;  ///< The exit status; -1 if killed by a signal or not started.
     std::string out;  ///< Standard output (with standard error, for runMerged).
     std::string err;  ///< Standard error.
+    double seconds = 0.0;  ///< Wall time of the run [s] (runCaptured).
 };
 
-/// 's' for the shell (file names here hold no single quote).
-inline std::string shellQuoted(const std::string& s) { return "'" + s + "'"; }
+/// `text` as one word of sh: in single quotes, with each ' written as '\''.
+inline std::string shellQuoted(const std::string& text) {
+    std::string quoted = "'";
+    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+inline bool fileExists(const std::filesystem::path& path) {
+    std::error_code ignored;
+    return std::filesystem::exists(path, ignored);
+}
 
 inline std::string fileText(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -36,7 +47,9 @@ inline std::string fileText(const std::filesystem::path& path) {
 inline Process runCaptured(const std::string& command, const std::filesystem::path& scratch) {
     const std::string out = scratch.string() + ".stdout", err = scratch.string() + ".stderr";
     Process p;
+    const auto start = std::chrono::steady_clock::now();
     const int raw = std::system((command + " > " + shellQuoted(out) + " 2> " + shellQuoted(err)).c_str());
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     p.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     p.out = fileText(out), p.err = fileText(err);
     std::error_code ignored;

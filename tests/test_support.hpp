@@ -1,17 +1,42 @@
 // Shared helpers of the tests: the paper's link, random rigid motions, finite differences.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <random>
 #include <stdexcept>
 #include <string>
 
 #include "rfem/analysis.hpp"
+#include "rfem/integrators.hpp"
 #include "rfem/model.hpp"
 #include "rfem/scene.hpp"
 
 namespace rfem::test {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// The peaks of |U2|, |U3|, |θ| and |U| over a run's samples [m, m, rad, m].
+struct Peaks {
+    double U2 = 0, U3 = 0, theta = 0, U = 0;
+};
+inline Peaks peaksOf(const RunResult& r) {
+    Peaks p;
+    for (const Sample& s : r.samples) {
+        p.U2 = std::max(p.U2, std::abs(s.tip.U2)), p.U3 = std::max(p.U3, std::abs(s.tip.U3));
+        p.theta = std::max(p.theta, std::abs(s.tip.theta)), p.U = std::max(p.U, std::abs(s.tip.U));
+    }
+    return p;
+}
+
+/// The test names of a suite instantiated over the two SDE rotation measures.
+inline std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
+    return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
+}
 
 /// The method of a scene spelling ("rk4"); throws for an unknown one.
 inline Method methodNamed(const std::string& name) {

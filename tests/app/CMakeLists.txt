@@ -4,12 +4,10 @@ if(TARGET rfem)  # the command line end to end; absent with RFEM_BUILD_APP=OFF
   rfem_test(real_time_ratio_test LIBS rfem_cli)  # the run summary's speed in words
   # long: the modal truncation report (two stiff DOPRI5 runs); timed: the memory estimate against
   # the peak resident set (a measurement, which ASan inflates)
-  rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$" TIMED "^Cli\\.PreflightMemoryMatchesThePeakResidentSet$")
-  add_dependencies(cli_test rfem)
-  rfem_test(advise_cli_test)  # rfem advise end to end, and the run's adequacy warnings
-  add_dependencies(advise_cli_test rfem)
-  rfem_test(static_cli_test)  # solver.method = "static" end to end
-  add_dependencies(static_cli_test rfem)
+  rfem_test(cli_test LONG "^Cli\\.ModalRunReportsItsTruncationError$" TIMED "^Cli\\.PreflightMemoryMatchesThePeakResidentSet$"
+            DEPENDS rfem)
+  rfem_test(advise_cli_test DEPENDS rfem)  # rfem advise end to end, and the run's adequacy warnings
+  rfem_test(static_cli_test DEPENDS rfem)  # solver.method = "static" end to end
 endif()
 
 if(TARGET rfem_draw)  # the app's libraries; absent with RFEM_BUILD_APP=OFF
@@ -26,27 +24,23 @@ endif()
 if(TARGET rfem_draw AND RFEM_TEST_GL)
   # Rendering: run under OSMesa, so they pass with DISPLAY unset.
   rfem_test(renderer_test LIBS rfem_renderer rfem_headless LABELS gl)
-  rfem_test(snapshot_scene_test LIBS rfem_offscreen LABELS gl TIMED "^SnapshotPerformance\\.")
-  target_compile_definitions(snapshot_scene_test PRIVATE RFEM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-  add_dependencies(snapshot_scene_test rfem)
-  rfem_test(snapshot_cli_test LIBS rfem_headless LABELS gl)
+  rfem_test(snapshot_scene_test LIBS rfem_offscreen LABELS gl TIMED "^SnapshotPerformance\\."
+            DEFINITIONS RFEM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden" DEPENDS rfem)
+  rfem_test(snapshot_cli_test LIBS rfem_headless LABELS gl DEPENDS rfem)
   # the work-precision chart by its pixels: legend, floor, predicted instability, caption
   rfem_test(bench_charts_test LIBS rfem_bench_charts LABELS gl)
-  add_dependencies(snapshot_cli_test rfem)
-  rfem_test(snapshot_video_test LIBS rfem_headless LABELS gl)  # --video through ffmpeg (skips without it)
-  add_dependencies(snapshot_video_test rfem)
+  rfem_test(snapshot_video_test LIBS rfem_headless LABELS gl DEPENDS rfem)  # --video through ffmpeg (skips without it)
 endif()
 
 # rfem sweep end to end: rows against single runs, bad specs, MPI ranks against one thread (it
 # draws its chart: gl)
 if(TARGET rfem AND RFEM_TEST_GL)
-  rfem_test(sweep_cli_test LIBS rfem_studies LABELS gl)
-  add_dependencies(sweep_cli_test rfem)
+  set(sweep_mpi "")
   if(RFEM_SWEEP_WITH_MPI)
-    target_compile_definitions(sweep_cli_test PRIVATE RFEM_SWEEP_MPI)
+    set(sweep_mpi RFEM_SWEEP_MPI)
   endif()
-  rfem_test(verify_cli_test LABELS gl)  # rfem verify: its chart is rendered offscreen
-  add_dependencies(verify_cli_test rfem)
+  rfem_test(sweep_cli_test LIBS rfem_studies LABELS gl DEFINITIONS ${sweep_mpi} DEPENDS rfem)
+  rfem_test(verify_cli_test LABELS gl DEPENDS rfem)  # rfem verify: its chart is rendered offscreen
 endif()
 
 # The CSV and its number formatting (the app's output library).
@@ -55,7 +49,6 @@ endif()
 if(TARGET rfem_plot)
   rfem_test(log_axis_test LIBS rfem_plot)
   if(RFEM_TEST_GL AND RFEM_TEST_TIMED)  # it renders the charts and times CPU budgets
-    rfem_test(bench_cli_test LIBS rfem_headless rfem_studies LABELS gl timed)
-    add_dependencies(bench_cli_test rfem)
+    rfem_test(bench_cli_test LIBS rfem_headless rfem_studies LABELS gl timed DEPENDS rfem)
   endif()
 endif()

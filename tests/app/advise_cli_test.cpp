@@ -21,12 +21,7 @@ namespace fs = std::filesystem;
 
 using rfem::test::Process;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using rfem::test::fileText;
 
 class AdviseCli : public rfem::test::RfemCliTest {
 protected:
@@ -60,7 +55,7 @@ TEST_F(AdviseCli, WritesTheRecommendedSceneWithItsReasonsAndTheUsersComments) {
     ASSERT_EQ(p.status, 0) << p.out << p.err;
     for (const char* part : {"as given:", "recommended:", "predicted total", "CPU of one run", "speed-up", "reasoning"})
         EXPECT_NE(p.out.find(part), std::string::npos) << part << "\n" << p.out;
-    const std::string text = readFile(rec);
+    const std::string text = fileText(rec);
     EXPECT_NE(text.find("# WII — spin-up"), std::string::npos) << "the user's comments are kept";
     EXPECT_NE(text.find("# rfem advise: "), std::string::npos) << text;
     // it reads back, and with the time of the probes it is the recommendation

@@ -19,35 +19,20 @@
 #include "rfem/model.hpp"
 #include "rfem/analysis.hpp"
 #include "rfem/scene.hpp"
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using rfem::test::fileText, rfem::test::Process, rfem::test::shellQuoted;
 
 void writeFile(const fs::path& p, const std::string& text) {
     std::ofstream out(p, std::ios::binary);
     out << text;
 }
 
-std::string shellQuoted(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-struct Process {
-    int status = -1;  // exit status, or -1 if the process did not exit normally
-    std::string out, err;
-    double seconds = 0.0;
-};
 
 // A CSV of traces: provenance comments, header, numeric rows, and comment lines (starting with '#').
 struct Csv {
@@ -109,20 +94,7 @@ protected:
 
     // Runs `rfem ARGS` with stdout and stderr captured (in files beside, not inside, the work dir).
     Process rfem(const std::string& args) const {
-        const fs::path out = dir_.string() + ".stdout", err = dir_.string() + ".stderr";
-        const std::string command = shellQuoted(RFEM_BINARY) + " " + args + " > " + shellQuoted(out.string()) +
-                                    " 2> " + shellQuoted(err.string());
-        Process r;
-        const auto start = std::chrono::steady_clock::now();
-        const int raw = std::system(command.c_str());
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        r.out = readFile(out);
-        r.err = readFile(err);
-        std::error_code ignored;
-        fs::remove(out, ignored);
-        fs::remove(err, ignored);
-        return r;
+        return rfem::test::runCaptured(shellQuoted(RFEM_BINARY) + " " + args, dir_);
     }
 
     static std::string scene(const std::string& name) { return shellQuoted(rfem::test::scenePath(name)); }
@@ -164,7 +136,7 @@ TEST_P(CliScene, RunWritesWellFormedTraces) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("status    ok, t = 0.5 of 0.5 s"), std::string::npos) << r.out;
     ASSERT_TRUE(fs::exists(path("out.csv")));
-    expectCompleteTraces(parseCsv(readFile(path("out.csv"))), 0.5, 0.01);
+    expectCompleteTraces(parseCsv(fileText(path("out.csv"))), 0.5, 0.01);
     EXPECT_EQ(files(), std::vector<std::string>{"out.csv"});  // no temporary left behind
 }
 
@@ -183,7 +155,7 @@ TEST_F(Cli, RunCsvRecordsItsProvenance) {
                            " --set beam.n=12 --set 'time.end = 0.2'");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("\noverrides beam.n = 12; time.end = 0.2\n"), std::string::npos) << r.out;
-    const Csv csv = parseCsv(readFile(path("out.csv")));
+    const Csv csv = parseCsv(fileText(path("out.csv")));
     expectCompleteTraces(csv, 0.2, 0.01);
     ASSERT_GE(csv.provenance.size(), 5u);
     EXPECT_EQ(csv.provenance[0].rfind("# rfem 0.", 0), 0u) << csv.provenance[0];
@@ -222,7 +194,7 @@ TEST_F(Cli, BeamNOverrideChangesTheRun) {
     ASSERT_EQ(r12.status, 0) << r12.err;
     EXPECT_NE(r6.out.find("n = 6 (36 DOFs)"), std::string::npos) << r6.out;
     EXPECT_NE(r12.out.find("n = 12 (72 DOFs)"), std::string::npos) << r12.out;
-    const Csv c6 = parseCsv(readFile(path("n6.csv"))), c12 = parseCsv(readFile(path("n12.csv")));
+    const Csv c6 = parseCsv(fileText(path("n6.csv"))), c12 = parseCsv(fileText(path("n12.csv")));
     expectCompleteTraces(c12, 0.5, 0.01);
     ASSERT_EQ(c6.rows.size(), c12.rows.size());
     // Same maneuver, finer division: close but not identical tip traces.
@@ -264,13 +236,13 @@ TEST_F(Cli, BadKeyLeavesExistingOutputUntouched) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("solver.rtol"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("(0, 1)"), std::string::npos) << r.err;
-    EXPECT_EQ(readFile(path("out.csv")), previous);
+    EXPECT_EQ(fileText(path("out.csv")), previous);
     EXPECT_EQ(files(), std::vector<std::string>{"out.csv"});
 }
 
 // An error inside a scene file exits 2 and names file, line and key on stderr.
 TEST_F(Cli, BadSceneFileNamesFileLineAndKey) {
-    std::string text = readFile(rfem::test::scenePath("spinup.toml"));
+    std::string text = fileText(rfem::test::scenePath("spinup.toml"));
     const size_t at = text.find("\ndt = 0.05") + 1;  // the [solver] table's dt
     ASSERT_NE(at, std::string::npos + 1);
     text.replace(at, 9, "dt = 0.05\njacobian = \"numerical\"");
@@ -396,7 +368,7 @@ TEST_F(Cli, LinearSpinupDivergesWithPartialTraces) {
     EXPECT_NE(r.out.find("status    diverged"), std::string::npos) << r.out;
 
     ASSERT_TRUE(fs::exists(path("out.csv")));
-    const Csv csv = parseCsv(readFile(path("out.csv")));
+    const Csv csv = parseCsv(fileText(path("out.csv")));
     EXPECT_EQ(csv.header.rfind("t,U2,U3,theta,U", 0), 0u);
     EXPECT_TRUE(csv.wellFormed);
     ASSERT_EQ(csv.comments.size(), 1u);
@@ -452,7 +424,7 @@ TEST_F(Cli, PreflightDryRunMatchesTheRun) {
         EXPECT_TRUE(files().empty());
         const Process run = rfem("run " + scene("spinup.toml") + " -o " + quotedPath("out.csv") + settings);
         ASSERT_EQ(run.status, 0) << run.err;
-        const std::string text = readFile(path("out.csv"));
+        const std::string text = fileText(path("out.csv"));
         const double rows = static_cast<double>(parseCsv(text).rows.size());
         EXPECT_EQ(numberAfter(dry.out, "estimate  rows "), rows);
         const double bytes = static_cast<double>(text.size());
@@ -478,7 +450,7 @@ TEST_F(Cli, PreflightMemoryMatchesThePeakResidentSet) {
         const std::string command = "/usr/bin/time -o " + shellQuoted(rss.string()) + " -f %M " + shellQuoted(RFEM_BINARY) +
                                     " " + args + " -q > /dev/null 2>&1";
         ASSERT_EQ(std::system(command.c_str()), 0);
-        const double measured = 1024.0 * std::strtod(readFile(rss).c_str(), nullptr);
+        const double measured = 1024.0 * std::strtod(fileText(rss).c_str(), nullptr);
         fs::remove(rss);
         std::cout << "[ memory   ] " << settings << ": estimate " << estimate << " B, peak resident " << measured << " B\n";
         EXPECT_NEAR(estimate, measured, 0.1 * measured);
@@ -498,7 +470,7 @@ TEST_F(Cli, PreflightDiskFullKeepsCompleteRows) {
     EXPECT_EQ(refused.status, 2) << refused.err;
     EXPECT_NE(refused.err.find("free on the file system"), std::string::npos) << refused.err;
     const Process r = rfem("run " + scene("spinup.toml") + " -o " + out + " --set time.end=10 --force");
-    const std::string text = readFile(mount / "out.csv");
+    const std::string text = fileText(mount / "out.csv");
     std::system(("umount " + shellQuoted(mount.string())).c_str());
     EXPECT_EQ(r.status, 3) << r.err;
     EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;

@@ -10,9 +10,11 @@
 
 #include "image_compare.hpp"
 #include "render/png_text.hpp"
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
-namespace rfem {
+// the file's own namespace: the unity build puts it beside the other snapshot tests
+namespace rfem::snapshot_cli {
 namespace {
 
 const std::string kDir = "snapshot_cli_output";
@@ -22,17 +24,7 @@ std::string path(const std::string& name) {
     return kDir + "/" + name;
 }
 
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::stat(p.c_str(), &st) == 0;
-}
-
-std::string readText(const std::string& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::fileExists, test::fileText;
 
 // Runs `rfem snapshot <arguments>`; stderr goes to `errors`.
 int snapshot(const std::string& arguments, std::string* errors = nullptr) {
@@ -40,7 +32,7 @@ int snapshot(const std::string& arguments, std::string* errors = nullptr) {
     const std::string errorFile =
         path(std::string("stderr-") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt");
     const int status = test::runCommand(std::string(RFEM_BINARY) + " snapshot " + arguments + " -q 2> " + errorFile);
-    if (errors) *errors = readText(errorFile);
+    if (errors) *errors = fileText(errorFile);
     return status;
 }
 
@@ -53,8 +45,8 @@ TEST(SnapshotCli, MissingAssetsAreSaidClearly) {
     const int status = test::runCommand("RFEM_ASSETS=/nonexistent/assets " + std::string(RFEM_BINARY) + " snapshot " +
                                         kSpinUp + " --time 0 --size 64x48 -q -o " + out + " 2> " + path("stderr-assets.txt"));
     EXPECT_EQ(status, 4);
-    EXPECT_NE(readText(path("stderr-assets.txt")).find("RFEM_ASSETS names no folder: /nonexistent/assets"), std::string::npos);
-    EXPECT_FALSE(exists(out));
+    EXPECT_NE(fileText(path("stderr-assets.txt")).find("RFEM_ASSETS names no folder: /nonexistent/assets"), std::string::npos);
+    EXPECT_FALSE(fileExists(out));
 }
 
 TEST(SnapshotCli, SmallSnapshotAtTimeZeroNeedsNoSolve) {
@@ -92,7 +84,7 @@ TEST(SnapshotCli, BadInputExitsWithTwoAndSaysWhy) {
         std::string errors;
         EXPECT_EQ(snapshot(c.arguments, &errors), 2) << c.arguments;
         EXPECT_NE(errors.find(c.mentions), std::string::npos) << c.arguments << " said: " << errors;
-        EXPECT_FALSE(exists(out)) << c.arguments;
+        EXPECT_FALSE(fileExists(out)) << c.arguments;
     }
 }
 
@@ -101,9 +93,9 @@ TEST(SnapshotCli, FailedRunLeavesTheExistingFileAlone) {
     std::ofstream(out) << "previous";
     std::string errors;
     EXPECT_EQ(snapshot(kSpinUp + " --time 1 --set solver.max_steps=3 -o " + out, &errors), 3) << errors;
-    EXPECT_EQ(readText(out), "previous");
+    EXPECT_EQ(fileText(out), "previous");
     EXPECT_EQ(snapshot(kSpinUp + " --time 1 --camera nowhere -o " + out), 2);
-    EXPECT_EQ(readText(out), "previous");
+    EXPECT_EQ(fileText(out), "previous");
 }
 
 TEST(SnapshotCli, TimesWriteANumberedSequence) {
@@ -111,12 +103,12 @@ TEST(SnapshotCli, TimesWriteANumberedSequence) {
     for (int k = 0; k < 3; ++k) std::remove((kDir + "/seq_000" + std::to_string(k) + ".png").c_str());
     // options before the scene: the comma list must not swallow it
     ASSERT_EQ(snapshot("--times 0,0.5 " + kSpinUp + " --width 64 --height 48 -o " + out), 0);
-    EXPECT_TRUE(exists(kDir + "/seq_0000.png"));
-    EXPECT_TRUE(exists(kDir + "/seq_0001.png"));
-    EXPECT_FALSE(exists(kDir + "/seq_0002.png"));
-    EXPECT_FALSE(exists(out));
+    EXPECT_TRUE(fileExists(kDir + "/seq_0000.png"));
+    EXPECT_TRUE(fileExists(kDir + "/seq_0001.png"));
+    EXPECT_FALSE(fileExists(kDir + "/seq_0002.png"));
+    EXPECT_FALSE(fileExists(out));
     ASSERT_EQ(snapshot(kSpinUp + " --time 0.5 --every 0.25 --width 64 --height 48 -o " + out), 0);
-    EXPECT_TRUE(exists(kDir + "/seq_0002.png"));
+    EXPECT_TRUE(fileExists(kDir + "/seq_0002.png"));
 }
 
 // A snapshot records how it was made in its text chunks (README "Outputs").
@@ -160,4 +152,4 @@ TEST(SnapshotCli, BadTraceCsvIsBadInput) {
 }
 
 }  // namespace
-}  // namespace rfem
+}  // namespace rfem::snapshot_cli

@@ -11,9 +11,11 @@
 #include <sstream>
 
 #include "image_compare.hpp"
+#include "cli_process.hpp"
 #include "test_support.hpp"
 
-namespace rfem {
+// the file's own namespace: the unity build puts it beside the other snapshot tests
+namespace rfem::snapshot_video {
 namespace {
 
 const std::string kOutput = "snapshot_video_output";
@@ -32,29 +34,13 @@ std::string testDir() {
 
 std::string path(const std::string& name) { return testDir() + "/" + name; }
 
-bool exists(const std::string& p) {
-    struct stat st {};
-    return ::stat(p.c_str(), &st) == 0;
-}
+using test::fileExists, test::fileText, test::shellQuoted;
 
-std::string readText(const std::string& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// `text` as one word of sh: in single quotes, with each ' written as '\''.
-std::string shellQuoted(const std::string& text) {
-    std::string q = "'";
-    for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
 
 int snapshot(const std::string& arguments, std::string* errors = nullptr) {
     const std::string errorFile = path("stderr-" + testName() + ".txt");
     const int status = test::runCommand(std::string(RFEM_BINARY) + " snapshot " + arguments + " -q 2> " + errorFile);
-    if (errors) *errors = readText(errorFile);
+    if (errors) *errors = fileText(errorFile);
     return status;
 }
 
@@ -64,7 +50,7 @@ std::string probe(const std::string& video) {
     const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                                 "stream=nb_read_frames,width,height -of csv=p=0:nk=1 " + shellQuoted(video) + " > " + out;
     if (test::runCommand(command) != 0) return "ffprobe failed";
-    std::string text = readText(out);
+    std::string text = fileText(out);
     while (!text.empty() && (text.back() == '\n' || text.back() == ',')) text.pop_back();
     return text;
 }
@@ -106,11 +92,11 @@ TEST(SnapshotVideo, AFileNameReachesFfmpegWholeAndRunsNothing) {
     std::string errors;
     ASSERT_EQ(snapshot(kSpinUp + " --time 0.3 --every 0.1 --size 32x32 --samples 0 --video " + shellQuoted(video), &errors), 0)
         << errors;
-    EXPECT_TRUE(exists(video)) << video;
+    EXPECT_TRUE(fileExists(video)) << video;
     EXPECT_EQ(probe(video), "32,32,4");
-    EXPECT_FALSE(exists("x"));
-    EXPECT_FALSE(exists("x.gif"));
-    EXPECT_FALSE(exists(path("x.gif")));
+    EXPECT_FALSE(fileExists("x"));
+    EXPECT_FALSE(fileExists("x.gif"));
+    EXPECT_FALSE(fileExists(path("x.gif")));
 }
 
 TEST(SnapshotVideo, FailuresSayWhyAndLeaveNoVideo) {
@@ -128,7 +114,7 @@ TEST(SnapshotVideo, FailuresSayWhyAndLeaveNoVideo) {
                                " --time 0.2 --every 0.1 --size 32x32 -q --video " + path("c.mp4") + " 2> " +
                                path("stderr-missing.txt")),
               2);
-    EXPECT_NE(readText(path("stderr-missing.txt")).find("ffmpeg executable was not found"), std::string::npos);
+    EXPECT_NE(fileText(path("stderr-missing.txt")).find("ffmpeg executable was not found"), std::string::npos);
     // ffmpeg killed while it encodes: a stand-in that dies at once
     const std::string killer = path("ffmpeg-killed.sh");
     std::ofstream(killer) << "#!/bin/sh\nkill -9 $$\n";
@@ -139,9 +125,9 @@ TEST(SnapshotVideo, FailuresSayWhyAndLeaveNoVideo) {
                                " --time 0.5 --every 0.1 --size 64x64 --samples 0 -q --video " + video + " 2> " +
                                path("stderr-killed.txt")),
               5);
-    EXPECT_NE(readText(path("stderr-killed.txt")).find("killed by signal 9"), std::string::npos)
-        << readText(path("stderr-killed.txt"));
-    EXPECT_FALSE(exists(video));
+    EXPECT_NE(fileText(path("stderr-killed.txt")).find("killed by signal 9"), std::string::npos)
+        << fileText(path("stderr-killed.txt"));
+    EXPECT_FALSE(fileExists(video));
     EXPECT_EQ(filesContaining(".part-"), 0);
     // no -o and no --video
     EXPECT_EQ(snapshot(kSpinUp + " --time 0.2", &errors), 2);
@@ -149,4 +135,4 @@ TEST(SnapshotVideo, FailuresSayWhyAndLeaveNoVideo) {
 }
 
 }  // namespace
-}  // namespace rfem
+}  // namespace rfem::snapshot_video

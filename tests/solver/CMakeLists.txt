@@ -35,10 +35,9 @@ rfem_test(planar_coordinates_test)
 # the modal method with the dropped modes quasi-static, on WII (~2 s)
 rfem_test(modal_stiffening_test)
 rfem_test(scene_loader_test)
-rfem_test(toml_shield_test)
-# toml++'s own tables, header-only as in the solver (solver/CMakeLists.txt)
+# toml++'s own tables, header-only as in the solver (solver/CMakeLists.txt): an executable of its own
+rfem_test(toml_shield_test GROUP toml_shield_test DEFINITIONS TOML_HEADER_ONLY=1)
 target_include_directories(toml_shield_test SYSTEM PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
-target_compile_definitions(toml_shield_test PRIVATE TOML_HEADER_ONLY=1)
 
 # The solver in a shared object, as a Python module will link it: rfem_embed_check (MODULE)
 # exports one C function that loads and integrates a scene; embed_check_test dlopens it. The
@@ -51,9 +50,8 @@ target_link_options(rfem_embed_check PRIVATE -Wl,--exclude-libs,ALL)
 if(NOT RFEM_SANITIZE)  # the sanitizer runtimes come with the executable
   target_link_options(rfem_embed_check PRIVATE -Wl,-z,defs)  # every symbol resolved at link time
 endif()
-rfem_test(embed_check_test LIBS ${CMAKE_DL_LIBS})
-target_compile_definitions(embed_check_test PRIVATE RFEM_EMBED_MODULE="$<TARGET_FILE:rfem_embed_check>")
-add_dependencies(embed_check_test rfem_embed_check)
+rfem_test(embed_check_test LIBS ${CMAKE_DL_LIBS} DEFINITIONS RFEM_EMBED_MODULE="$<TARGET_FILE:rfem_embed_check>"
+          DEPENDS rfem_embed_check)
 
 # The solver as a library: one validation, the registries, the analysis at rest, the stepping API.
 rfem_test(validation_test)

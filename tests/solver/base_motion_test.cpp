@@ -11,7 +11,7 @@
 namespace rfem {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 Eigen::Matrix4d rotX(double a) {
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();

@@ -354,9 +354,7 @@ TEST_P(ExactDynamics, ScenesAcceptTheVariantButNotTheModalMethod) {
     }
 }
 
-std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
-    return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
-}
+using test::measureName;
 
 INSTANTIATE_TEST_SUITE_P(Measures, ExactDynamics, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
                          measureName);

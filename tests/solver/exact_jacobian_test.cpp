@@ -67,7 +67,7 @@ Eigen::MatrixXd differenceQuotients(const Model& model, double t, const Eigen::V
 
 // rotations of 0.3 … 1.3 rad in random directions, centres following them (every SDE's d of
 // order `stretch`), rates of order 1
-Eigen::VectorXd randomState(const Model& model, std::mt19937& rng, double stretch) {
+Eigen::VectorXd randomLargeRotationState(const Model& model, std::mt19937& rng, double stretch) {
     std::uniform_real_distribution<double> u(-1.0, 1.0), angle(0.3, 1.3);
     const LinkDivision& div = model.division();
     Eigen::VectorXd y(model.stateSize());
@@ -98,7 +98,7 @@ TEST_P(ExactJacobian, MatchesDifferenceQuotientsAtLargeRotations) {
     const int N = model.stateSize();
     for (int trial = 0; trial < 4; ++trial) {
         // the relative rotations of neighbours reach ~2 rad; Euler-xyz stays off gimbal lock
-        const Eigen::VectorXd y = randomState(model, rng, trial % 2 == 0 ? 1e-4 : 1e-2);
+        const Eigen::VectorXd y = randomLargeRotationState(model, rng, trial % 2 == 0 ? 1e-4 : 1e-2);
         const double t = 0.3 + 0.4 * trial;  // the base turning and accelerating
         BlockJacobian J;
         J.diag.assign(n, Eigen::Matrix<double, 12, 12>::Constant(7.0));  // garbage: must be overwritten

@@ -277,9 +277,7 @@ INSTANTIATE_TEST_SUITE_P(Rfes, CircleClosure,
                                     (std::get<1>(p.param) == SdeRotation::RotationVector ? "_RotationVector" : "_EulerXyz");
                          });
 
-std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
-    return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
-}
+using test::measureName;
 
 INSTANTIATE_TEST_SUITE_P(Measures, ExactSdeMeasure, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
                          measureName);

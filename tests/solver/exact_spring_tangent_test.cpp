@@ -108,9 +108,7 @@ TEST_P(SpringTangent, CarriesTheDampersVelocityColumnsExactly) {
     EXPECT_EQ((test::denseJacobian(tu) * rateColumns).norm(), 0.0);
 }
 
-std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
-    return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";
-}
+using test::measureName;
 
 INSTANTIATE_TEST_SUITE_P(Measures, SpringTangent, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
                          measureName);

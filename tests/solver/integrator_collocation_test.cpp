@@ -28,18 +28,18 @@ SolverOptions collocation(const char* method, double dt) {
     return o;
 }
 
-struct OrderCase {
+struct CollocationOrderCase {
     const char* method;
     double nodeOrder;  // at the step ends: 2s = 6 (Gauss), 2s − 1 = 5 (Radau IIA)
 };
 
-class CollocationOrder : public ::testing::TestWithParam<OrderCase> {};
+class CollocationOrder : public ::testing::TestWithParam<CollocationOrderCase> {};
 
 // The lowest mode of the free link, ω h from 0.8 to 0.2: at the nodes the error falls as h^p;
 // between them (the quintic Hermite outputs) at least as h^4.5 and stays within a small factor
 // of the nodes' error.
 TEST_P(CollocationOrder, ObservedOrdersMatchTheory) {
-    const OrderCase c = GetParam();
+    const CollocationOrderCase c = GetParam();
     const Model model = freeLink(4);
     const Mode mode = modeOf(model, 0);
     const double period = 2.0 * M_PI / mode.omega;
@@ -60,7 +60,7 @@ TEST_P(CollocationOrder, ObservedOrdersMatchTheory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, CollocationOrder,
-                         ::testing::Values(OrderCase{"gauss6", 6.0}, OrderCase{"radau5", 5.0}),
+                         ::testing::Values(CollocationOrderCase{"gauss6", 6.0}, CollocationOrderCase{"radau5", 5.0}),
                          [](const auto& p) { return std::string(p.param.method); });
 
 // A link released from a static deflection (every mode excited, ω_max h ≈ 150): Gauss–Legendre

@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "rfem/base_motion.hpp"
+#include "test_support.hpp"
 
 namespace rfem {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 JointProfile cycloidal(double a, double b, double start, double T) {
     JointProfile p;

@@ -23,18 +23,7 @@ Scene uniformSpinUp(const std::vector<std::string>& more = {}) {
     return loadScene(test::scenePath("uniform_spinup.toml"), overrides);
 }
 
-struct Peaks {
-    double U2 = 0, U3 = 0, theta = 0, U = 0;
-};
-
-Peaks peaksOf(const RunResult& r) {
-    Peaks p;
-    for (const Sample& s : r.samples) {
-        p.U2 = std::max(p.U2, std::abs(s.tip.U2)), p.U3 = std::max(p.U3, std::abs(s.tip.U3));
-        p.theta = std::max(p.theta, std::abs(s.tip.theta)), p.U = std::max(p.U, std::abs(s.tip.U));
-    }
-    return p;
-}
+using test::Peaks, test::peaksOf;
 
 // max over time of |a − b| per in-plane trace, relative to b's peak
 double largestRelativeDifference(const RunResult& a, const RunResult& b) {

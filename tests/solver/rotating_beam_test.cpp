@@ -13,13 +13,13 @@
 namespace rfem {
 namespace {
 
-constexpr double kLength = 8.0;
+constexpr double kBladeLength = 8.0;
 
 // One rotary joint about z of {0} turning at the constant rate Ω; {r} has axis 3 (the beam)
 // along x1 and axis 2 along −z1, the spin axis: flapwise is axis 2, in-plane is axis 1.
 Model spinningBeam(double omega, Variant variant, int n) {
     ModelDefinition def;
-    Segment s = test::uniformSegment(kLength);
+    Segment s = test::uniformSegment(kBladeLength);
     s.J2 = s.J1;  // isotropic section
     def.segments = {s};
     def.n = n;
@@ -90,8 +90,8 @@ Eigen::VectorXd subsetFrequencies(const Model& model, const Eigen::VectorXd& q, 
 }
 
 double frequencyScale() {  // √(E J / (ρ F L⁴))
-    const Segment s = test::uniformSegment(kLength);
-    return std::sqrt(s.E * s.J1 / (s.rho * s.F * std::pow(kLength, 4)));
+    const Segment s = test::uniformSegment(kBladeLength);
+    return std::sqrt(s.E * s.J1 / (s.rho * s.F * std::pow(kBladeLength, 4)));
 }
 
 // ω̄(γ) of the first flapwise mode at n = 20 within 0.5% of the published table for γ ≤ 8.
@@ -158,8 +158,8 @@ namespace {
 // moves out by ρ Ω² L³ / (3E) as n grows (docs/model.md §7), here within 0.5% at n = 20 and closer
 // at n = 40.
 TEST(RotatingBeam, CentrifugalElongationApproachesBeamTheory) {
-    const Segment s = test::uniformSegment(kLength);
-    const double omega = 6.0, exact = s.rho * omega * omega * std::pow(kLength, 3) / (3.0 * s.E);
+    const Segment s = test::uniformSegment(kBladeLength);
+    const double omega = 6.0, exact = s.rho * omega * omega * std::pow(kBladeLength, 3) / (3.0 * s.E);
     double previous = INFINITY;
     for (int n : {10, 20, 40}) {
         const Model model = spinningBeam(omega, Variant::Nonlinear, n);

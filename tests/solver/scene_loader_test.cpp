@@ -14,7 +14,7 @@
 namespace rfem {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
+using test::kPi;
 
 // ---------------------------------------------------------------------------------------------
 // Field-by-field equality of two scenes (EXPECT_EQ on doubles: the writer prints 17 digits, so

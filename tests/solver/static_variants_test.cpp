@@ -14,16 +14,16 @@
 namespace rfem {
 namespace {
 
-constexpr double kLength = 8.0;
+constexpr double kColumnLength = 8.0;
 
-Segment slenderSegment() { return test::uniformSegment(kLength); }
+Segment slenderSegment() { return test::uniformSegment(kColumnLength); }
 
 Model cantilever(int n, Variant variant, const Eigen::Vector3d& tipForce) {
     ModelDefinition def;
     def.segments = {slenderSegment()};
     def.n = n;
     def.variant = variant;
-    def.loads.push_back({kLength, tipForce, Eigen::Vector3d::Zero()});
+    def.loads.push_back({kColumnLength, tipForce, Eigen::Vector3d::Zero()});
     return Model(def);
 }
 
@@ -59,7 +59,7 @@ Eigen::VectorXd nonlinearEquilibrium(const Model& model, int* iterations) {
 // A tip force along axis 1 large enough to bend the tip by 15 % of L.
 TEST(StaticVariants, TransverseTipLoadGivesIdenticalLinearAndNonlinearResults) {
     const Segment s = slenderSegment();
-    const double P = 0.15 * kLength / (std::pow(kLength, 3) / (3.0 * s.E * s.J2) + s.a1 * kLength / (s.G * s.F));
+    const double P = 0.15 * kColumnLength / (std::pow(kColumnLength, 3) / (3.0 * s.E * s.J2) + s.a1 * kColumnLength / (s.G * s.F));
     for (int n : {4, 12, 40}) {
         SCOPED_TRACE(n);
         const Model linear = cantilever(n, Variant::StaticLinear, {P, 0, 0});
@@ -76,11 +76,11 @@ TEST(StaticVariants, TransverseTipLoadGivesIdenticalLinearAndNonlinearResults) {
         const Eigen::VectorXd qn = nonlinearEquilibrium(nonlinear, &iterations);
         const TipDisplacement a = linear.tipDisplacement(q.data()), b = nonlinear.tipDisplacement(qn.data());
         EXPECT_NEAR(a.U2, b.U2, 1e-8 * std::abs(a.U2));
-        const double expected = P * std::pow(kLength, 3) / (3.0 * s.E * s.J2) * (1 - 1.0 / (4.0 * n * n)) +
-                                s.a1 * P * kLength / (s.G * s.F);
+        const double expected = P * std::pow(kColumnLength, 3) / (3.0 * s.E * s.J2) * (1 - 1.0 / (4.0 * n * n)) +
+                                s.a1 * P * kColumnLength / (s.G * s.F);
         EXPECT_NEAR(-a.U2, expected, 1e-9 * expected);  // ≈ 15 % of L
         // no foreshortening: beam theory shortens the tip by ∫ w'² / 2 ≈ 0.6 (0.15 L)² / L = 0.11 m
-        EXPECT_LE(std::abs(b.U), 1e-9 * kLength);
+        EXPECT_LE(std::abs(b.U), 1e-9 * kColumnLength);
     }
 }
 
@@ -89,9 +89,9 @@ TEST(StaticVariants, TransverseTipLoadGivesIdenticalLinearAndNonlinearResults) {
 TEST(StaticVariants, AxialForceStiffensAsBeamColumnTheory) {
     const Segment s = slenderSegment();
     const double EJ = s.E * s.J2, P = 0.01;
-    const double T = 4.0 * EJ / (kLength * kLength), k = std::sqrt(T / EJ);  // kL = 2
-    const double exact = P * (k * kLength - std::tanh(k * kLength)) / (T * k);
-    const double bending = P * std::pow(kLength, 3) / (3.0 * EJ);
+    const double T = 4.0 * EJ / (kColumnLength * kColumnLength), k = std::sqrt(T / EJ);  // kL = 2
+    const double exact = P * (k * kColumnLength - std::tanh(k * kColumnLength)) / (T * k);
+    const double bending = P * std::pow(kColumnLength, 3) / (3.0 * EJ);
     std::vector<double> errors;
     for (int n : {8, 16, 32, 64}) {
         int iterations = 0;
@@ -101,7 +101,7 @@ TEST(StaticVariants, AxialForceStiffensAsBeamColumnTheory) {
         errors.push_back(std::abs(u1 - exact) / exact);
         const Model linear = cantilever(n, Variant::StaticLinear, {P, 0, T});
         const double u1Linear = -linear.tipDisplacement(test::staticDeflection(linear).data()).U2;
-        const double shear = s.a1 * P * kLength / (s.G * s.F);
+        const double shear = s.a1 * P * kColumnLength / (s.G * s.F);
         EXPECT_NEAR(u1Linear, bending * (1 - 1.0 / (4.0 * n * n)) + shear, 1e-9 * bending);  // tension ignored
         EXPECT_LT(u1, 0.8 * u1Linear);  // kL = 2: the tension takes off more than 20 %
         const Model compression = cantilever(n, Variant::StaticNonlinear, {P, 0, -0.5 * T});

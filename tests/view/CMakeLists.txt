@@ -20,6 +20,5 @@ endif()
 
 # The viewer in a real window (needs xvfb-run; the test skips itself without it).
 if(TARGET rfem_view_ui AND RFEM_TEST_GL)
-  rfem_test(viewer_window_test LIBS rfem_headless LABELS gl PROPERTIES TIMEOUT 600)
-  add_dependencies(viewer_window_test rfem)
+  rfem_test(viewer_window_test LIBS rfem_headless LABELS gl PROPERTIES TIMEOUT 600 DEPENDS rfem)
 endif()

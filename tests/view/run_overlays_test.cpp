@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "test_support.hpp"
+#include "view_polling.hpp"
 #include "view/run_overlays.hpp"
 #include "view/solver_worker.hpp"
 #include "view/viewer_state.hpp"
@@ -117,15 +118,7 @@ TEST(RunOverlays, PeaksAreTheLargestMagnitudes) {
     EXPECT_DOUBLE_EQ(p.U, 0.0);
 }
 
-template <class Done>
-bool pullUntil(ViewerState& state, Done done) {
-    for (int frame = 0; frame < 60000; ++frame) {
-        state.pullResults();
-        if (done()) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return false;
-}
+using test::pullUntil;
 
 bool finished(const ViewerState& state, std::uint64_t generation) {
     return state.results.generation == generation && state.results.phase == RunPhase::Finished;

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "test_support.hpp"
+#include "view_polling.hpp"
 #include "view/solver_handoff.hpp"
 #include "view/solver_worker.hpp"
 
@@ -62,17 +63,9 @@ private:
     std::thread thread_;  // last: starts once the members it uses exist
 };
 
-/// Polls like the UI, once per "frame", until `done` holds or `seconds` pass.
-template <class Done>
-bool pollUntil(SolverHandoff& handoff, ResultsView& view, Done done, double seconds) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < until) {
-        handoff.copyNewResults(view);
-        if (done()) return true;
-        std::this_thread::sleep_for(std::chrono::microseconds(200));
-    }
-    return false;
-}
+// polls as the UI does, but every 200 µs: the cancels land between more of the published samples
+constexpr std::chrono::microseconds kStressFrame{200};
+using test::pollUntil;
 
 /// Waits a random moment after a submit: none at all (the request is likely still queued), a
 /// few microseconds (the worker is starting it), or a random time while the UI polls, so that
@@ -172,7 +165,7 @@ TEST(SolverHandoffStress, RandomCancelsLoseNoReportedSample) {
         const std::size_t reportedBeforeCancel = worker.reported(generation);
         handoff.cancelRun();
         ASSERT_TRUE(pollUntil(handoff, view, [&] { return view.generation == generation && view.phase == RunPhase::Finished; },
-                              kSecondsPerCancel))
+                              kSecondsPerCancel, kStressFrame))
             << "the cancelled run never finished";
         ASSERT_EQ(statusName(view.status), statusName(RunStatus::Cancelled)) << "the cancel was lost";
         EXPECT_GE(view.samples.size(), reportedBeforeCancel) << "a sample reported before the cancel is gone";
@@ -204,7 +197,7 @@ TEST(SolverHandoffStress, RandomCancelsOfTheSolverWorkerLoseNoSample) {
                                                                                          : std::vector<SharedSample>{};
         handoff.cancelRun();
         ASSERT_TRUE(pollUntil(handoff, view, [&] { return view.generation == generation && view.phase == RunPhase::Finished; },
-                              kSecondsPerCancel))
+                              kSecondsPerCancel, kStressFrame))
             << "the cancelled run never finished";
         ASSERT_EQ(statusName(view.status), statusName(RunStatus::Cancelled)) << "the cancel was lost";
         ASSERT_GE(view.samples.size(), std::max<std::size_t>(seenBeforeCancel.size(), 1)) << "samples were lost";

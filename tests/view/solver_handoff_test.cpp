@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "test_support.hpp"
+#include "view_polling.hpp"
 #include "view/solver_handoff.hpp"
 #include "view/solver_worker.hpp"
 
@@ -14,17 +15,7 @@ namespace {
 
 Scene spinup(const std::vector<std::string>& overrides) { return loadScene(test::scenePath("spinup.toml"), overrides); }
 
-/// Polls like the UI does, once per "frame", until `done` holds or the time runs out.
-template <class Done>
-bool pollUntil(SolverHandoff& handoff, ResultsView& view, Done done, double seconds = 120.0) {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < until) {
-        handoff.copyNewResults(view);
-        if (done()) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return false;
-}
+using test::pollUntil;
 
 TEST(SolverHandoff, StreamsEverySampleOfARunInOrder) {
     SolverHandoff handoff;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
+#include "view_polling.hpp"
 #include "view/model_checks.hpp"
 #include "view/playback.hpp"
 #include "view/solver_worker.hpp"
@@ -198,16 +199,7 @@ TEST(ModelChecks, PeakRotationReadsThePhiCoordinates) {
 namespace rfem::view {
 namespace {
 
-/// Pulls once per "frame" until `done` holds.
-template <class Done>
-bool pullUntil(ViewerState& state, Done done) {
-    for (int frame = 0; frame < 60000; ++frame) {
-        state.pullResults();
-        if (done()) return true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    return false;
-}
+using test::pullUntil;
 
 TEST(ViewerState, AnEditKeepsTheFormerRunForTheOverlay) {
     SolverHandoff handoff;
