@@ -133,6 +133,14 @@ void combine(const Stages& X, const Eigen::Matrix3d& M, Stages& out) {
     for (int j = 0; j < 3; ++j) out.col(j) = M(j, 0) * X.col(0) + M(j, 1) * X.col(1) + M(j, 2) * X.col(2);
 }
 
+// The Newton iteration's per-coordinate work runs in a few fused passes over pairs of
+// coordinates (one SSE packet: the same operations in the same order as column by column, so the
+// same results to the bit), reading and writing the stage states in the model's interleaved
+// order: coordinate d = 6b + j sits at 12b + j (q) and 12b + 6 + j (q̇) of a state.
+using Pair = Eigen::Array2d;
+inline Pair load(const double* p) { return Eigen::Map<const Pair>(p); }
+inline void store(double* p, const Pair& x) { Eigen::Map<Pair> to(p); to = x; }
+
 class CollocationStepper final : public Stepper {
 public:
     CollocationStepper(const CollocationMethod& method, const Model& model, const SolverOptions& options,
@@ -144,9 +152,10 @@ public:
         // is rounded to divide it, as for the other fixed-step methods
         h_ = options.dt >= outputInterval ? options.dt : outputInterval / std::ceil(outputInterval / options.dt - 1e-9);
         for (auto* v : {&q0_, &v0_, &a0_, &q1_, &v1_, &a1_, &scaleQ_, &scaleV_}) v->setZero(dofs_);
-        for (auto* m : {&zq_, &zv_, &zvLast_, &w_, &f_, &dw_, &r_}) m->setZero(dofs_, 3);
+        for (auto* m : {&zq_, &zv_, &zvLast_, &w_, &dw_}) m->setZero(dofs_, 3);
         state_.setZero(2 * dofs_);
         rate_.setZero(2 * dofs_);
+        for (int i = 0; i < 3; ++i) stageStates_[i].setZero(2 * dofs_), stageRates_[i].setZero(2 * dofs_);
         restartFrom(0.0, y0);
     }
 
@@ -252,44 +261,113 @@ private:
             zq_.col(i) = h * (m.A(i, 0) * zv_.col(0) + m.A(i, 1) * zv_.col(1) + m.A(i, 2) * zv_.col(2) + m.c[i] * v0_);
     }
 
+    // The method's constants for steps of h, each broadcast into a packet once per solve
+    struct Packets {
+        Pair T[3][3], Tinv[3][3], A[3][3], hA[3][3], c[3], h;
+        Pair lambda00, lambda11, lambda12, lambda21, lambda22, cReal, cr, ci;
+    };
+    void broadcast(double h, Packets& p) const {
+        const CollocationMethod& m = method_;
+        const Eigen::Matrix3d lambda = m.lambda / h, hA = h * m.A;
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+                p.T[i][j] = Pair::Constant(m.T(i, j)), p.Tinv[i][j] = Pair::Constant(m.Tinv(i, j));
+                p.A[i][j] = Pair::Constant(m.A(i, j)), p.hA[i][j] = Pair::Constant(hA(i, j));
+            }
+            p.c[i] = Pair::Constant(m.c[i]);
+        }
+        p.h = Pair::Constant(h);
+        p.lambda00 = Pair::Constant(lambda(0, 0)), p.lambda11 = Pair::Constant(lambda(1, 1));
+        p.lambda12 = Pair::Constant(lambda(1, 2)), p.lambda21 = Pair::Constant(lambda(2, 1));
+        p.lambda22 = Pair::Constant(lambda(2, 2));
+        const std::complex<double> cComplex = h / std::complex<double>(m.alpha, -m.beta);
+        p.cReal = Pair::Constant(h / m.gamma), p.cr = Pair::Constant(cComplex.real()), p.ci = Pair::Constant(cComplex.imag());
+    }
+
+    // zq_ (Q_i − q0, as stagePositions) and the stage states (q0 + zq_i, v0 + Z_i) at
+    // coordinates d, d + 1 (state index s) from Z there
+    void writeStages(const Packets& p, int d, int s, const Pair& Z0, const Pair& Z1, const Pair& Z2) {
+        const Pair V0 = load(v0_.data() + d), Q0 = load(q0_.data() + d);
+        const Pair* Z[3] = {&Z0, &Z1, &Z2};
+        for (int i = 0; i < 3; ++i) {
+            const Pair zq = p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0);
+            store(zq_.col(i).data() + d, zq);
+            store(stageStates_[i].data() + s, Q0 + zq);
+            store(stageStates_[i].data() + s + 6, V0 + *Z[i]);
+        }
+    }
+
     // Simplified Newton on the stage equations from the predicted Z; false if it diverges or
-    // stalls. `slowest` is the slowest contraction seen.
+    // stalls. `slowest` is the slowest contraction seen. On success zq_ holds the stage
+    // positions of the final Z.
     bool solveStages(double h, double& slowest) {
         const CollocationMethod& m = method_;
-        // stages are the columns of 6n × 3 matrices: (T⁻¹ ⊗ I) Z is Z T⁻ᵀ
-        combine(zv_, m.Tinv, w_);
-        const Eigen::Matrix3d lambda = m.lambda / h;
-        const double cReal = h / m.gamma;
-        const std::complex<double> cComplex = h / std::complex<double>(m.alpha, -m.beta);
-        const double cr = cComplex.real(), ci = cComplex.imag();
+        Packets p;
+        broadcast(h, p);
+        const int blocks = dofs_ / 6;
+        double* zv[3] = {zv_.col(0).data(), zv_.col(1).data(), zv_.col(2).data()};
+        double* w[3] = {w_.col(0).data(), w_.col(1).data(), w_.col(2).data()};
+        double* dw[3] = {dw_.col(0).data(), dw_.col(1).data(), dw_.col(2).data()};
+        const double* f[3] = {stageRates_[0].data() + 6, stageRates_[1].data() + 6, stageRates_[2].data() + 6};
+        // stages are the columns of 6n × 3 matrices: W = (T⁻¹ ⊗ I) Z is Z T⁻ᵀ; and the first stages
+        for (int b = 0; b < blocks; ++b)
+            for (int j = 0; j < 6; j += 2) {
+                const int d = 6 * b + j, s = 12 * b + j;
+                const Pair Z0 = load(zv[0] + d), Z1 = load(zv[1] + d), Z2 = load(zv[2] + d);
+                for (int k = 0; k < 3; ++k) store(w[k] + d, p.Tinv[k][0] * Z0 + p.Tinv[k][1] * Z1 + p.Tinv[k][2] * Z2);
+                writeStages(p, d, s, Z0, Z1, Z2);
+            }
         double previous = 0.0;
         slowest = 0.0;
         for (int it = 0; it < kMaxNewtonIterations; ++it) {
-            stagePositions(h);
             for (int i = 0; i < 3; ++i) {
-                q1_ = q0_ + zq_.col(i);  // q1_, v1_ as scratch: the step's end comes after
-                v1_ = v0_ + zv_.col(i);
-                accelerationInto(t0_ + m.c[i] * h, q1_, v1_, f_.col(i));
+                model_.stateDerivative(t0_ + m.c[i] * h, stageStates_[i].data(), stageRates_[i].data());
+                ++stats_.rhsEvaluations;
             }
             ++stats_.newtonIterations;
             // right-hand sides of the transformed system, (T⁻¹ ⊗ I) F − (Λ/h) W, times h/γ and h/μ
-            combine(f_, m.Tinv, r_);
-            r_.col(0) -= lambda(0, 0) * w_.col(0);
-            r_.col(1) -= lambda(1, 1) * w_.col(1) + lambda(1, 2) * w_.col(2);
-            r_.col(2) -= lambda(2, 1) * w_.col(1) + lambda(2, 2) * w_.col(2);
-            dw_.col(0) = cReal * r_.col(0);
-            dw_.col(1) = cr * r_.col(1) - ci * r_.col(2);
-            dw_.col(2) = cr * r_.col(2) + ci * r_.col(1);
-            realSystem_.solveReduced(dw_.col(0).data());
-            complexSystem_.solveReduced(dw_.col(1).data(), dw_.col(2).data());
+            const auto& Ti = p.Tinv;
+            for (int b = 0; b < blocks; ++b)
+                for (int j = 0; j < 6; j += 2) {
+                    const int d = 6 * b + j, s = 12 * b + j;
+                    const Pair F0 = load(f[0] + s), F1 = load(f[1] + s), F2 = load(f[2] + s);
+                    const Pair W0 = load(w[0] + d), W1 = load(w[1] + d), W2 = load(w[2] + d);
+                    const Pair r0 = Ti[0][0] * F0 + Ti[0][1] * F1 + Ti[0][2] * F2 - p.lambda00 * W0;
+                    const Pair r1 = Ti[1][0] * F0 + Ti[1][1] * F1 + Ti[1][2] * F2 - (p.lambda11 * W1 + p.lambda12 * W2);
+                    const Pair r2 = Ti[2][0] * F0 + Ti[2][1] * F1 + Ti[2][2] * F2 - (p.lambda21 * W1 + p.lambda22 * W2);
+                    store(dw[0] + d, p.cReal * r0);
+                    store(dw[1] + d, p.cr * r1 - p.ci * r2);
+                    store(dw[2] + d, p.cr * r2 + p.ci * r1);
+                }
+            realSystem_.solveReduced(dw[0]);
+            complexSystem_.solveReduced(dw[1], dw[2]);
             // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; ΔQ = h (A ⊗ I) ΔZ. The norm of both corrections in
-            // units of the tolerances
-            w_ += dw_;
-            combine(dw_, m.T, r_);
-            zv_ += r_;
-            double norm = (r_.cwiseAbs().array().colwise() * scaleV_.array()).maxCoeff();
-            combine(r_, h * m.A, dw_);  // ΔQ, into ΔW's place
-            norm = std::max(norm, (dw_.cwiseAbs().array().colwise() * scaleQ_.array()).maxCoeff());
+            // units of the tolerances (`probe` turns NaN where a correction is not finite), and
+            // the next iteration's stages
+            const auto &T = p.T, &hA = p.hA;
+            Pair largest = Pair::Zero(), probe = Pair::Zero();
+            for (int b = 0; b < blocks; ++b)
+                for (int j = 0; j < 6; j += 2) {
+                    const int d = 6 * b + j, s = 12 * b + j;
+                    const Pair D0 = load(dw[0] + d), D1 = load(dw[1] + d), D2 = load(dw[2] + d);
+                    store(w[0] + d, load(w[0] + d) + D0);
+                    store(w[1] + d, load(w[1] + d) + D1);
+                    store(w[2] + d, load(w[2] + d) + D2);
+                    const Pair dz0 = T[0][0] * D0 + T[0][1] * D1 + T[0][2] * D2;
+                    const Pair dz1 = T[1][0] * D0 + T[1][1] * D1 + T[1][2] * D2;
+                    const Pair dz2 = T[2][0] * D0 + T[2][1] * D1 + T[2][2] * D2;
+                    const Pair Z0 = load(zv[0] + d) + dz0, Z1 = load(zv[1] + d) + dz1, Z2 = load(zv[2] + d) + dz2;
+                    store(zv[0] + d, Z0), store(zv[1] + d, Z1), store(zv[2] + d, Z2);
+                    const Pair sv = load(scaleV_.data() + d), sq = load(scaleQ_.data() + d);
+                    largest = largest.max(dz0.abs() * sv).max(dz1.abs() * sv).max(dz2.abs() * sv);
+                    probe += (dz0 + dz1 + dz2) * 0.0;
+                    const Pair dq0 = hA[0][0] * dz0 + hA[0][1] * dz1 + hA[0][2] * dz2;
+                    const Pair dq1 = hA[1][0] * dz0 + hA[1][1] * dz1 + hA[1][2] * dz2;
+                    const Pair dq2 = hA[2][0] * dz0 + hA[2][1] * dz1 + hA[2][2] * dz2;
+                    largest = largest.max(dq0.abs() * sq).max(dq1.abs() * sq).max(dq2.abs() * sq);
+                    writeStages(p, d, s, Z0, Z1, Z2);
+                }
+            const double norm = largest.maxCoeff() + probe.sum();
             if (!std::isfinite(norm)) return false;
             // converged when the next correction, by the observed contraction, is within the
             // tolerances; at the first iteration, with no rate yet, when this correction is
@@ -372,8 +450,7 @@ private:
         t1_ = origin_ + static_cast<double>(ticks_) * std::ldexp(h_, -kMaxHalvings);
         if (level_ > 0 && ticks_ % (1L << (kMaxHalvings - level_ + 1)) == 0) --level_;
         lastStep_ = h;
-        // the collocation polynomial at the step's end
-        stagePositions(h);
+        // the collocation polynomial at the step's end (zq_ is the final Z's: solveStages)
         q1_.noalias() = q0_ + zq_ * method_.end;
         v1_.noalias() = v0_ + zv_ * method_.end;
         a1_.noalias() = zv_ * (method_.slope / h);
@@ -437,8 +514,9 @@ private:
     // per stage (columns): position and velocity increments, the last step's velocity
     // increments, W = (T⁻¹ ⊗ I) Z, accelerations, ΔW (of the real system, then the complex
     // one's real and imaginary parts) and work space
-    Stages zq_, zv_, zvLast_, w_, f_, dw_, r_;
+    Stages zq_, zv_, zvLast_, w_, dw_;
     Eigen::VectorXd state_, rate_;  // y and ẏ in the model's interleaved order
+    Eigen::VectorXd stageStates_[3], stageRates_[3];  // the same at the three stages
     Eigen::VectorXd position_, velocity_;  // an interpolated output
     BlockJacobian jacobian_, soft_;
     NewtonSystem realSystem_;
