@@ -158,14 +158,26 @@ void InPlaneComplexNewtonSystem::solveBlocks() const {
 
 void InPlaneComplexNewtonSystem::solveReduced(double* re, double* im) const {
     if (n_ == 0) return;
-    for (int k = 0; k < n_; ++k) {
-        work_[k].head<3>() = Eigen::Map<const Eigen::Vector3d>(re + 3 * k);
-        work_[k].tail<3>() = Eigen::Map<const Eigen::Vector3d>(im + 3 * k);
-    }
-    solveBlocks();
-    for (int k = 0; k < n_; ++k) {
-        Eigen::Map<Eigen::Vector3d>(re + 3 * k) = work_[k].head<3>();
-        Eigen::Map<Eigen::Vector3d>(im + 3 * k) = work_[k].tail<3>();
+    // solveBlocks with the gathering of [Re; Im] into the forward pass and the scattering back
+    // into the backward one (the Newton iterations of gauss6 and radau5 call this at every one)
+    using Vec3 = Eigen::Vector3d;
+    auto gather = [&](int k) {
+        Vec6 b;
+        b << Eigen::Map<const Vec3>(re + 3 * k), Eigen::Map<const Vec3>(im + 3 * k);
+        return b;
+    };
+    std::vector<Vec6>& x = work_;
+    x[0] = gather(0);
+    for (int k = 1; k < n_; ++k) x[k] = gather(k) - eliminator_[k] * x[k - 1];
+    auto scatter = [&](int k, const Vec6& v) {
+        Eigen::Map<Vec3>(re + 3 * k) = v.head<3>();
+        Eigen::Map<Vec3>(im + 3 * k) = v.tail<3>();
+    };
+    x[n_ - 1] = pivotInverses_[n_ - 1] * x[n_ - 1];
+    scatter(n_ - 1, x[n_ - 1]);
+    for (int k = n_ - 2; k >= 0; --k) {
+        x[k] = pivotInverses_[k] * (x[k] - sUpper_[k] * x[k + 1]);
+        scatter(k, x[k]);
     }
 }
 

@@ -35,9 +35,9 @@ Sample makeSample(const Model& model, double t, const std::vector<double>& y, bo
 }
 
 bool finiteState(const std::vector<double>& y) {
-    for (double v : y)
-        if (!std::isfinite(v)) return false;
-    return true;
+    // v · 0 is 0 for every finite v and NaN for ±inf and NaN: one vectorised sum instead of a
+    // test per entry (every output sample does this)
+    return (Eigen::Map<const Eigen::ArrayXd>(y.data(), static_cast<Eigen::Index>(y.size())) * 0.0).sum() == 0.0;
 }
 
 // The largest real part among the eigenvalues of ∂ẏ/∂y at (t, y), with its imaginary part;

@@ -400,8 +400,14 @@ private:
             h = std::ldexp(h_, -level_);
             // inverse error weights; a velocity correction counts as the displacement it makes in
             // a step (an overestimate for the stiff modes, whose amplitude it changes by Δv/ω ≪ hΔv)
-            scaleQ_ = (options_.atol + options_.rtol * q0_.array().abs()).inverse().matrix();
-            scaleV_ = (h / (options_.atol + options_.rtol * h * v0_.array().abs())).matrix();
+            {
+                const Pair atol = Pair::Constant(options_.atol), rtol = Pair::Constant(options_.rtol);
+                const Pair rtolH = Pair::Constant(options_.rtol * h), hh = Pair::Constant(h), one = Pair::Ones();
+                for (int d = 0; d < dofs_; d += 2) {
+                    store(scaleQ_.data() + d, one / (atol + rtol * load(q0_.data() + d).abs()));
+                    store(scaleV_.data() + d, hh / (atol + rtolH * load(v0_.data() + d).abs()));
+                }
+            }
             const Eigen::Matrix3d predictor = h == lastStep_ ? method_.predictor : method_.predictorFor(h / lastStep_);
             combine(zvLast_, predictor, zv_);
             // a slow matrix is first turned to this step where its stiff blocks turn (no
@@ -451,9 +457,20 @@ private:
         if (level_ > 0 && ticks_ % (1L << (kMaxHalvings - level_ + 1)) == 0) --level_;
         lastStep_ = h;
         // the collocation polynomial at the step's end (zq_ is the final Z's: solveStages)
-        q1_.noalias() = q0_ + zq_ * method_.end;
-        v1_.noalias() = v0_ + zv_ * method_.end;
-        a1_.noalias() = zv_ * (method_.slope / h);
+        {
+            const Eigen::Vector3d& e = method_.end;
+            const Eigen::Vector3d slope = method_.slope / h;
+            const Pair e0 = Pair::Constant(e[0]), e1 = Pair::Constant(e[1]), e2 = Pair::Constant(e[2]);
+            const Pair s0 = Pair::Constant(slope[0]), s1 = Pair::Constant(slope[1]), s2 = Pair::Constant(slope[2]);
+            const double *zq0 = zq_.col(0).data(), *zq1 = zq_.col(1).data(), *zq2 = zq_.col(2).data();
+            const double *zv0 = zv_.col(0).data(), *zv1 = zv_.col(1).data(), *zv2 = zv_.col(2).data();
+            for (int d = 0; d < dofs_; d += 2) {
+                const Pair Z0 = load(zv0 + d), Z1 = load(zv1 + d), Z2 = load(zv2 + d);
+                store(q1_.data() + d, load(q0_.data() + d) + (load(zq0 + d) * e0 + load(zq1 + d) * e1 + load(zq2 + d) * e2));
+                store(v1_.data() + d, load(v0_.data() + d) + (Z0 * e0 + Z1 * e1 + Z2 * e2));
+                store(a1_.data() + d, Z0 * s0 + Z1 * s1 + Z2 * s2);
+            }
+        }
         zvLast_.swap(zv_);
         ++stats_.steps;
         stats_.lastStepSize = h;
@@ -481,13 +498,19 @@ private:
         const double d[6] = {-30.0 * s2 + 60.0 * s3 - 30.0 * s4, 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4,
                              0.5 * (2.0 * s - 9.0 * s2 + 12.0 * s3 - 5.0 * s4), 30.0 * s2 - 60.0 * s3 + 30.0 * s4,
                              -12.0 * s2 + 28.0 * s3 - 15.0 * s4, 0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4)};
-        position_ = p[0] * q0_ + (p[1] * h) * v0_ + (p[2] * h * h) * a0_ + p[3] * q1_ + (p[4] * h) * v1_ +
-                    (p[5] * h * h) * a1_;
-        velocity_ = (d[0] / h) * q0_ + d[1] * v0_ + (d[2] * h) * a0_ + (d[3] / h) * q1_ + d[4] * v1_ + (d[5] * h) * a1_;
-        for (int i = 0; i < dofs_ / 6; ++i) {
-            Eigen::Map<Eigen::Matrix<double, 6, 1>>(y + 12 * i) = position_.segment<6>(6 * i);
-            Eigen::Map<Eigen::Matrix<double, 6, 1>>(y + 12 * i + 6) = velocity_.segment<6>(6 * i);
-        }
+        const Pair pq0 = Pair::Constant(p[0]), pv0 = Pair::Constant(p[1] * h), pa0 = Pair::Constant(p[2] * h * h);
+        const Pair pq1 = Pair::Constant(p[3]), pv1 = Pair::Constant(p[4] * h), pa1 = Pair::Constant(p[5] * h * h);
+        const Pair dq0 = Pair::Constant(d[0] / h), dv0 = Pair::Constant(d[1]), da0 = Pair::Constant(d[2] * h);
+        const Pair dq1 = Pair::Constant(d[3] / h), dv1 = Pair::Constant(d[4]), da1 = Pair::Constant(d[5] * h);
+        // straight into y's interleaved order, coordinates d, d + 1 at a time
+        for (int b = 0; b < dofs_ / 6; ++b)
+            for (int j = 0; j < 6; j += 2) {
+                const int at = 6 * b + j;
+                const Pair Q0 = load(q0_.data() + at), V0 = load(v0_.data() + at), A0 = load(a0_.data() + at);
+                const Pair Q1 = load(q1_.data() + at), V1 = load(v1_.data() + at), A1 = load(a1_.data() + at);
+                store(y + 12 * b + j, pq0 * Q0 + pv0 * V0 + pa0 * A0 + pq1 * Q1 + pv1 * V1 + pa1 * A1);
+                store(y + 12 * b + 6 + j, dq0 * Q0 + dv0 * V0 + da0 * A0 + dq1 * Q1 + dv1 * V1 + da1 * A1);
+            }
     }
 
     [[noreturn]] void fail(double h) const {
@@ -517,7 +540,6 @@ private:
     Stages zq_, zv_, zvLast_, w_, dw_;
     Eigen::VectorXd state_, rate_;  // y and ẏ in the model's interleaved order
     Eigen::VectorXd stageStates_[3], stageRates_[3];  // the same at the three stages
-    Eigen::VectorXd position_, velocity_;  // an interpolated output
     BlockJacobian jacobian_, soft_;
     NewtonSystem realSystem_;
     ComplexNewtonSystem complexSystem_;

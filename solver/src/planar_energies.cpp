@@ -8,53 +8,66 @@
 #include "rfem/model.hpp"
 
 namespace rfem {
+namespace {
 
-Energies Model::inPlaneEnergies(double t, const double* y, int normalAxis) const {
-    if (def_.variant == Variant::Exact || (normalAxis != 0 && normalAxis != 1)) return energies(t, y);
+// About normal axis k (0 or 1) of {r}, known at compile time, in one pass over the RFEs: the
+// in-plane translation a (x1 or x2) and x3, the rotation about the normal k. Column j of
+// R [[φ_k e_k]×] is φ_k R (e_k × e_j): e_1 × e_0 = −e_2, e_1 × e_2 = e_0 (normal axis 1), and
+// e_0 × e_1 = e_2, e_0 × e_2 = −e_1 (normal axis 0). So for both normals Ḃ's column a is
+// Ṙ0_a ± (φ Ṙ0_2 + φ̇ R0_2), column 2 is Ṙ0_2 ∓ (φ Ṙ0_a + φ̇ R0_a), column k is unchanged, and
+// the translation rate is ṫ + (x3c + x3) Ṙ0_2 + x_a Ṙ0_a + ẋ_a R0_a + ẋ3 R0_2. Their lengths are
+// taken in the base's axes (R0ᵀ keeps them): there R0_j is e_j and Ṙ0_j is column j of
+// W = R0ᵀṘ0, so the φ̇ and ẋ terms are single entries.
+template <int k>
+Energies energiesAbout(const LinkDivision& div, const BasePose& base, const double* y) {
+    constexpr int a = k == 1 ? 0 : 1;
+    constexpr double sign1 = k == 1 ? -1.0 : 1.0, sign2 = -sign1;
     Energies e;
-    const BasePose base = basePose(t);
     const Eigen::Matrix3d R0 = base.A0.topLeftCorner<3, 3>(), R0dot = base.A0dot.topLeftCorner<3, 3>();
-    // in-plane: the translation a (x1 or x2) and x3, the rotation about the normal k. Column j of
-    // R [[φ_k e_k]×] is φ_k R (e_k × e_j): e_1 × e_0 = −e_2, e_1 × e_2 = e_0 (normal axis 1), and
-    // e_0 × e_1 = e_2, e_0 × e_2 = −e_1 (normal axis 0)
-    const int a = normalAxis == 1 ? 0 : 1, k = normalAxis;
-    const double sign1 = k == 1 ? -1.0 : 1.0, sign2 = -sign1;
-    // so for both normals Ḃ's column a is Ṙ0_a ± (φ Ṙ0_2 + φ̇ R0_2),
-    // column 2 is Ṙ0_2 ∓ (φ Ṙ0_a + φ̇ R0_a), column k is unchanged, and the translation rate is
-    // ṫ + (x3c + x3) Ṙ0_2 + x_a Ṙ0_a + ẋ_a R0_a + ẋ3 R0_2
-    const Eigen::Vector3d translation = base.A0dot.block<3, 1>(0, 3);
-    const Eigen::Vector3d Pa = R0dot.col(a), P2 = R0dot.col(2), Ra = R0.col(a), R2 = R0.col(2);
+    const Eigen::Matrix3d W = R0.transpose() * R0dot;
+    const Eigen::Vector3d translation = R0.transpose() * base.A0dot.block<3, 1>(0, 3);
+    const Eigen::Vector3d Wa = W.col(a), W2 = W.col(2), W2s = sign1 * W.col(2), Was = sign2 * W.col(a);
     const double unturned = R0dot.col(k).squaredNorm();  // column k's |.|², the same for every RFE
-    for (int i = 0; i <= div_.n; ++i) {
-        const RigidElement& el = div_.elements[i];
-        const double hA = a == 0 ? el.h1 : el.h2, hK = k == 1 ? el.h2 : el.h1;
-        Eigen::Vector3d u1 = Pa, u2 = P2, u3 = translation + el.x3c * P2;
-        if (i > 0) {
-            const double* q = y + 12 * (i - 1);
-            const double* v = q + 6;
-            const double phi = q[3 + k], rate = v[3 + k];
-            u1 += (sign1 * phi) * P2 + (sign1 * rate) * R2;
-            u2 += (sign2 * phi) * Pa + (sign2 * rate) * Ra;
-            u3 += q[a] * Pa + q[2] * P2 + v[a] * Ra + v[2] * R2;
-        }
-        e.kinetic += 0.5 * (hA * u1.squaredNorm() + el.h3 * u2.squaredNorm() + hK * unturned + el.m * u3.squaredNorm());
+    auto hOf = [](const RigidElement& el, int axis) { return axis == 0 ? el.h1 : el.h2; };
+    {  // the clamp, RFE 0
+        const RigidElement& el = div.elements[0];
+        const Eigen::Vector3d u3 = translation + el.x3c * W2;
+        e.kinetic += 0.5 * (hOf(el, a) * Wa.squaredNorm() + el.h3 * W2.squaredNorm() + hOf(el, k) * unturned +
+                            el.m * u3.squaredNorm());
     }
     // the SDEs: Δx + φ_P (e_k × η_P) − φ_L (e_k × η_L) (34), and the turn Δφ about e_k; e_k × η is
     // (η3, 0, −η1) for k = 1 and (0, −η3, η2) for k = 0: its entries along a and 2
-    auto armA = [&](const std::array<double, 3>& eta) { return k == 1 ? eta[2] : -eta[2]; };
-    auto arm2 = [&](const std::array<double, 3>& eta) { return k == 1 ? -eta[0] : eta[1]; };
-    for (int i = 1; i <= div_.n; ++i) {
-        const SpringDampingElement& s = div_.springs[i - 1];
-        const double* qP = y + 12 * (i - 1);
-        double phiP = qP[3 + k], da = qP[a] + phiP * armA(s.etaP), d2 = qP[2] + phiP * arm2(s.etaP), dphi = phiP;
+    auto armA = [](const std::array<double, 3>& eta) { return k == 1 ? eta[2] : -eta[2]; };
+    auto arm2 = [](const std::array<double, 3>& eta) { return k == 1 ? -eta[0] : eta[1]; };
+    for (int i = 1; i <= div.n; ++i) {
+        const RigidElement& el = div.elements[i];
+        const double* q = y + 12 * (i - 1);
+        const double* v = q + 6;
+        const double phi = q[3 + k], rate = v[3 + k];
+        Eigen::Vector3d u1 = Wa + phi * W2s, u2 = W2 + phi * Was;
+        u1[2] += sign1 * rate, u2[a] += sign2 * rate;
+        Eigen::Vector3d u3 = translation + (el.x3c + q[2]) * W2 + q[a] * Wa;
+        u3[a] += v[a], u3[2] += v[2];
+        e.kinetic += 0.5 * (hOf(el, a) * u1.squaredNorm() + el.h3 * u2.squaredNorm() + hOf(el, k) * unturned +
+                            el.m * u3.squaredNorm());
+        const SpringDampingElement& s = div.springs[i - 1];
+        double da = q[a] + phi * armA(s.etaP), d2 = q[2] + phi * arm2(s.etaP), dphi = phi;
         if (i > 1) {
-            const double* qL = qP - 12;
+            const double* qL = q - 12;
             const double phiL = qL[3 + k];
             da -= qL[a] + phiL * armA(s.etaL), d2 -= qL[2] + phiL * arm2(s.etaL), dphi -= phiL;
         }
         e.elastic += 0.5 * (s.c[a] * da * da + s.c[2] * d2 * d2 + s.k[k] * dphi * dphi);
     }
     return e;
+}
+
+}  // namespace
+
+Energies Model::inPlaneEnergies(double t, const double* y, int normalAxis) const {
+    if (def_.variant == Variant::Exact || (normalAxis != 0 && normalAxis != 1)) return energies(t, y);
+    const BasePose base = basePose(t);
+    return normalAxis == 1 ? energiesAbout<1>(div_, base, y) : energiesAbout<0>(div_, base, y);
 }
 
 }  // namespace rfem

@@ -88,16 +88,28 @@ void Model::embedPlanar(const double* reduced, double* full) const {
     writeInPlane(planar_->index, reduced, full);
 }
 
-void Model::scatterPlanar(const double* reduced, double* full) const {
-    // RFE by RFE (every output sample of a planar run does this): RFE i's [q, q̇] sit at
-    // 12⌊i/2⌋ + 3(i mod 2) and 6 further
-    const int k0 = planar_->kept[0], k1 = planar_->kept[1], k2 = planar_->kept[2];
-    for (int i = 0; i < planar_->n; ++i) {
-        const double* from = reduced + 12 * (i >> 1) + 3 * (i & 1);
-        double* to = full + 12 * i;
+namespace {
+
+// pair by pair of RFEs (every output sample of a planar run does this): RFE i's [q, q̇] sit at
+// 12⌊i/2⌋ + 3(i mod 2) and 6 further; the kept components known at compile time
+template <int k0, int k1, int k2>
+void scatterRfes(int n, const double* reduced, double* full) {
+    auto rfe = [](const double* from, double* to) {
         to[k0] = from[0], to[k1] = from[1], to[k2] = from[2];
         to[6 + k0] = from[6], to[6 + k1] = from[7], to[6 + k2] = from[8];
+    };
+    for (int b = 0; b < n / 2; ++b) {
+        rfe(reduced + 12 * b, full + 24 * b);
+        rfe(reduced + 12 * b + 3, full + 24 * b + 12);
     }
+    if (n % 2 == 1) rfe(reduced + 12 * (n / 2), full + 12 * (n - 1));
+}
+
+}  // namespace
+
+void Model::scatterPlanar(const double* reduced, double* full) const {
+    if (planar_->kept[0] == 0) scatterRfes<0, 2, 4>(planar_->n, reduced, full);
+    else scatterRfes<1, 2, 3>(planar_->n, reduced, full);
 }
 
 void Model::projectPlanar(const double* full, double* reduced) const {
