@@ -31,6 +31,10 @@ struct Model::PlanarPacking {
         double dc1, dc3, dk2;           //   and its dampers
     };
     std::vector<LeanRfe> rfes;
+    // the same, one array per field over 2 ⌈n/2⌉ RFEs (the phantom's: unit masses, no springs),
+    // read two RFEs at a time by the in-plane assembly
+    enum Field { M, X3c, H1, H3, Rotary, Zl, Zp, C1, C3, K2, Dc1, Dc3, Dk2, Fields };
+    std::vector<double> packed[Fields];
 
     // the full state index of slot s (0..11) of block b, or −1 for the phantom RFE
     int fullIndex(int b, int s) const {
@@ -67,6 +71,14 @@ Model Model::planarView(int normalAxis) const {
         const SpringDampingElement& sde = div_.springs[i];
         packing->rfes.push_back({el.m, el.x3c, el.h1, el.h3, el.h1 + el.h3, sde.etaL[2], sde.etaP[2], sde.c[0], sde.c[2],
                                  sde.k[1], sde.dc[0], sde.dc[2], sde.dk[1]});
+    }
+    for (auto& field : packing->packed) field.assign(2 * static_cast<size_t>(packing->blocks), 0.0);
+    for (int f : {PlanarPacking::M, PlanarPacking::Rotary}) packing->packed[f].back() = 1.0;  // an odd n's phantom
+    for (int i = 0; i < div_.n; ++i) {
+        const PlanarPacking::LeanRfe& r = packing->rfes[i];
+        const double values[PlanarPacking::Fields] = {r.m, r.x3c, r.h1, r.h3, r.rotary, r.zl, r.zp,
+                                                       r.c1, r.c3, r.k2, r.dc1, r.dc3, r.dk2};
+        for (int f = 0; f < PlanarPacking::Fields; ++f) packing->packed[f][i] = values[f];
     }
     view.planarDofs_ = 6 * packing->blocks;
     view.planar_ = std::move(packing);
@@ -185,50 +197,80 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
     const bool omega = hasOmega(), damped = hasDamping_;
     // the constant parts of the translation rows, per unit mass
     const double f0 = gr[0] - f[0], f1 = gr[2] - f[1];
-    // RFE i's rates from the forces on it: q̇ = v, q̈ = force / mass (Rayleigh's α M q̇ taken off)
-    auto writeRates = [&](const double* force, const Model::PlanarPacking::LeanRfe& r, const double* v, double* out) {
-        const double mass[3] = {r.m, r.m, r.rotary};
-        for (int j = 0; j < 3; ++j) {
-            out[j] = v[j];
-            out[6 + j] = (alpha != 0.0 ? force[j] - alpha * mass[j] * v[j] : force[j]) / mass[j];
-        }
-    };
-    // RFE by RFE, the SDE before it first: SDE i (between RFE i − 1, or the clamp, and RFE i)
-    // completes the forces on RFE i − 1, whose rates are then written. RFE i's [x1, x3, φ2] sit
-    // at y + 12⌊i/2⌋ + 3(i mod 2), its rates 6 further. SDE i (inPlaneSdeForce): Δx1 = x1P + φP zP
-    // − x1L − φL zL, Δx3 = x3P − x3L, s = (c1 Δx1, c3 Δx3), and the moment k2 Δφ; it pushes RFE i
-    // by −(s1, s3, k2 Δφ + zP s1 − Ω φP zP s3) and RFE i − 1 by (s1, s3, k2 Δφ + zL s1 − Ω φL zL s3).
-    const double omegaFactor = omega ? 1.0 : 0.0;
-    double previous[3] = {};        // the forces on RFE i − 1 so far
-    double xL[3] = {}, vL[3] = {};  // RFE i − 1's coordinates and rates (the clamp's: zero)
-    int atL = 0;
-    for (int i = 0, at = 0; i < n; ++i, at += (i % 2 == 1) ? 3 : 9) {
-        const Model::PlanarPacking::LeanRfe& r = p.rfes[i];
-        const double* q = y + at;
-        const double* v = q + 6;
-        const double dx1 = (q[0] + q[2] * r.zp) - (xL[0] + xL[2] * r.zl), dx3 = q[1] - xL[1];
-        double s1 = r.c1 * dx1, s3 = r.c3 * dx3, sf = r.k2 * (q[2] - xL[2]);
-        double onP = sf + r.zp * s1 - omegaFactor * q[2] * r.zp * s3, onL = sf + r.zl * s1 - omegaFactor * xL[2] * r.zl * s3;
+    // Two RFEs at a time, as packets (lane 0: RFE 2b, lane 1: RFE 2b + 1; the same operations in
+    // the same order as one by one), in two passes. RFE i's [x1, x3, φ2] sit at
+    // y + 12⌊i/2⌋ + 3(i mod 2), its rates 6 further. First the SDEs: SDE i (between RFE i − 1, or
+    // the clamp, and RFE i; inPlaneSdeForce): Δx1 = x1P + φP zP − x1L − φL zL, Δx3 = x3P − x3L,
+    // s = (c1 Δx1, c3 Δx3), and the moment k2 Δφ; it pushes RFE i by
+    // −(s1, s3, k2 Δφ + zP s1 − Ω φP zP s3) and RFE i − 1 by (s1, s3, k2 Δφ + zL s1 − Ω φL zL s3).
+    using Pair = Eigen::Array2d;
+    const int blocks = p.blocks;
+    const auto& field = p.packed;
+    auto packet = [](const std::vector<double>& values, int b) { return Pair(values[2 * b], values[2 * b + 1]); };
+    std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarSdeForces, 4 * (2 * static_cast<size_t>(blocks) + 1));
+    double* sdeS1 = work.data();
+    double* sdeS3 = sdeS1 + 2 * blocks + 1;
+    double* sdeOnP = sdeS3 + 2 * blocks + 1;
+    double* sdeOnL = sdeOnP + 2 * blocks + 1;
+    const Pair omegaFactor = Pair::Constant(omega ? 1.0 : 0.0);
+    static const double clamp[12] = {};
+    for (int b = 0; b < blocks; ++b) {
+        const double* rfeP = y + 12 * b;                          // RFEs 2b, 2b + 1
+        const double* rfeL = b > 0 ? y + 12 * b - 9 : clamp;       // RFE 2b − 1 (its lane 1 is RFE 2b)
+        const Pair x1P(rfeP[0], rfeP[3]), x3P(rfeP[1], rfeP[4]), phiP(rfeP[2], rfeP[5]);
+        const Pair x1L(rfeL[0], rfeP[0]), x3L(rfeL[1], rfeP[1]), phiL(rfeL[2], rfeP[2]);
+        const Pair zl = packet(field[PlanarPacking::Zl], b), zp = packet(field[PlanarPacking::Zp], b);
+        const Pair dx1 = (x1P + phiP * zp) - (x1L + phiL * zl), dx3 = x3P - x3L;
+        Pair s1 = packet(field[PlanarPacking::C1], b) * dx1, s3 = packet(field[PlanarPacking::C3], b) * dx3;
+        const Pair sf = packet(field[PlanarPacking::K2], b) * (phiP - phiL);
+        Pair onP = sf + zp * s1 - omegaFactor * phiP * zp * s3, onL = sf + zl * s1 - omegaFactor * phiL * zl * s3;
         if (damped) {
-            const double d1 = r.dc1 * ((v[0] + v[2] * r.zp) - (vL[0] + vL[2] * r.zl)), d3 = r.dc3 * (v[1] - vL[1]);
-            const double df = r.dk2 * (v[2] - vL[2]);
+            const double* vP = rfeP + 6;
+            const Pair v1P(vP[0], vP[3]), v3P(vP[1], vP[4]), wP(vP[2], vP[5]);
+            const Pair v1L(rfeL[6], vP[0]), v3L(rfeL[7], vP[1]), wL(rfeL[8], vP[2]);
+            const Pair d1 = packet(field[PlanarPacking::Dc1], b) * ((v1P + wP * zp) - (v1L + wL * zl));
+            const Pair d3 = packet(field[PlanarPacking::Dc3], b) * (v3P - v3L);
+            const Pair df = packet(field[PlanarPacking::Dk2], b) * (wP - wL);
             s1 += d1, s3 += d3;
-            onP += df + r.zp * d1, onL += df + r.zl * d1;
+            onP += df + zp * d1, onL += df + zl * d1;
         }
-        if (i > 0) {  // RFE i − 1 is complete
-            previous[0] += s1, previous[1] += s3, previous[2] += onL;
-            writeRates(previous, p.rfes[i - 1], vL, ydot + atL);
-        }
-        // the forces on RFE i so far: SDE i's and its own (base motion, gravity, loads)
-        previous[0] = r.m * (f0 - (bv[0][0] * v[0] + bv[0][1] * v[1] + cq[0][0] * q[0] + cq[0][1] * q[1] + r.x3c * fx[0])) - s1;
-        previous[1] = r.m * (f1 - (bv[1][0] * v[0] + bv[1][1] * v[1] + cq[1][0] * q[0] + cq[1][1] * q[1] + r.x3c * fx[1])) - s3;
-        previous[2] = -((r.h3 * rv[0] + r.h1 * rv[1]) * v[2] + (r.h3 * rq[0] + r.h1 * rq[1]) * q[2] + r.h3 * rf[0] + r.h1 * rf[1]) - onP;
-        if (loads)
-            for (int j = 0; j < 3; ++j) previous[j] += loads[3 * i + j];
-        for (int j = 0; j < 3; ++j) xL[j] = q[j], vL[j] = v[j];
-        atL = at;
+        Eigen::Map<Pair>(sdeS1 + 2 * b) = s1, Eigen::Map<Pair>(sdeS3 + 2 * b) = s3;
+        Eigen::Map<Pair>(sdeOnP + 2 * b) = onP, Eigen::Map<Pair>(sdeOnL + 2 * b) = onL;
     }
-    if (n > 0) writeRates(previous, p.rfes[n - 1], vL, ydot + atL);
+    // no SDE beyond the last RFE (nor between it and an odd n's phantom): −0 adds nothing
+    for (double* forces : {sdeS1, sdeS3, sdeOnL}) forces[n] = -0.0;
+    // Then the RFEs: the forces of their own (base motion, gravity, loads) and of SDE i and
+    // i + 1, and the rates: q̇ = v, q̈ = force / mass (Rayleigh's α M q̇ taken off)
+    const Pair bv00 = Pair::Constant(bv[0][0]), bv01 = Pair::Constant(bv[0][1]), bv10 = Pair::Constant(bv[1][0]);
+    const Pair bv11 = Pair::Constant(bv[1][1]), cq00 = Pair::Constant(cq[0][0]), cq01 = Pair::Constant(cq[0][1]);
+    const Pair cq10 = Pair::Constant(cq[1][0]), cq11 = Pair::Constant(cq[1][1]), fx0 = Pair::Constant(fx[0]);
+    const Pair fx1 = Pair::Constant(fx[1]), f0s = Pair::Constant(f0), f1s = Pair::Constant(f1);
+    const Pair rv0 = Pair::Constant(rv[0]), rv1 = Pair::Constant(rv[1]), rq0 = Pair::Constant(rq[0]);
+    const Pair rq1 = Pair::Constant(rq[1]), rf0 = Pair::Constant(rf[0]), rf1 = Pair::Constant(rf[1]);
+    const Pair alphas = Pair::Constant(alpha);
+    auto next = [](const double* forces, int b) { return Pair(forces[2 * b + 1], forces[2 * b + 2]); };
+    for (int b = 0; b < blocks; ++b) {
+        const double* q = y + 12 * b;
+        const double* v = q + 6;
+        const Pair q0(q[0], q[3]), q1(q[1], q[4]), q2(q[2], q[5]), v0(v[0], v[3]), v1(v[1], v[4]), v2(v[2], v[5]);
+        const Pair m = packet(field[PlanarPacking::M], b), x3c = packet(field[PlanarPacking::X3c], b);
+        const Pair h1 = packet(field[PlanarPacking::H1], b), h3 = packet(field[PlanarPacking::H3], b);
+        Pair force[3] = {
+            m * (f0s - (bv00 * v0 + bv01 * v1 + cq00 * q0 + cq01 * q1 + x3c * fx0)) - Eigen::Map<const Pair>(sdeS1 + 2 * b),
+            m * (f1s - (bv10 * v0 + bv11 * v1 + cq10 * q0 + cq11 * q1 + x3c * fx1)) - Eigen::Map<const Pair>(sdeS3 + 2 * b),
+            -((h3 * rv0 + h1 * rv1) * v2 + (h3 * rq0 + h1 * rq1) * q2 + h3 * rf0 + h1 * rf1) - Eigen::Map<const Pair>(sdeOnP + 2 * b)};
+        if (loads)
+            for (int j = 0; j < 3; ++j) force[j] += Pair(loads[6 * b + j], 2 * b + 1 < n ? loads[6 * b + 3 + j] : 0.0);
+        force[0] += next(sdeS1, b), force[1] += next(sdeS3, b), force[2] += next(sdeOnL, b);
+        const Pair mass[3] = {m, m, packet(field[PlanarPacking::Rotary], b)};
+        const Pair rates[3] = {v0, v1, v2};
+        double* out = ydot + 12 * b;
+        for (int j = 0; j < 6; ++j) out[j] = v[j];
+        for (int j = 0; j < 3; ++j) {
+            const Pair a = (alpha != 0.0 ? force[j] - alphas * mass[j] * rates[j] : force[j]) / mass[j];
+            out[6 + j] = a[0], out[9 + j] = a[1];
+        }
+    }
     if (n % 2 == 1) {  // the phantom at rest
         double* out = ydot + 12 * (n / 2) + 3;
         for (int j = 0; j < 3; ++j) out[j] = 0.0, out[6 + j] = 0.0;

@@ -18,6 +18,7 @@ enum class ScratchSlot {
     PlanarStates,           // a planar view's full state and rate (planar_reduction.cpp)
     PlanarJacobianState,    //   and the full state its Jacobian is taken at
     PlanarForces,           // a planar view's in-plane forces (its small-angle assembly)
+    PlanarSdeForces,        //   and its SDEs' forces
     Count
 };
 
