@@ -158,26 +158,50 @@ void InPlaneComplexNewtonSystem::solveBlocks() const {
 
 void InPlaneComplexNewtonSystem::solveReduced(double* re, double* im) const {
     if (n_ == 0) return;
-    // solveBlocks with the gathering of [Re; Im] into the forward pass and the scattering back
-    // into the backward one (the Newton iterations of gauss6 and radau5 call this at every one)
+    for (int k = 0; k < n_; ++k) {
+        work_[k].head<3>() = Eigen::Map<const Eigen::Vector3d>(re + 3 * k);
+        work_[k].tail<3>() = Eigen::Map<const Eigen::Vector3d>(im + 3 * k);
+    }
+    solveBlocks();
+    for (int k = 0; k < n_; ++k) {
+        Eigen::Map<Eigen::Vector3d>(re + 3 * k) = work_[k].head<3>();
+        Eigen::Map<Eigen::Vector3d>(im + 3 * k) = work_[k].tail<3>();
+    }
+}
+
+void solveReducedTogether(const InPlaneNewtonSystem& real, double* r, const InPlaneComplexNewtonSystem& complex,
+                          double* re, double* im) {
+    const int n = real.n_;
+    if (n == 0 || complex.n_ != n) {
+        real.solveReduced(r);
+        complex.solveReduced(re, im);
+        return;
+    }
     using Vec3 = Eigen::Vector3d;
-    auto gather = [&](int k) {
-        Vec6 b;
-        b << Eigen::Map<const Vec3>(re + 3 * k), Eigen::Map<const Vec3>(im + 3 * k);
-        return b;
-    };
-    std::vector<Vec6>& x = work_;
-    x[0] = gather(0);
-    for (int k = 1; k < n_; ++k) x[k] = gather(k) - eliminator_[k] * x[k - 1];
+    using Vec6 = InPlaneComplexNewtonSystem::Vec6;
+    auto x = [r](int k) { return Eigen::Map<Vec3>(r + 3 * k); };
     auto scatter = [&](int k, const Vec6& v) {
         Eigen::Map<Vec3>(re + 3 * k) = v.head<3>();
         Eigen::Map<Vec3>(im + 3 * k) = v.tail<3>();
     };
-    x[n_ - 1] = pivotInverses_[n_ - 1] * x[n_ - 1];
-    scatter(n_ - 1, x[n_ - 1]);
-    for (int k = n_ - 2; k >= 0; --k) {
-        x[k] = pivotInverses_[k] * (x[k] - sUpper_[k] * x[k + 1]);
-        scatter(k, x[k]);
+    // [Re; Im] gathered in a pass of its own: built in place and read at once, the 6-vectors would
+    // be loaded from stores still in flight (a stall at every RFE of the recurrence)
+    std::vector<Vec6>& z = complex.work_;
+    for (int k = 0; k < n; ++k) {
+        z[k].head<3>() = Eigen::Map<const Vec3>(re + 3 * k);
+        z[k].tail<3>() = Eigen::Map<const Vec3>(im + 3 * k);
+    }
+    for (int k = 1; k < n; ++k) {
+        x(k) -= real.eliminator_[k] * x(k - 1);
+        z[k] -= complex.eliminator_[k] * z[k - 1];
+    }
+    x(n - 1) = real.pivotInverses_[n - 1] * x(n - 1);
+    z[n - 1] = complex.pivotInverses_[n - 1] * z[n - 1];
+    scatter(n - 1, z[n - 1]);
+    for (int k = n - 2; k >= 0; --k) {
+        x(k) = real.pivotInverses_[k] * (x(k) - real.sUpper_[k] * x(k + 1));
+        z[k] = complex.pivotInverses_[k] * (z[k] - complex.sUpper_[k] * z[k + 1]);
+        scatter(k, z[k]);
     }
 }
 

@@ -13,6 +13,14 @@
 
 namespace rfem {
 
+class InPlaneNewtonSystem;
+class InPlaneComplexNewtonSystem;
+/// real.solveReduced(r) and complex.solveReduced(re, im) in the same passes over the RFEs (the
+/// same operations: the two independent recurrences overlap in the processor), as the
+/// collocation methods' Newton iterations need them.
+void solveReducedTogether(const InPlaneNewtonSystem& real, double* r, const InPlaneComplexNewtonSystem& complex,
+                          double* re, double* im);
+
 class InPlaneNewtonSystem {
 public:
     using Block3 = Eigen::Matrix3d;
@@ -25,6 +33,8 @@ public:
     void solveReduced(double* r) const;
 
 private:
+    friend void solveReducedTogether(const InPlaneNewtonSystem&, double*, const InPlaneComplexNewtonSystem&, double*,
+                                     double*);
     void solveBlocks(double* x) const;  // S x = r in place, 3 per RFE
 
     double gamma_ = 0.0;
@@ -48,6 +58,8 @@ public:
     void solveReduced(double* re, double* im) const;
 
 private:
+    friend void solveReducedTogether(const InPlaneNewtonSystem&, double*, const InPlaneComplexNewtonSystem&, double*,
+                                     double*);
     void solveBlocks() const;
 
     std::complex<double> gamma_ = 0.0;

@@ -339,8 +339,7 @@ private:
                     store(dw[1] + d, p.cr * r1 - p.ci * r2);
                     store(dw[2] + d, p.cr * r2 + p.ci * r1);
                 }
-            realSystem_.solveReduced(dw[0]);
-            complexSystem_.solveReduced(dw[1], dw[2]);
+            solveReducedTogether(realSystem_, dw[0], complexSystem_, dw[1], dw[2]);
             // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; ΔQ = h (A ⊗ I) ΔZ. The norm of both corrections in
             // units of the tolerances (`probe` turns NaN where a correction is not finite), and
             // the next iteration's stages

@@ -162,6 +162,13 @@ void ComplexNewtonSystem::solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& 
     }
 }
 
+void solveReducedTogether(const NewtonSystem& real, double* r, const ComplexNewtonSystem& complex, double* re,
+                          double* im) {
+    if (real.inPlane_ && complex.inPlane_) return solveReducedTogether(real.inPlaneSystem_, r, complex.inPlaneSystem_, re, im);
+    real.solveReduced(r);
+    complex.solveReduced(re, im);
+}
+
 void ComplexNewtonSystem::solveReduced(double* re, double* im) const {
     if (inPlane_) return inPlaneSystem_.solveReduced(re, im);
     for (int i = 0; i < n_; ++i) {

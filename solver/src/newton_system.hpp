@@ -18,6 +18,13 @@
 
 namespace rfem {
 
+class NewtonSystem;
+class ComplexNewtonSystem;
+/// real.solveReduced(r) and complex.solveReduced(re, im); on a planar view's Jacobians in the
+/// same passes over the RFEs (in_plane_newton_system.hpp), as the collocation methods need them.
+void solveReducedTogether(const NewtonSystem& real, double* r, const ComplexNewtonSystem& complex, double* re,
+                          double* im);
+
 class NewtonSystem {
 public:
     using Block6 = Eigen::Matrix<double, 6, 6>;
@@ -33,6 +40,7 @@ public:
     void solveReduced(double* r) const;
 
 private:
+    friend void solveReducedTogether(const NewtonSystem&, double*, const ComplexNewtonSystem&, double*, double*);
     void solveBlocks(std::vector<Vec6>& x) const;
 
     double c1_ = 0.0;
@@ -62,6 +70,7 @@ public:
     void solveReduced(double* re, double* im) const;
 
 private:
+    friend void solveReducedTogether(const NewtonSystem&, double*, const ComplexNewtonSystem&, double*, double*);
     using Split = SplitComplexBlock;
     void solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& xi) const;
 

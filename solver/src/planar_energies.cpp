@@ -44,12 +44,20 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
         const double* q = y + 12 * (i - 1);
         const double* v = q + 6;
         const double phi = q[3 + k], rate = v[3 + k];
-        Eigen::Vector3d u1 = Wa + phi * W2s, u2 = W2 + phi * Was;
+        // by components in scalars (an Eigen vector updated in one entry goes through memory,
+        // and its next packed read stalls)
+        const double along2 = el.x3c + q[2];
+        double u1[3], u2[3], u3[3];
+        for (int c = 0; c < 3; ++c) {
+            u1[c] = Wa[c] + phi * W2s[c];
+            u2[c] = W2[c] + phi * Was[c];
+            u3[c] = translation[c] + along2 * W2[c] + q[a] * Wa[c];
+        }
         u1[2] += sign1 * rate, u2[a] += sign2 * rate;
-        Eigen::Vector3d u3 = translation + (el.x3c + q[2]) * W2 + q[a] * Wa;
         u3[a] += v[a], u3[2] += v[2];
-        e.kinetic += 0.5 * (hOf(el, a) * u1.squaredNorm() + el.h3 * u2.squaredNorm() + hOf(el, k) * unturned +
-                            el.m * u3.squaredNorm());
+        double u1Squared = 0.0, u2Squared = 0.0, u3Squared = 0.0;
+        for (int c = 0; c < 3; ++c) u1Squared += u1[c] * u1[c], u2Squared += u2[c] * u2[c], u3Squared += u3[c] * u3[c];
+        e.kinetic += 0.5 * (hOf(el, a) * u1Squared + el.h3 * u2Squared + hOf(el, k) * unturned + el.m * u3Squared);
         const SpringDampingElement& s = div.springs[i - 1];
         double da = q[a] + phi * armA(s.etaP), d2 = q[2] + phi * arm2(s.etaP), dphi = phi;
         if (i > 1) {

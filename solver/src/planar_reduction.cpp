@@ -24,15 +24,10 @@ struct Model::PlanarPacking {
     std::vector<int> index;              // fullIndex of every reduced state, precomputed
     long id = 0;                         // unique per view, for the per-thread zeroed buffer
     bool lean = false;                   // the in-plane assembly applies (planarSmallAngleDerivative)
-    // what the in-plane assembly reads of RFE i and of SDE i (before it), side by side
-    struct LeanRfe {
-        double m, x3c, h1, h3, rotary;  // rotary = h1 + h3, the inertia about axis 2
-        double zl, zp, c1, c3, k2;      // SDE i: η3 on RFE i − 1 and on RFE i, stiffnesses
-        double dc1, dc3, dk2;           //   and its dampers
-    };
-    std::vector<LeanRfe> rfes;
-    // the same, one array per field over 2 ⌈n/2⌉ RFEs (the phantom's: unit masses, no springs),
-    // read two RFEs at a time by the in-plane assembly
+    // what the in-plane assembly reads of RFE i and of SDE i (before it), one array per field
+    // over 2 ⌈n/2⌉ RFEs (an odd n's phantom: unit masses, no springs), read two RFEs at a time:
+    // m, x3c, h1, h3, rotary = h1 + h3 (the inertia about axis 2); SDE i's η3 on RFE i − 1 and
+    // on RFE i, its stiffnesses c1, c3, k2 and its dampers
     enum Field { M, X3c, H1, H3, Rotary, Zl, Zp, C1, C3, K2, Dc1, Dc3, Dk2, Fields };
     std::vector<double> packed[Fields];
 
@@ -66,19 +61,15 @@ Model Model::planarView(int normalAxis) const {
     for (const SpringDampingElement& sde : div_.springs)
         onAxis = onAxis && sde.etaL[0] == 0.0 && sde.etaL[1] == 0.0 && sde.etaP[0] == 0.0 && sde.etaP[1] == 0.0;
     packing->lean = normalAxis == 1 && onAxis && def_.variant != Variant::Exact && def_.variant != Variant::Rigid;
+    for (auto& field : packing->packed) field.assign(2 * static_cast<size_t>(packing->blocks), 0.0);
+    if (div_.n % 2 == 1) packing->packed[PlanarPacking::M].back() = packing->packed[PlanarPacking::Rotary].back() = 1.0;
     for (int i = 0; i < div_.n; ++i) {
         const RigidElement& el = div_.elements[i + 1];
         const SpringDampingElement& sde = div_.springs[i];
-        packing->rfes.push_back({el.m, el.x3c, el.h1, el.h3, el.h1 + el.h3, sde.etaL[2], sde.etaP[2], sde.c[0], sde.c[2],
-                                 sde.k[1], sde.dc[0], sde.dc[2], sde.dk[1]});
-    }
-    for (auto& field : packing->packed) field.assign(2 * static_cast<size_t>(packing->blocks), 0.0);
-    for (int f : {PlanarPacking::M, PlanarPacking::Rotary}) packing->packed[f].back() = 1.0;  // an odd n's phantom
-    for (int i = 0; i < div_.n; ++i) {
-        const PlanarPacking::LeanRfe& r = packing->rfes[i];
-        const double values[PlanarPacking::Fields] = {r.m, r.x3c, r.h1, r.h3, r.rotary, r.zl, r.zp,
-                                                       r.c1, r.c3, r.k2, r.dc1, r.dc3, r.dk2};
-        for (int f = 0; f < PlanarPacking::Fields; ++f) packing->packed[f][i] = values[f];
+        const double values[PlanarPacking::Fields] = {el.m,       el.x3c,     el.h1,     el.h3,     el.h1 + el.h3,
+                                                       sde.etaL[2], sde.etaP[2], sde.c[0],  sde.c[2],  sde.k[1],
+                                                       sde.dc[0],  sde.dc[2],  sde.dk[1]};
+        for (int f = 0; f < PlanarPacking::Fields; ++f) packing->packed[f][static_cast<size_t>(i)] = values[f];
     }
     view.planarDofs_ = 6 * packing->blocks;
     view.planar_ = std::move(packing);
