@@ -94,5 +94,42 @@ TEST(NewtonSystem, PlanarViewsThreeByThreeBlocksMatchDenseSolves) {
     }
 }
 
+// The collocation methods' joint solve (both systems in the same passes on a planar view's
+// Jacobian, one after the other on a full one) is the two solves, to the bit: the same operations.
+TEST(NewtonSystem, SolveReducedTogetherIsBothSolves) {
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const char* coordinates : {"planar", "full"})
+        for (int n : {7, 8}) {
+            const Scene scene = loadScene(test::scenePath("uniform_spinup.toml"),
+                                          {"beam.n=" + std::to_string(n), std::string("model.coordinates=") + coordinates});
+            const Model full(scene.model);
+            const Model model = std::string(coordinates) == "planar" ? full.planarView(1) : full;
+            Eigen::VectorXd y(model.stateSize());
+            for (int k = 0; k < y.size(); ++k) y[k] = 1e-2 * u(rng);
+            BlockJacobian J;
+            model.stateJacobian(3.0, y.data(), J);
+            const double c = 0.02;
+            const std::complex<double> cc(0.015, 0.011);
+            NewtonSystem real;
+            ComplexNewtonSystem complex;
+            real.factor(J, c, c * c);
+            complex.factor(J, cc, cc * cc);
+            const int size = model.dofs();
+            const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(size, [&] { return u(rng); });
+            const Eigen::VectorXd bre = Eigen::VectorXd::NullaryExpr(size, [&] { return u(rng); });
+            const Eigen::VectorXd bim = Eigen::VectorXd::NullaryExpr(size, [&] { return u(rng); });
+            Eigen::VectorXd x = b, re = bre, im = bim;
+            real.solveReduced(x.data());
+            complex.solveReduced(re.data(), im.data());
+            Eigen::VectorXd xt = b, ret = bre, imt = bim;
+            solveReducedTogether(real, xt.data(), complex, ret.data(), imt.data());
+            EXPECT_GT(x.norm(), 0.0);
+            EXPECT_EQ(xt, x) << coordinates << " n = " << n;
+            EXPECT_EQ(ret, re) << coordinates << " n = " << n;
+            EXPECT_EQ(imt, im) << coordinates << " n = " << n;
+        }
+}
+
 }  // namespace
 }  // namespace rfem

@@ -205,8 +205,10 @@ TEST(PlanarCoordinates, ReducedJacobianIsTheDerivativeOfTheReducedRightHandSide)
 // full right-hand side's in-plane rows, with everything that enters it: gravity and a load in
 // the plane, SDE and Rayleigh damping, the moving base, every small-angle variant.
 TEST(PlanarCoordinates, InPlaneAssemblyIsTheFullRightHandSidesInPlaneRows) {
+    // n = 7: the last pair of RFEs (a packet of the assembly) holds a phantom; n = 8: none
+    for (int n : {7, 8})
     for (const char* variant : {"nonlinear", "linear", "static-nonlinear", "static-linear"}) {
-        Scene s = uniformSpinUp({std::string("model.variant=") + variant});
+        Scene s = uniformSpinUp({std::string("model.variant=") + variant, "beam.n=" + std::to_string(n)});
         s.model.gravity = Eigen::Vector3d(9.81, -3.0, 0.0);  // about z0, the spin axis: in the plane
         PointLoad load;
         load.x3 = 5.3;
@@ -216,12 +218,14 @@ TEST(PlanarCoordinates, InPlaneAssemblyIsTheFullRightHandSidesInPlaneRows) {
         s.model.segments[0].retardation = 2e-3;
         s.model.rayleigh.alpha = 0.3, s.model.rayleigh.beta = 1e-4;
         const Model full(s.model);
+        ASSERT_EQ(full.rfeCount(), n);
         const Model view = full.planarView(1);
         std::mt19937 rng(11);
         std::uniform_real_distribution<double> u(-0.05, 0.05);
         std::vector<double> y(static_cast<size_t>(view.stateSize()));
         for (double& v : y) v = u(rng);
-        for (int s2 = 3; s2 < 6; ++s2) y[12 * 3 + s2] = 0.0, y[12 * 3 + 6 + s2] = 0.0;  // the phantom at rest
+        if (n == 7)
+            for (int s2 = 3; s2 < 6; ++s2) y[12 * 3 + s2] = 0.0, y[12 * 3 + 6 + s2] = 0.0;  // the phantom at rest
         std::vector<double> yFull(static_cast<size_t>(full.stateSize())), fFull(yFull.size()), fView(y.size()), fBack(y.size());
         view.embedPlanar(y.data(), yFull.data());
         for (double t : {0.0, 4.0, 11.0, 20.0}) {
@@ -232,7 +236,7 @@ TEST(PlanarCoordinates, InPlaneAssemblyIsTheFullRightHandSidesInPlaneRows) {
             for (size_t k = 0; k < y.size(); ++k)
                 worst = std::max(worst, std::abs(fView[k] - fBack[k])), scale = std::max(scale, std::abs(fBack[k]));
             EXPECT_GT(scale, 1.0) << variant;
-            EXPECT_LE(worst, 1e-13 * scale) << variant << " at t = " << t;
+            EXPECT_LE(worst, 1e-13 * scale) << variant << " at t = " << t << ", n = " << n;
         }
     }
 }
