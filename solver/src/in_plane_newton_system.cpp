@@ -169,6 +169,42 @@ void InPlaneComplexNewtonSystem::solveReduced(double* re, double* im) const {
     }
 }
 
+void solveReducedTogether(const InPlaneNewtonSystem& real, double* r, const InPlaneComplexNewtonSystem& complex,
+                          double* re, double* im) {
+    const int n = real.n_;
+    if (n == 0 || complex.n_ != n) {
+        real.solveReduced(r);
+        complex.solveReduced(re, im);
+        return;
+    }
+    using Vec3 = Eigen::Vector3d;
+    using Vec6 = InPlaneComplexNewtonSystem::Vec6;
+    auto x = [r](int k) { return Eigen::Map<Vec3>(r + 3 * k); };
+    auto scatter = [&](int k, const Vec6& v) {
+        Eigen::Map<Vec3>(re + 3 * k) = v.head<3>();
+        Eigen::Map<Vec3>(im + 3 * k) = v.tail<3>();
+    };
+    // [Re; Im] gathered in a pass of its own: built in place and read at once, the 6-vectors would
+    // be loaded from stores still in flight (a stall at every RFE of the recurrence)
+    std::vector<Vec6>& z = complex.work_;
+    for (int k = 0; k < n; ++k) {
+        z[k].head<3>() = Eigen::Map<const Vec3>(re + 3 * k);
+        z[k].tail<3>() = Eigen::Map<const Vec3>(im + 3 * k);
+    }
+    for (int k = 1; k < n; ++k) {
+        x(k) -= real.eliminator_[k] * x(k - 1);
+        z[k] -= complex.eliminator_[k] * z[k - 1];
+    }
+    x(n - 1) = real.pivotInverses_[n - 1] * x(n - 1);
+    z[n - 1] = complex.pivotInverses_[n - 1] * z[n - 1];
+    scatter(n - 1, z[n - 1]);
+    for (int k = n - 2; k >= 0; --k) {
+        x(k) = real.pivotInverses_[k] * (x(k) - real.sUpper_[k] * x(k + 1));
+        z[k] = complex.pivotInverses_[k] * (z[k] - complex.sUpper_[k] * z[k + 1]);
+        scatter(k, z[k]);
+    }
+}
+
 void InPlaneComplexNewtonSystem::solveFirstOrder(double* re, double* im) const {
     if (n_ == 0) return;
     using Vec3 = Eigen::Vector3d;
