@@ -43,6 +43,7 @@ add_library(rfem_solver STATIC
   src/planar_energies.cpp
   src/planar_reduction.cpp
   src/rotation_vector.cpp
+  src/unit_quaternion.cpp
   src/exact_sde.cpp
   src/exact_dynamics.cpp
   src/exact_sde_jacobian.cpp

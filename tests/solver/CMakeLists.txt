@@ -5,6 +5,7 @@ rfem_test(base_motion_test)
 rfem_test(kinetic_terms_test)
 rfem_test(elastic_terms_test)
 rfem_test(rotation_vector_test)
+rfem_test(unit_quaternion_test)
 # the 40-RFE circle; the 3- and 10-RFE ones cover the code
 rfem_test(exact_sde_test LONG "^Rfes/CircleClosure\\..*/n40_")
 # the exact variant over long runs; its unit tests, the circles and the roll-up cover the code
