@@ -55,6 +55,12 @@ struct CollocationMethod {
     Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
     Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
     Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j (same step)
+    // the exact variant: a turned matrix slower than this is replaced by a full Jacobian for the
+    // next step (slower than kRefreshRate alone, it is turned again). Measured on WII: radau5
+    // iterates as well on matrices turned again as on full ones (at n = 60, 1514 against 1507
+    // iterations with 9 Jacobians instead of 68), gauss6 at n = 60 does not (1073 rejected steps
+    // against 272 with this rate at 0.9)
+    double slowTurnRate = kRefreshRate;
 
     // the collocation polynomial of a step, u(s) = y0 + Σ_j L_j(s) Z_j on the nodes {0, c_j}
     double lagrange(int j, double s) const {
@@ -72,8 +78,9 @@ struct CollocationMethod {
         return P;
     }
 
-    CollocationMethod(const char* methodName, const double (&nodes)[3], const Eigen::Matrix3d& matrix)
-        : name(methodName), A(matrix) {
+    CollocationMethod(const char* methodName, const double (&nodes)[3], const Eigen::Matrix3d& matrix,
+                      double slowTurn = kRefreshRate)
+        : name(methodName), A(matrix), slowTurnRate(slowTurn) {
         for (int i = 0; i < 3; ++i) c[i] = nodes[i];
         Ainv = A.inverse();
         // A⁻¹ w = (α + iβ) w, w = a + ib, gives A⁻¹a = αa − βb and A⁻¹b = βa + αb: with
@@ -120,7 +127,7 @@ const CollocationMethod& radauIIA() {
         A << (88.0 - 7.0 * r) / 360.0, (296.0 - 169.0 * r) / 1800.0, (-2.0 + 3.0 * r) / 225.0,
              (296.0 + 169.0 * r) / 1800.0, (88.0 + 7.0 * r) / 360.0, (-2.0 - 3.0 * r) / 225.0,
              (16.0 - r) / 36.0, (16.0 + r) / 36.0, 1.0 / 9.0;
-        return CollocationMethod("radau5", {(4.0 - r) / 10.0, (4.0 + r) / 10.0, 1.0}, A);
+        return CollocationMethod("radau5", {(4.0 - r) / 10.0, (4.0 + r) / 10.0, 1.0}, A, 0.9);
     }();
     return method;
 }
@@ -358,7 +365,7 @@ private:
             if (converged) {
                 jacobianFresh_ = false;
                 refreshNeeded_ = slowest > kRefreshRate;
-                turnWasSlow_ = turned && refreshNeeded_;
+                turnWasSlow_ = turned && slowest > method_.slowTurnRate;
                 lastSlowest_ = slowest;
                 break;
             }

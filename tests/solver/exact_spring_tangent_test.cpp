@@ -133,5 +133,28 @@ TEST(ExactNewton, Radau5KeepsItsJacobianOverTheSpinUp) {
     }
 }
 
+// A turned radau5 matrix that contracted slower than kRefreshRate is turned again at the next
+// step rather than replaced by a full Jacobian (CollocationMethod::slowTurnRate): with full
+// Jacobians there (the rate at 0.25) WII took 59 at dt 90 ms and 68 at n = 60, dt 50 ms, for
+// the same Newton iterations within 1 % (912 and 1507).
+TEST(ExactNewton, Radau5TurnsASlowTurnedMatrixAgainInsteadOfAFullJacobian) {
+    struct Case {
+        const char* n;
+        const char* dt;
+        int maxJacobians;
+        double maxIterationsPerStep;
+    };
+    for (const Case& c : {Case{"6", "0.09", 30, 2.85}, Case{"60", "0.05", 15, 2.55}}) {
+        const Scene scene = loadScene(test::scenePath("spinup.toml"),
+                                      {"model.variant=exact", "solver.method=radau5", std::string("solver.dt=") + c.dt,
+                                       std::string("beam.n=") + c.n});
+        const Model model(scene.model);
+        const RunResult r = integrate(model, scene.solver, scene.time);
+        ASSERT_EQ(r.status, RunStatus::Ok) << c.n;
+        EXPECT_LE(r.stats.jacobianEvaluations, c.maxJacobians) << c.n;
+        EXPECT_LE(r.stats.newtonIterations, c.maxIterationsPerStep * r.stats.steps) << c.n;
+    }
+}
+
 }  // namespace
 }  // namespace rfem
