@@ -56,10 +56,11 @@ struct CollocationMethod {
     Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
     Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j (same step)
     // the exact variant: a turned matrix slower than this is replaced by a full Jacobian for the
-    // next step (slower than kRefreshRate alone, it is turned again). Measured on WII: radau5
-    // iterates as well on matrices turned again as on full ones (at n = 60, 1514 against 1507
-    // iterations with 9 Jacobians instead of 68), gauss6 at n = 60 does not (1073 rejected steps
-    // against 272 with this rate at 0.9)
+    // next step (slower than kRefreshRate alone, it is turned again). Measured on WII, radau5 at
+    // 0.7 against 0.25: 20 Jacobians instead of 68 at n = 60 (Newton iterations 1508, 1507), 34
+    // instead of 59 at n = 6, dt 90 ms, and fewer instructions at dt 50, 80 and 90 ms (at 0.9 it
+    // iterates more at n = 6, dt 50 and 80 ms); gauss6 at n = 60 does not (1073 rejected steps
+    // against 272 at 0.9), so it keeps kRefreshRate
     double slowTurnRate = kRefreshRate;
 
     // the collocation polynomial of a step, u(s) = y0 + Σ_j L_j(s) Z_j on the nodes {0, c_j}
@@ -127,7 +128,7 @@ const CollocationMethod& radauIIA() {
         A << (88.0 - 7.0 * r) / 360.0, (296.0 - 169.0 * r) / 1800.0, (-2.0 + 3.0 * r) / 225.0,
              (296.0 + 169.0 * r) / 1800.0, (88.0 + 7.0 * r) / 360.0, (-2.0 - 3.0 * r) / 225.0,
              (16.0 - r) / 36.0, (16.0 + r) / 36.0, 1.0 / 9.0;
-        return CollocationMethod("radau5", {(4.0 - r) / 10.0, (4.0 + r) / 10.0, 1.0}, A, 0.9);
+        return CollocationMethod("radau5", {(4.0 - r) / 10.0, (4.0 + r) / 10.0, 1.0}, A, 0.7);
     }();
     return method;
 }

@@ -133,10 +133,11 @@ TEST(ExactNewton, Radau5KeepsItsJacobianOverTheSpinUp) {
     }
 }
 
-// A turned radau5 matrix that contracted slower than kRefreshRate is turned again at the next
-// step rather than replaced by a full Jacobian (CollocationMethod::slowTurnRate): with full
-// Jacobians there (the rate at 0.25) WII took 59 at dt 90 ms and 68 at n = 60, dt 50 ms, for
-// the same Newton iterations within 1 % (912 and 1507).
+// A turned radau5 matrix that contracted slower than kRefreshRate (but faster than 0.7) is
+// turned again at the next step rather than replaced by a full Jacobian
+// (CollocationMethod::slowTurnRate): with full Jacobians there (the rate at 0.25) WII took 59
+// at dt 90 ms and 68 at n = 60, dt 50 ms (now 34 and 20), for Newton iterations within 3 %
+// (912 and 1507; now 935 and 1508).
 TEST(ExactNewton, Radau5TurnsASlowTurnedMatrixAgainInsteadOfAFullJacobian) {
     struct Case {
         const char* n;
@@ -144,7 +145,7 @@ TEST(ExactNewton, Radau5TurnsASlowTurnedMatrixAgainInsteadOfAFullJacobian) {
         int maxJacobians;
         double maxIterationsPerStep;
     };
-    for (const Case& c : {Case{"6", "0.09", 30, 2.85}, Case{"60", "0.05", 15, 2.55}}) {
+    for (const Case& c : {Case{"6", "0.09", 40, 2.85}, Case{"60", "0.05", 25, 2.55}}) {
         const Scene scene = loadScene(test::scenePath("spinup.toml"),
                                       {"model.variant=exact", "solver.method=radau5", std::string("solver.dt=") + c.dt,
                                        std::string("beam.n=") + c.n});
