@@ -76,6 +76,7 @@ Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + e
 // Poses and velocities of RFEs 0..n from the state; per thread, to avoid allocating per call.
 struct ChainState {
     std::vector<RotationVectorMaps> maps;  // of φ_i (RFEs 1..n at 1..n): computed once per evaluation
+    std::vector<RotationVectorTurn> turns;  // the same without J, J⁻¹ (the right-hand side's)
     std::vector<ElementPose> pose;
     std::vector<ElementVelocity> velocity;
     std::vector<Wrench> load;
@@ -90,10 +91,26 @@ std::vector<Mat3>& torqueMaps(int n) {
 ChainState& chainState(int n) {
     thread_local ChainState s;
     s.maps.resize(n + 1);
+    s.turns.resize(n + 1);
     s.pose.resize(n + 1);
     s.velocity.resize(n + 1);
     s.load.resize(n + 1);
     return s;
+}
+
+// the right-hand side's: of each φ its turn and J's coefficients alone, into s.turns
+void readChainTurns(const LinkDivision& div, const double* y, ChainState& s) {
+    s.pose[0] = {};
+    s.velocity[0] = {};
+    for (int i = 1; i <= div.n; ++i) {
+        const double* q = y + 12 * (i - 1);
+        const RotationVectorTurn& turn = s.turns[i] = rotationVectorTurn(Vec3(q[3], q[4], q[5]));
+        s.pose[i].turn = turn.turn;
+        s.pose[i].R = Mat3::Identity() + turn.turn;
+        s.pose[i].u = Vec3(q[0], q[1], q[2]);
+        s.velocity[i].v = Vec3(q[6], q[7], q[8]);
+        s.velocity[i].w = turn.jacobianTimes(Vec3(q[9], q[10], q[11]));
+    }
 }
 
 void readChain(const LinkDivision& div, const double* y, bool withVelocities, ChainState& s) {
@@ -128,15 +145,26 @@ void sdeLoads(const LinkDivision& div, bool withDampers, SdeRotation measure, Ch
 
 // φ̈ of RFE i from its torque (SDEs and point loads, body axes): Euler's equations in the
 // absolute angular velocity a = RᵀΩ + w (body axes), ȧ = RᵀΩ̇ − w × RᵀΩ + ẇ
-Vec3 rotationalAcceleration(const RigidElement& el, const RotationVectorMaps& maps, const Mat3& R, const Vec3& w,
-                            const Vec3& phi, const Vec3& phidot, Vec3 torque, double alpha, const FrameMotion& base) {
+// J⁻¹ x and J̇ φ̇ from full maps (the Jacobian's) or from a turn's coefficients (the right-hand side's)
+Vec3 jacobianInverseTimes(const RotationVectorMaps& maps, const Vec3&, const Vec3& x) { return maps.Jinv * x; }
+Vec3 jacobianInverseTimes(const RotationVectorTurn& turn, const Vec3&, const Vec3& x) {
+    return turn.jacobianInverseTimes(x);
+}
+Vec3 jacobianRate(const RotationVectorMaps& maps, const Vec3& phi, const Vec3& phidot) {
+    return rightJacobianRate(maps, phi, phidot);
+}
+Vec3 jacobianRate(const RotationVectorTurn& turn, const Vec3&, const Vec3& phidot) { return rightJacobianRate(turn, phidot); }
+
+template <class Maps>
+Vec3 rotationalAcceleration(const RigidElement& el, const Maps& maps, const Mat3& R, const Vec3& w, const Vec3& phi,
+                            const Vec3& phidot, Vec3 torque, double alpha, const FrameMotion& base) {
     const Vec3 inertia = principalInertia(el);
     if (alpha != 0.0) torque -= alpha * inertia.cwiseProduct(w);
     const Vec3 omegaBody = R.transpose() * base.omega;
     const Vec3 a = omegaBody + w;
     const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseQuotient(inertia);
     const Vec3 wdot = adot - R.transpose() * base.omegaDot + w.cross(omegaBody);
-    return maps.Jinv * (wdot - rightJacobianRate(maps, phi, phidot));
+    return jacobianInverseTimes(maps, phi, wdot - jacobianRate(maps, phi, phidot));
 }
 
 // The torque of RFE i's point loads (body axes) at rotation R
@@ -156,7 +184,7 @@ Vec3 pointLoadTorque(const ModelDefinition& def, const std::vector<int>& loadEle
 void Model::exactStateDerivative(double t, const double* y, double* ydot) const {
     const int n = div_.n;
     ChainState& s = chainState(n);
-    readChain(div_, y, true, s);
+    readChainTurns(div_, y, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
@@ -181,7 +209,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
                          base.omega.cross(base.omega.cross(x)) - 2.0 * base.omega.cross(vel.v);
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = rotationalAcceleration(el, s.maps[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
+        const Vec3 phidd = rotationalAcceleration(el, s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
                                                   def_.rayleigh.alpha, base);
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];

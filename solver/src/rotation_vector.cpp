@@ -149,6 +149,23 @@ Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::V
     return -maps.aPrimeOverTheta * p * c + maps.bPrimeOverTheta * p * phi.cross(c) + maps.b * phidot.cross(c);
 }
 
+RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi) {
+    const double t2 = phi.squaredNorm();
+    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    RotationVectorTurn m;
+    m.turn = combination(0.0, k.sinc, crossMatrix(phi), k.a, crossSquare(phi, t2));
+    m.phi = phi;
+    m.a = k.a, m.b = k.b, m.c = k.c, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
+    return m;
+}
+
+Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot) {
+    const Eigen::Vector3d& phi = turn.phi;
+    const double p = phi.dot(phidot);
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return -turn.aPrimeOverTheta * p * c + turn.bPrimeOverTheta * p * phi.cross(c) + turn.b * phidot.cross(c);
+}
+
 TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
     // sinc, a and b of mapCoefficients only
     const double t2 = phi.squaredNorm(), theta = std::sqrt(t2);

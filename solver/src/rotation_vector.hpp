@@ -68,6 +68,27 @@ RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi);
 /// J̇ φ̇ from the maps of φ (rightJacobianRate without its own trigonometry).
 Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
 
+/// What the exact variant's right-hand side needs of φ: the turn R − I and the coefficients of
+/// J = I − aS + bS², J⁻¹ = I + S/2 + cS² (S = [φ]×) and J̇, without the 3 × 3 matrices J, J⁻¹: it
+/// applies them to one vector each (rotationVectorMaps' products within rounding).
+struct RotationVectorTurn {
+    Eigen::Matrix3d turn;
+    Eigen::Vector3d phi;
+    double a = 0.0, b = 0.0, c = 0.0, aPrimeOverTheta = 0.0, bPrimeOverTheta = 0.0;
+    /// J(φ) v and J(φ)⁻¹ v.
+    Eigen::Vector3d jacobianTimes(const Eigen::Vector3d& v) const {
+        const Eigen::Vector3d pv = phi.cross(v);
+        return v - a * pv + b * phi.cross(pv);
+    }
+    Eigen::Vector3d jacobianInverseTimes(const Eigen::Vector3d& v) const {
+        const Eigen::Vector3d pv = phi.cross(v);
+        return v + 0.5 * pv + c * phi.cross(pv);
+    }
+};
+RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi);
+/// J̇ φ̇ from the turn's coefficients.
+Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot);
+
 /// The body-fixed X-Y-Z Euler angles θ of R = Rx(θ1) Ry(θ2) Rz(θ3), θ1, θ3 ∈ (−π, π],
 /// θ2 ∈ [−π/2, π/2].
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R);

@@ -139,6 +139,24 @@ TEST(RotationVector, TurnAndRateAreTheMapsTurnAndJTimesTheRate) {
     }
 }
 
+TEST(RotationVector, TurnsActionsAreTheMapsMatricesApplied) {
+    // the right-hand side's RotationVectorTurn against the maps (each checked against its
+    // definition above): the same turn bit for bit, J v, J⁻¹ v and J̇ φ̇ to rounding, on both
+    // sides of the series switch and up to near 2π (where J⁻¹ grows like 1/(2π − |φ|))
+    std::mt19937 rng(42);
+    for (double angle : {0.0, 1e-9, 0.01, 0.0499, 0.0501, 0.3, 1.0, 3.0, 5.5}) {
+        for (int k = 0; k < 5; ++k) {
+            const Eigen::Vector3d phi = angle * randomUnit(rng), phidot = 2.0 * randomUnit(rng), v = randomUnit(rng);
+            const RotationVectorMaps m = rotationVectorMaps(phi);
+            const RotationVectorTurn t = rotationVectorTurn(phi);
+            EXPECT_EQ(t.turn, m.turn) << angle;
+            EXPECT_LT((t.jacobianTimes(v) - m.J * v).norm(), 1e-14) << angle;
+            EXPECT_LT((t.jacobianInverseTimes(v) - m.Jinv * v).norm(), (angle > 5.0 ? 1e-13 : 1e-14) * m.Jinv.norm()) << angle;
+            EXPECT_LT((rightJacobianRate(t, phidot) - rightJacobianRate(m, phi, phidot)).norm(), 1e-14) << angle;
+        }
+    }
+}
+
 TEST(RotationVector, InverseJacobianActionIsTheMatrixAndItsTransposeApplied) {
     // an SDE's E⁻¹ by its action against the matrix (itself checked above), to rounding, on both
     // sides of the series switch and up to near 2π, where J⁻¹ grows like 1/(2π − |φ|)
