@@ -14,6 +14,7 @@
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
 #include "scratch_buffer.hpp"
+#include "unit_quaternion.hpp"
 
 namespace rfem {
 namespace {
@@ -75,6 +76,7 @@ Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + e
 // Poses and velocities of RFEs 0..n from the state; per thread, to avoid allocating per call.
 struct ChainState {
     std::vector<RotationVectorMaps> maps;  // of φ_i (RFEs 1..n at 1..n): computed once per evaluation
+    std::vector<RotationVectorTurn> turns;  // the same without J, J⁻¹ (the right-hand side's)
     std::vector<ElementPose> pose;
     std::vector<ElementVelocity> velocity;
     std::vector<Wrench> load;
@@ -89,10 +91,26 @@ std::vector<Mat3>& torqueMaps(int n) {
 ChainState& chainState(int n) {
     thread_local ChainState s;
     s.maps.resize(n + 1);
+    s.turns.resize(n + 1);
     s.pose.resize(n + 1);
     s.velocity.resize(n + 1);
     s.load.resize(n + 1);
     return s;
+}
+
+// the right-hand side's: of each φ its turn and J's coefficients alone, into s.turns
+void readChainTurns(const LinkDivision& div, const double* y, ChainState& s) {
+    s.pose[0] = {};
+    s.velocity[0] = {};
+    for (int i = 1; i <= div.n; ++i) {
+        const double* q = y + 12 * (i - 1);
+        const RotationVectorTurn& turn = s.turns[i] = rotationVectorTurn(Vec3(q[3], q[4], q[5]));
+        s.pose[i].turn = turn.turn;
+        s.pose[i].R = Mat3::Identity() + turn.turn;
+        s.pose[i].u = Vec3(q[0], q[1], q[2]);
+        s.velocity[i].v = Vec3(q[6], q[7], q[8]);
+        s.velocity[i].w = turn.jacobianTimes(Vec3(q[9], q[10], q[11]));
+    }
 }
 
 void readChain(const LinkDivision& div, const double* y, bool withVelocities, ChainState& s) {
@@ -127,15 +145,26 @@ void sdeLoads(const LinkDivision& div, bool withDampers, SdeRotation measure, Ch
 
 // φ̈ of RFE i from its torque (SDEs and point loads, body axes): Euler's equations in the
 // absolute angular velocity a = RᵀΩ + w (body axes), ȧ = RᵀΩ̇ − w × RᵀΩ + ẇ
-Vec3 rotationalAcceleration(const RigidElement& el, const RotationVectorMaps& maps, const Mat3& R, const Vec3& w,
-                            const Vec3& phi, const Vec3& phidot, Vec3 torque, double alpha, const FrameMotion& base) {
+// J⁻¹ x and J̇ φ̇ from full maps (the Jacobian's) or from a turn's coefficients (the right-hand side's)
+Vec3 jacobianInverseTimes(const RotationVectorMaps& maps, const Vec3&, const Vec3& x) { return maps.Jinv * x; }
+Vec3 jacobianInverseTimes(const RotationVectorTurn& turn, const Vec3&, const Vec3& x) {
+    return turn.jacobianInverseTimes(x);
+}
+Vec3 jacobianRate(const RotationVectorMaps& maps, const Vec3& phi, const Vec3& phidot) {
+    return rightJacobianRate(maps, phi, phidot);
+}
+Vec3 jacobianRate(const RotationVectorTurn& turn, const Vec3&, const Vec3& phidot) { return rightJacobianRate(turn, phidot); }
+
+template <class Maps>
+Vec3 rotationalAcceleration(const RigidElement& el, const Maps& maps, const Mat3& R, const Vec3& w, const Vec3& phi,
+                            const Vec3& phidot, Vec3 torque, double alpha, const FrameMotion& base) {
     const Vec3 inertia = principalInertia(el);
     if (alpha != 0.0) torque -= alpha * inertia.cwiseProduct(w);
     const Vec3 omegaBody = R.transpose() * base.omega;
     const Vec3 a = omegaBody + w;
     const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseQuotient(inertia);
     const Vec3 wdot = adot - R.transpose() * base.omegaDot + w.cross(omegaBody);
-    return maps.Jinv * (wdot - rightJacobianRate(maps, phi, phidot));
+    return jacobianInverseTimes(maps, phi, wdot - jacobianRate(maps, phi, phidot));
 }
 
 // The torque of RFE i's point loads (body axes) at rotation R
@@ -155,7 +184,7 @@ Vec3 pointLoadTorque(const ModelDefinition& def, const std::vector<int>& loadEle
 void Model::exactStateDerivative(double t, const double* y, double* ydot) const {
     const int n = div_.n;
     ChainState& s = chainState(n);
-    readChain(div_, y, true, s);
+    readChainTurns(div_, y, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
@@ -180,7 +209,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
                          base.omega.cross(base.omega.cross(x)) - 2.0 * base.omega.cross(vel.v);
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = rotationalAcceleration(el, s.maps[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
+        const Vec3 phidd = rotationalAcceleration(el, s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
                                                   def_.rayleigh.alpha, base);
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
@@ -330,22 +359,43 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
 }
 
 Energies Model::exactEnergies(double t, const double* y) const {
-    // per RFE its pose and angular velocity only (turnAndRate): an output sample needs no J⁻¹, J̇;
-    // the RFEs one after the other, each SDE between the last and this one; of the base's motion
-    // Ω and the origin's velocity alone (frameMotion's expressions)
+    // per RFE its pose and angular velocity only: an output sample needs no J⁻¹, J̇; the RFEs one
+    // after the other, each SDE between the last and this one; of the base's motion Ω and the
+    // origin's velocity alone (frameMotion's expressions). With the rotation-vector measure the
+    // rotations as unit quaternions (unit_quaternion.hpp: no 3 × 3 matrix formed or multiplied)
     const BasePose b = basePose(t);
     const Mat3 R0 = b.A0.topLeftCorner<3, 3>(), Rd = b.A0dot.topLeftCorner<3, 3>();
     const Vec3 omega = vee(R0.transpose() * Rd);
     const Vec3 velocity = R0.transpose() * b.A0dot.topRightCorner<3, 1>();
     Energies e;
-    auto kinetic = [&](const RigidElement& el, const ElementPose& pose, const Vec3& v, const Vec3& w) {
-        const Vec3 x = pose.u + Vec3(0.0, 0.0, el.x3c);
+    // ½ m |v_abs|² + ½ aᵀ I a with a = Rᵀ Ω + w, given RᵀΩ
+    auto kinetic = [&](const RigidElement& el, const Vec3& u, const Vec3& v, const Vec3& omegaBody, const Vec3& w) {
+        const Vec3 x = u + Vec3(0.0, 0.0, el.x3c);
         const Vec3 vAbs = velocity + omega.cross(x) + v;  // in {0}, {r} axes
-        const Vec3 a = pose.R.transpose() * omega + w;
+        const Vec3 a = omegaBody + w;
         e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
     };
+    kinetic(div_.elements[0], Vec3::Zero(), Vec3::Zero(), omega, Vec3::Zero());  // RFE 0 is the clamp
+    if (def_.sdeRotation == SdeRotation::RotationVector) {
+        UnitQuaternion last;  // the last RFE's rotation and place
+        Vec3 lastU = Vec3::Zero();
+        for (int i = 1; i <= div_.n; ++i) {
+            const double* q = y + 12 * (i - 1);
+            const QuaternionAndRate now = quaternionAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
+            const Vec3 u(q[0], q[1], q[2]);
+            kinetic(div_.elements[i], u, Vec3(q[6], q[7], q[8]), rotateBack(now.q, omega), now.omega);
+            // θ = log(R_lᵀR_p), d = R_lᵀ(u_p − u_l + (R_p − I)η_p − (R_l − I)η_l), as exact_sde.cpp has them
+            const SpringDampingElement& sde = div_.springs[i - 1];
+            const Vec3 theta = vectorOfQuaternion(relativeQuaternion(last, now.q));
+            const Vec3 d = rotateBack(last, u - lastU + turnTimes(now.q, Vec3(sde.etaP[0], sde.etaP[1], sde.etaP[2])) -
+                                                turnTimes(last, Vec3(sde.etaL[0], sde.etaL[1], sde.etaL[2])));
+            for (int j = 0; j < 3; ++j) e.elastic += 0.5 * (sde.k[j] * theta[j] * theta[j] + sde.c[j] * d[j] * d[j]);
+            last = now.q;
+            lastU = u;
+        }
+        return e;
+    }
     ElementPose pose[2];  // the last RFE's and this one's; RFE 0 is the clamp
-    kinetic(div_.elements[0], pose[0], Vec3::Zero(), Vec3::Zero());
     for (int i = 1; i <= div_.n; ++i) {
         const double* q = y + 12 * (i - 1);
         const TurnAndRate tr = turnAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
@@ -353,7 +403,7 @@ Energies Model::exactEnergies(double t, const double* y) const {
         now.turn = tr.turn;
         now.R = Mat3::Identity() + tr.turn;
         now.u = Vec3(q[0], q[1], q[2]);
-        kinetic(div_.elements[i], now, Vec3(q[6], q[7], q[8]), tr.omega);
+        kinetic(div_.elements[i], now.u, Vec3(q[6], q[7], q[8]), now.R.transpose() * omega, tr.omega);
         e.elastic += exactSdeEnergy(div_.springs[i - 1], pose[(i - 1) % 2], now, def_.sdeRotation);
     }
     return e;
