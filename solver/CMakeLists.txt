@@ -41,6 +41,7 @@ add_library(rfem_solver STATIC
   src/elastic_terms.cpp
   src/equations_of_motion.cpp
   src/planar_energies.cpp
+  src/planar_exact.cpp
   src/planar_reduction.cpp
   src/rotation_vector.cpp
   src/exact_sde.cpp

@@ -4,6 +4,7 @@
 #include "exact_spring_tangent.hpp"
 
 #include "exact_sde.hpp"
+#include "planar_exact.hpp"
 #include "rotation_vector.hpp"
 
 namespace rfem {
@@ -18,9 +19,8 @@ Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 }  // namespace
 
 void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
-    // a planar view's state and blocks are the in-plane ones, not the 12n this reads; its
-    // collocation Newton goes without T (a fresh Jacobian, as on the other variants)
-    if (model.isPlanarView()) return;
+    // a planar view's state and blocks are the in-plane ones, not the 12n this reads
+    if (model.isPlanarView()) return addPlanarExactSpringTangent(model, y, sign, J);
     const LinkDivision& div = model.division();
     const SdeRotation measure = model.definition().sdeRotation;
     const int n = div.n;

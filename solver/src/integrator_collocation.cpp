@@ -138,8 +138,8 @@ public:
     CollocationStepper(const CollocationMethod& method, const Model& model, const SolverOptions& options,
                        double outputInterval, const double* y0)
         : method_(method), model_(model), options_(options), dofs_(model.dofs()),
-          // the turning tangent is assembled on the full model's blocks: not on a planar view
-          turning_(model.variant() == Variant::Exact && !model.isPlanarView()) {
+          // the turning tangent: on the full model's blocks or a planar view's (planar_exact.cpp)
+          turning_(model.variant() == Variant::Exact) {
         // steps of solver.dt, outputs interpolated between them; a dt below the output interval
         // is rounded to divide it, as for the other fixed-step methods
         h_ = options.dt >= outputInterval ? options.dt : outputInterval / std::ceil(outputInterval / options.dt - 1e-9);

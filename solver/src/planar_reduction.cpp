@@ -24,6 +24,8 @@ struct Model::PlanarPacking {
     std::vector<int> index;              // fullIndex of every reduced state, precomputed
     long id = 0;                         // unique per view, for the per-thread zeroed buffer
     bool lean = false;                   // the in-plane assembly applies (planarSmallAngleDerivative)
+    bool exact = false;                  // the exact variant's in-plane equations apply (planar_exact.cpp)
+    int normal = 1;                      // the plane's normal axis of {r} (0 or 1)
     // what the in-plane assembly reads of RFE i and of SDE i (before it), side by side
     struct LeanRfe {
         double m, x3c, h1, h3, rotary;  // rotary = h1 + h3, the inertia about axis 2
@@ -62,6 +64,12 @@ Model Model::planarView(int normalAxis) const {
     for (const SpringDampingElement& sde : div_.springs)
         onAxis = onAxis && sde.etaL[0] == 0.0 && sde.etaL[1] == 0.0 && sde.etaP[0] == 0.0 && sde.etaP[1] == 0.0;
     packing->lean = normalAxis == 1 && onAxis && def_.variant != Variant::Exact && def_.variant != Variant::Rigid;
+    // the exact variant in either plane, with SDE points in the plane
+    bool inPlanePoints = true;
+    for (const SpringDampingElement& sde : div_.springs)
+        inPlanePoints = inPlanePoints && sde.etaL[normalAxis] == 0.0 && sde.etaP[normalAxis] == 0.0;
+    packing->exact = def_.variant == Variant::Exact && inPlanePoints && div_.n > 0;
+    packing->normal = normalAxis;
     for (int i = 0; i < div_.n; ++i) {
         const RigidElement& el = div_.elements[i + 1];
         const SpringDampingElement& sde = div_.springs[i];
@@ -82,6 +90,8 @@ void writeInPlane(const std::vector<int>& index, const double* reduced, double* 
 }
 
 }  // namespace
+
+int Model::planarNormal() const { return planar_->normal; }
 
 void Model::embedPlanar(const double* reduced, double* full) const {
     std::fill(full, full + 12 * planar_->n, 0.0);
@@ -107,6 +117,7 @@ void Model::projectPlanar(const double* full, double* reduced) const {
 
 void Model::planarStateDerivative(double t, const double* y, double* ydot) const {
     if (planar_->lean) return planarSmallAngleDerivative(t, y, ydot);
+    if (planar_->exact) return planarExactDerivative(planar_->normal, t, y, ydot);
     const size_t size = 12 * static_cast<size_t>(planar_->n);
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarStates, 2 * size);
     // the out-of-plane entries of the full state are zeroed once per thread and view (nothing
@@ -225,6 +236,7 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
 
 void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) const {
     const PlanarPacking& p = *planar_;
+    if (p.exact) return planarExactJacobian(p.normal, t, y, out);
     const size_t size = 12 * static_cast<size_t>(p.n);
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarJacobianState, size);
     embedPlanar(y, work.data());

@@ -32,6 +32,8 @@ rfem_test(integrator_collocation_test LONG "^CollocationSpinUp\\.")
 rfem_test(real_complex_eigen_test)
 # model.coordinates = "planar": the condition, the reduced view, equality with the full model
 rfem_test(planar_coordinates_test)
+# the exact variant's in-plane equations against the full exact model
+rfem_test(planar_exact_test)
 # the modal method with the dropped modes quasi-static, on WII (~2 s)
 rfem_test(modal_stiffening_test)
 rfem_test(scene_loader_test)

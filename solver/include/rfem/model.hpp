@@ -192,6 +192,8 @@ public:
     /// the reduced meaning; embedPlanar/projectPlanar convert states.
     Model planarView(int normalAxis) const;
     bool isPlanarView() const { return planar_ != nullptr; }
+    /// Planar view only: the plane's normal axis of {r} (0 or 1).
+    int planarNormal() const;
     /// Planar view only: the full state (12n) of a reduced one, and back (the out-of-plane
     /// coordinates dropped).
     void embedPlanar(const double* reduced, double* full) const;
@@ -241,6 +243,9 @@ private:
     void planarStateDerivative(double t, const double* y, double* ydot) const;
     void planarSmallAngleDerivative(double t, const double* y, double* ydot) const;
     void planarStateJacobian(double t, const double* y, BlockJacobian& out) const;
+    // the exact variant's own in-plane equations (planar_exact.cpp)
+    void planarExactDerivative(int normalAxis, double t, const double* y, double* ydot) const;
+    void planarExactJacobian(int normalAxis, double t, const double* y, BlockJacobian& out) const;
     bool hasOmega() const;
     // the exact variant (exact_dynamics.cpp)
     void exactStateDerivative(double t, const double* y, double* ydot) const;

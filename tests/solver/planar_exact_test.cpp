@@ -1,0 +1,239 @@
+// The exact variant's own in-plane equations (planar_exact.cpp) against the full exact model
+// (exact_dynamics.cpp, the independent computation): the right-hand side equals the full one's
+// in-plane rows at random in-plane states with large rotations, for both planes and both SDE
+// rotation measures, with the base moving in the plane, gravity, a point load, SDE and
+// Rayleigh dampers; the reduced Jacobian equals the full Jacobian's in-plane rows and columns
+// and the difference quotients of the reduced right-hand side; and a planar run of the
+// uniform spin-up equals the full run with the scene's method.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+
+#include "exact_spring_tangent.hpp"
+#include "rfem/simulation.hpp"
+#include "test_support.hpp"
+
+namespace rfem {
+namespace {
+
+// Kane's uniform beam spun up about axis 2 of {r} (the scene) or, with the clamp turned about
+// axis 3, about axis 1; n odd (a phantom RFE in the view), gravity and a load in the plane,
+// dampers. normal = the plane's normal axis (0 or 1).
+ModelDefinition spunBeam(int normal, const std::string& measure) {
+    Scene s = loadScene(test::scenePath("uniform_spinup.toml"),
+                        {"beam.n=7", "model.variant=exact", "model.sde_rotation=" + measure});
+    ModelDefinition& m = s.model;
+    PointLoad load;
+    load.x3 = 5.3;
+    if (normal == 0) {
+        // {r}'s axes in joint frame 1: r1 = z1 (the spin axis), r2 = −y1, r3 = x1 (radial)
+        Eigen::Matrix4d toR = Eigen::Matrix4d::Identity();
+        toR.topLeftCorner<3, 3>() << 0.0, 0.0, 1.0, 0.0, -1.0, 0.0, 1.0, 0.0, 0.0;
+        m.base.lastToBase = toR;
+        m.segments[0].e = 0.01;  // the shear-centre offset lies along axis 2, in this plane
+        load.force = Eigen::Vector3d(0.0, 1.5, -2.0);
+        load.moment = Eigen::Vector3d(0.7, 0.0, 0.0);
+    } else {
+        load.force = Eigen::Vector3d(1.5, 0.0, -2.0);
+        load.moment = Eigen::Vector3d(0.0, 0.7, 0.0);
+    }
+    m.gravity = Eigen::Vector3d(9.81, -3.0, 0.0);  // normal to z0, the spin axis: in the plane
+    m.loads = {load};
+    m.segments[0].retardation = 2e-3;
+    m.rayleigh.alpha = 0.3, m.rayleigh.beta = 1e-4;
+    return m;
+}
+
+std::array<int, 3> keptOf(int normal) { return normal == 1 ? std::array<int, 3>{0, 2, 4} : std::array<int, 3>{1, 2, 3}; }
+
+// a reduced state with large in-plane rotations (up to ±2.8 rad) whose neighbours differ by
+// up to `spread` rad, translations of centimetres, rates of order one
+std::vector<double> randomInPlaneState(const Model& view, std::mt19937& rng, double spread) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int n = view.rfeCount();
+    std::vector<double> y(static_cast<size_t>(view.stateSize()), 0.0);
+    double angle = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double* q = y.data() + 12 * (i / 2) + 3 * (i % 2);
+        angle = std::clamp(angle + spread * u(rng), -2.8, 2.8);
+        q[0] = 0.05 * u(rng), q[1] = 0.02 * u(rng), q[2] = angle;
+        q[6] = u(rng), q[7] = 0.3 * u(rng), q[8] = 2.0 * u(rng);
+    }
+    return y;
+}
+
+TEST(PlanarExact, RightHandSideIsTheFullModelsInPlaneRows) {
+    for (int normal = 0; normal <= 1; ++normal)
+        for (const char* measure : {"rotation-vector", "euler-xyz"}) {
+            const Model full(spunBeam(normal, measure));
+            const Model view = full.planarView(normal);
+            std::mt19937 rng(17 + normal);
+            for (int trial = 0; trial < 6; ++trial) {
+                // neighbours up to 1.2 rad apart: within the Euler angles' ±π/2 of θ2
+                const std::vector<double> y = randomInPlaneState(view, rng, trial < 3 ? 0.2 : 1.2);
+                std::vector<double> yFull(static_cast<size_t>(full.stateSize())), fFull(yFull.size());
+                std::vector<double> fView(y.size()), fBack(y.size());
+                view.embedPlanar(y.data(), yFull.data());
+                for (double t : {0.0, 4.0, 11.0, 20.0}) {
+                    full.stateDerivative(t, yFull.data(), fFull.data());
+                    view.stateDerivative(t, y.data(), fView.data());
+                    view.projectPlanar(fFull.data(), fBack.data());
+                    // per RFE and row kind (rates, translational, rotational accelerations)
+                    for (int i = 0; i < full.rfeCount(); ++i)
+                        for (int part = 0; part < 3; ++part) {
+                            const int at = 12 * (i / 2) + 3 * (i % 2);
+                            double scale = 0.0, worst = 0.0;
+                            const std::array<int, 3> rows = part == 0   ? std::array<int, 3>{at, at + 1, at + 2}
+                                                            : part == 1 ? std::array<int, 3>{at + 6, at + 7, at + 7}
+                                                                        : std::array<int, 3>{at + 8, at + 8, at + 8};
+                            for (int r : rows)
+                                scale = std::max(scale, std::abs(fBack[r])),
+                                worst = std::max(worst, std::abs(fView[r] - fBack[r]));
+                            EXPECT_LE(worst, 1e-12 * std::max(scale, 1.0))
+                                << "normal " << normal << ", " << measure << ", trial " << trial << ", t " << t << ", RFE "
+                                << i << ", part " << part;
+                        }
+                    double largest = 0.0;
+                    for (double f : fBack) largest = std::max(largest, std::abs(f));
+                    EXPECT_GT(largest, 100.0);  // the stiff springs are loaded: the check means something
+                }
+            }
+        }
+}
+
+TEST(PlanarExact, RelativeRotationBeyondAHalfTurnIsWrappedAsTheRotationVector) {
+    // neighbours 3.5 rad apart: the full model's log Q is the difference less 2π
+    const Model full(spunBeam(1, "rotation-vector"));
+    const Model view = full.planarView(1);
+    std::mt19937 rng(3);
+    std::vector<double> y = randomInPlaneState(view, rng, 0.1);
+    y[12 * 1 + 2] = y[12 * 0 + 3 + 2] + 3.5;  // RFE 2 against RFE 1
+    std::vector<double> yFull(static_cast<size_t>(full.stateSize())), fFull(yFull.size()), fView(y.size()), fBack(y.size());
+    view.embedPlanar(y.data(), yFull.data());
+    full.stateDerivative(2.0, yFull.data(), fFull.data());
+    view.stateDerivative(2.0, y.data(), fView.data());
+    view.projectPlanar(fFull.data(), fBack.data());
+    double worst = 0.0, scale = 0.0;
+    for (size_t k = 0; k < y.size(); ++k)
+        worst = std::max(worst, std::abs(fView[k] - fBack[k])), scale = std::max(scale, std::abs(fBack[k]));
+    EXPECT_LE(worst, 1e-12 * scale);
+}
+
+// the (row, column) entry of a block Jacobian of 12-blocks as a dense matrix's
+double entry(const BlockJacobian& J, int row, int col) {
+    const int rb = row / 12, cb = col / 12;
+    if (cb == rb) return J.diag[rb](row % 12, col % 12);
+    if (cb == rb - 1) return J.lower[rb](row % 12, col % 12);
+    if (cb == rb + 1) return J.upper[rb](row % 12, col % 12);
+    return 0.0;
+}
+
+TEST(PlanarExact, JacobianIsTheFullJacobiansInPlaneBlockAndTheReducedDerivative) {
+    for (int normal = 0; normal <= 1; ++normal)
+        for (const char* measure : {"rotation-vector", "euler-xyz"}) {
+            const Model full(spunBeam(normal, measure));
+            const Model view = full.planarView(normal);
+            const std::array<int, 3> kept = keptOf(normal);
+            std::mt19937 rng(29);
+            const std::vector<double> y = randomInPlaneState(view, rng, 0.5);
+            std::vector<double> yFull(static_cast<size_t>(full.stateSize()));
+            view.embedPlanar(y.data(), yFull.data());
+            const double t = 7.0;
+            BlockJacobian Jv, Jf;
+            view.stateJacobian(t, y.data(), Jv);
+            full.stateJacobian(t, yFull.data(), Jf);
+            ASSERT_EQ(Jv.rfesPerBlock, 2);
+            const int n = full.rfeCount(), size = view.stateSize();
+            // reduced index of RFE i's in-plane slot (0..2 q, 3..5 q̇) and the full one's
+            auto reduced = [](int i, int j) { return 12 * (i / 2) + 3 * (i % 2) + (j < 3 ? j : 3 + j); };
+            auto whole = [&](int i, int j) { return 12 * i + (j < 3 ? kept[j] : 6 + kept[j - 3]); };
+            double worstFull = 0.0, scale = 0.0;
+            for (int r = 0; r < n; ++r)
+                for (int c = 0; c < n; ++c)
+                    for (int a = 0; a < 6; ++a)
+                        for (int b = 0; b < 6; ++b) {
+                            const double f = entry(Jf, whole(r, a), whole(c, b)), v = entry(Jv, reduced(r, a), reduced(c, b));
+                            worstFull = std::max(worstFull, std::abs(f - v)), scale = std::max(scale, std::abs(f));
+                        }
+            ASSERT_GT(scale, 1e3);
+            EXPECT_LE(worstFull, 1e-7 * scale) << "normal " << normal << ", " << measure;
+            // and the reduced right-hand side's central differences, column by column (the
+            // phantom's columns as well: its rows are q̇ = v and q̈ = 0)
+            std::vector<double> fp(y.size()), fm(y.size());
+            double worstQuotient = 0.0;
+            for (int c = 0; c < size; ++c) {
+                const double h = 1e-6;
+                std::vector<double> yp = y, ym = y;
+                yp[c] += h, ym[c] -= h;
+                view.stateDerivative(t, yp.data(), fp.data());
+                view.stateDerivative(t, ym.data(), fm.data());
+                for (int r = 0; r < size; ++r)
+                    worstQuotient = std::max(worstQuotient, std::abs(entry(Jv, r, c) - (fp[r] - fm[r]) / (2 * h)));
+            }
+            EXPECT_LE(worstQuotient, 1e-7 * scale) << "normal " << normal << ", " << measure;
+        }
+}
+
+// The turning tangent on the view (planar_exact.cpp) against the full model's
+// (exact_spring_tangent.cpp) at the embedded state: the in-plane rows and columns
+TEST(PlanarExact, TurningTangentIsTheFullTangentsInPlaneBlock) {
+    for (int normal = 0; normal <= 1; ++normal)
+        for (const char* measure : {"rotation-vector", "euler-xyz"}) {
+            const Model full(spunBeam(normal, measure));
+            const Model view = full.planarView(normal);
+            const std::array<int, 3> kept = keptOf(normal);
+            std::mt19937 rng(31);
+            const std::vector<double> y = randomInPlaneState(view, rng, 0.5);
+            std::vector<double> yFull(static_cast<size_t>(full.stateSize()));
+            view.embedPlanar(y.data(), yFull.data());
+            using Block = Eigen::Matrix<double, 12, 12>;
+            BlockJacobian Tv, Tf;
+            const int n = full.rfeCount(), blocks = (n + 1) / 2;
+            Tv.lower.assign(blocks, Block::Zero()), Tv.diag.assign(blocks, Block::Zero()), Tv.upper.assign(blocks, Block::Zero());
+            Tv.rfesPerBlock = 2;
+            Tf.lower.assign(n, Block::Zero()), Tf.diag.assign(n, Block::Zero()), Tf.upper.assign(n, Block::Zero());
+            addExactSpringTangent(view, y.data(), 1.0, Tv);
+            addExactSpringTangent(full, yFull.data(), 1.0, Tf);
+            auto reduced = [](int i, int j) { return 12 * (i / 2) + 3 * (i % 2) + (j < 3 ? j : 3 + j); };
+            auto whole = [&](int i, int j) { return 12 * i + (j < 3 ? kept[j] : 6 + kept[j - 3]); };
+            double worst = 0.0, scale = 0.0, velocityScale = 0.0;
+            for (int r = 0; r < n; ++r)
+                for (int c = 0; c < n; ++c)
+                    for (int a = 0; a < 6; ++a)
+                        for (int b = 0; b < 6; ++b) {
+                            const double f = entry(Tf, whole(r, a), whole(c, b)), v = entry(Tv, reduced(r, a), reduced(c, b));
+                            worst = std::max(worst, std::abs(f - v)), scale = std::max(scale, std::abs(f));
+                            if (b >= 3) velocityScale = std::max(velocityScale, std::abs(f));
+                        }
+            ASSERT_GT(scale, 1e3);
+            ASSERT_GT(velocityScale, 0.0);  // the dampers' part is there too
+            EXPECT_LE(worst, 1e-12 * scale) << "normal " << normal << ", " << measure;
+        }
+}
+
+// the uniform spin-up itself (30 s, n = 20, gauss6 dt 20 ms) exact, planar against full: the
+// same equations to the Newton tolerances
+TEST(PlanarExact, PlanarSpinUpEqualsTheFullOneWithTheScenesMethod) {
+    const Scene full = loadScene(test::scenePath("uniform_spinup.toml"), {"model.variant=exact"});
+    const Scene planar = loadScene(test::scenePath("uniform_spinup.toml"), {"model.variant=exact", "model.coordinates=planar"});
+    const RunResult a = integrate(Model(full.model), full.solver, full.time);
+    const RunResult b = integrate(Model(planar.model), planar.solver, planar.time);
+    ASSERT_EQ(a.status, RunStatus::Ok) << a.message;
+    ASSERT_EQ(b.status, RunStatus::Ok) << b.message;
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    double peakU2 = 0.0, peakU = 0.0, u2 = 0.0, u = 0.0;
+    for (size_t k = 0; k < a.samples.size(); ++k) {
+        peakU2 = std::max(peakU2, std::abs(a.samples[k].tip.U2)), peakU = std::max(peakU, std::abs(a.samples[k].tip.U));
+        u2 = std::max(u2, std::abs(a.samples[k].tip.U2 - b.samples[k].tip.U2));
+        u = std::max(u, std::abs(a.samples[k].tip.U - b.samples[k].tip.U));
+    }
+    EXPECT_GT(peakU2, 0.5);
+    EXPECT_LE(u2, 1e-8 * peakU2);
+    EXPECT_LE(u, 1e-8 * std::max(peakU2, peakU));
+}
+
+}  // namespace
+}  // namespace rfem
