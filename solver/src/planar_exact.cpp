@@ -63,6 +63,13 @@ struct InPlaneSde {
     double dca, dcb, dkn;               // dampers
 };
 
+InPlaneSde inPlaneSde(const SpringDampingElement& s, int normal) {
+    const int along = normal == 1 ? 0 : 1;  // the {r} axis of a
+    const double sg = normal == 1 ? 1.0 : -1.0;
+    return {sg * s.etaL[along], s.etaL[2], sg * s.etaP[along], s.etaP[2], s.c[along], s.c[2], s.k[normal],
+            s.dc[along], s.dc[2], s.dk[normal]};
+}
+
 // Everything the in-plane equations read of the link, taken once per view
 struct InPlaneLink {
     int n = 0, normal = 1;
@@ -91,9 +98,7 @@ InPlaneLink inPlaneLink(const ModelDefinition& def, const LinkDivision& div, con
         link.mass.push_back(el.m);
         link.x3c.push_back(el.x3c);
         link.inertia.push_back(normal == 1 ? el.h1 + el.h3 : el.h2 + el.h3);
-        const SpringDampingElement& s = div.springs[i - 1];
-        link.sde.push_back({sg * s.etaL[along], s.etaL[2], sg * s.etaP[along], s.etaP[2], s.c[along], s.c[2], s.k[normal],
-                            s.dc[along], s.dc[2], s.dk[normal]});
+        link.sde.push_back(inPlaneSde(div.springs[i - 1], normal));
     }
     for (size_t k = 0; k < def.loads.size(); ++k) {
         const int i = loadElement[k];
@@ -226,6 +231,59 @@ const InPlaneLink& cachedLink(std::uint64_t model, int normal, const ModelDefini
     return link;
 }
 
+// One SDE's deformation d (a, b) and its first derivatives B = ∂(d_a, d_b, θ)/∂(u_l, φ_l, u_p, φ_p),
+// u in (a, b); with δ = J(φ)δφ = δφ about n these are exact_spring_tangent.cpp's:
+//   δd = R_lᵀ(δu_p − δu_l) + K Q η_p δφ_p − K A δφ_l,  A = d + η_l,  δθ = δφ_p − δφ_l,
+// K = [[0, 1], [−1, 0]] (dR(φ)/dφ = K R(φ), R_lᵀ's derivative −K R_lᵀ)
+struct InPlaneSdeGeometry {
+    double da, db, Aa, Ab;  // d and A = d + η_l
+    double cq, sq;          // Q = R(φ_p − φ_l)
+    double qea, qeb;        // Q η_p
+    Eigen::Matrix<double, 3, 6> B;
+};
+
+InPlaneSdeGeometry sdeGeometry(const InPlaneSde& e, const InPlanePose& L, const InPlanePose& P) {
+    InPlaneSdeGeometry g;
+    const double Da = P.ua - L.ua + (P.cm1 * e.etaPa + P.s * e.etaPb) - (L.cm1 * e.etaLa + L.s * e.etaLb);
+    const double Db = P.ub - L.ub + (-P.s * e.etaPa + P.cm1 * e.etaPb) - (-L.s * e.etaLa + L.cm1 * e.etaLb);
+    g.da = L.c * Da - L.s * Db, g.db = L.s * Da + L.c * Db;
+    g.Aa = g.da + e.etaLa, g.Ab = g.db + e.etaLb;
+    g.cq = P.c * L.c + P.s * L.s, g.sq = P.s * L.c - P.c * L.s;
+    g.qea = g.cq * e.etaPa + g.sq * e.etaPb, g.qeb = -g.sq * e.etaPa + g.cq * e.etaPb;
+    g.B << -L.c, L.s, -g.Ab, L.c, -L.s, g.qeb,  //
+        -L.s, -L.c, g.Aa, L.s, L.c, -g.qea,     //
+        0.0, 0.0, -1.0, 0.0, 0.0, 1.0;
+    return g;
+}
+
+// Adds the 6×6 matrices Kq, Kv of generalised forces on (a, b, φ) of l and p per (a, b, φ)
+// and per rate, into the q̈ rows of the view's Jacobian, by 1/m and 1/I_n (state coordinate
+// x = σ a: rows and columns of a times σ)
+void scatterSdeBlocks(const LinkDivision& div, int normal, int k, Eigen::Matrix<double, 6, 6> Kq,
+                      Eigen::Matrix<double, 6, 6> Kv, bool withRates, BlockJacobian& J) {
+    if (normal == 0)
+        for (int c : {0, 3}) Kq.row(c) *= -1.0, Kq.col(c) *= -1.0, Kv.row(c) *= -1.0, Kv.col(c) *= -1.0;
+    for (int r = 0; r < 2; ++r) {
+        const int rfe = k - 1 + r;  // 1..n, 0 the clamp
+        if (rfe == 0) continue;
+        const RigidElement& el = div.elements[rfe];
+        const double inertia = normal == 1 ? el.h1 + el.h3 : el.h2 + el.h3;
+        const double scale[3] = {1.0 / el.m, 1.0 / el.m, 1.0 / inertia};
+        for (int c = 0; c < 2; ++c) {
+            const int col = k - 1 + c;
+            if (col == 0) continue;
+            const int pr = (rfe - 1) / 2, pc = (col - 1) / 2;
+            Eigen::Matrix<double, 12, 12>& to = pc == pr ? J.diag[pr] : pc < pr ? J.lower[pr] : J.upper[pr];
+            const int row = 6 + 3 * ((rfe - 1) % 2), at = 3 * ((col - 1) % 2);
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) {
+                    to(row + i, at + j) += scale[i] * Kq(3 * r + i, 3 * c + j);
+                    if (withRates) to(row + i, 6 + at + j) += scale[i] * Kv(3 * r + i, 3 * c + j);
+                }
+        }
+    }
+}
+
 }  // namespace
 
 void Model::planarExactDerivative(int normalAxis, double t, const double* y, double* ydot) const {
@@ -234,102 +292,101 @@ void Model::planarExactDerivative(int normalAxis, double t, const double* y, dou
 }
 
 void Model::planarExactJacobian(int normalAxis, double t, const double* y, BlockJacobian& out) const {
-    // central difference quotients of the in-plane right-hand side, coloured: RFEs three apart
-    // never share a row (RFE i's rates read RFEs i − 1..i + 1 only), so the six columns of every
-    // third RFE are perturbed at once: 36 right-hand sides for any n
+    // Each SDE's generalised forces G = −Bᵀ s on (u_l, φ_l, u_p, φ_p), s = C e + D ė the stresses
+    // of e = (d, θ), ė = B v exactly in the plane:
+    //   ∂G/∂y = −Bᵀ C B − Σ_j s_j ∂²e_j/∂y² − B_dᵀ D_d ∂(B v)/∂y,  ∂G/∂v = −Bᵀ D B,
+    // the second derivatives of d (θ is linear) from those of R_lᵀ and Q: ∂²d/∂φ_l² = −A,
+    // ∂²d/∂φ_l∂φ_p = Q η_p, ∂²d/∂φ_p² = −Q η_p, ∂²d/∂φ_l∂u_l = K R_lᵀ = −∂²d/∂φ_l∂u_p.
+    // The kinetic rows are linear in u and u̇; a load's moment arm turns with φ.
     const InPlaneLink& link = cachedLink(instance_, normalAxis, def_, div_, loadElement_, hasDamping_);
-    const InPlaneFrame frame = memoisedFrame(instance_, t, *this, normalAxis);
+    const InPlaneFrame& frame = memoisedFrame(instance_, t, *this, normalAxis);
     const int n = link.n, blocks = (n + 1) / 2;
-    const size_t size = 12 * static_cast<size_t>(blocks);
     using Block = Eigen::Matrix<double, 12, 12>;
+    using Mat6 = Eigen::Matrix<double, 6, 6>;
     out.lower.assign(blocks, Block::Zero());
     out.diag.assign(blocks, Block::Zero());
     out.upper.assign(blocks, Block::Zero());
     out.rfesPerBlock = 2;
     for (int b = 0; b < blocks; ++b) out.diag[b].block<6, 6>(0, 6).setIdentity();  // q̇ = v (the phantom's too)
-    thread_local std::vector<double> yp, ym, fp, fm, step;
-    yp.assign(y, y + size), ym.assign(y, y + size);
-    fp.assign(size, 0.0), fm.assign(size, 0.0), step.assign(static_cast<size_t>(n), 0.0);
-    const double base = std::cbrt(std::numeric_limits<double>::epsilon());
-    auto column = [](int j) { return j < 3 ? j : 3 + j; };  // q_j at j, q̇_j at 6 + j − 3
-    for (int colour = 0; colour < std::min(3, n); ++colour)
-        for (int j = 0; j < 6; ++j) {
-            for (int i = colour; i < n; i += 3) {
-                const size_t at = static_cast<size_t>(offsetOf(i) + column(j));
-                step[i] = base * std::max(1.0, std::abs(y[at]));
-                yp[at] = y[at] + step[i], ym[at] = y[at] - step[i];
+    thread_local std::vector<InPlanePose> pose;
+    pose.assign(n + 1, InPlanePose{});
+    for (int i = 0; i < n; ++i) pose[i + 1] = inPlanePose(y + offsetOf(i), link.sigma);
+    for (int k = 1; k <= n; ++k) {
+        const InPlaneSde& e = link.sde[k - 1];
+        const InPlanePose &L = pose[k - 1], &P = pose[k];
+        const InPlaneSdeGeometry g = sdeGeometry(e, L, P);
+        const Eigen::Vector3d C(e.ca, e.cb, e.kn), D(e.dca, e.dcb, e.dkn);
+        Eigen::Matrix<double, 6, 1> v;
+        v << L.va, L.vb, L.w, P.va, P.vb, P.w;
+        // the stresses on d (the moment's second derivatives vanish)
+        double ta = e.ca * g.da, tb = e.cb * g.db;
+        const Eigen::Vector3d rate = g.B * v;
+        if (link.damped) ta += e.dca * rate[0], tb += e.dcb * rate[1];
+        // K R_lᵀ = [[s, c], [−c, s]] and its transpose times t
+        const double kr[2][2] = {{L.s, L.c}, {-L.c, L.s}};
+        const double kta = kr[0][0] * ta + kr[1][0] * tb, ktb = kr[0][1] * ta + kr[1][1] * tb;
+        Mat6 H = Mat6::Zero();  // Σ t_j ∂²d_j
+        H(2, 2) = -(ta * g.Aa + tb * g.Ab);
+        H(2, 5) = H(5, 2) = ta * g.qea + tb * g.qeb;
+        H(5, 5) = -(ta * g.qea + tb * g.qeb);
+        H(2, 0) = H(0, 2) = kta, H(2, 1) = H(1, 2) = ktb;
+        H(2, 3) = H(3, 2) = -kta, H(2, 4) = H(4, 2) = -ktb;
+        Mat6 Kq = -(g.B.transpose() * C.asDiagonal() * g.B) - H;
+        Mat6 Kv = Mat6::Zero();
+        if (link.damped) {
+            // M = ∂(B v)/∂y, the d rows
+            Eigen::Matrix<double, 2, 6> M = Eigen::Matrix<double, 2, 6>::Zero();
+            const double dva = v[3] - v[0], dvb = v[4] - v[1];
+            for (int m = 0; m < 2; ++m) {
+                M(0, m) = kr[0][m] * L.w, M(1, m) = kr[1][m] * L.w;
+                M(0, 3 + m) = -M(0, m), M(1, 3 + m) = -M(1, m);
             }
-            inPlaneRates(link, frame, yp.data(), fp.data());
-            inPlaneRates(link, frame, ym.data(), fm.data());
-            for (int i = colour; i < n; i += 3) {
-                const size_t at = static_cast<size_t>(offsetOf(i) + column(j));
-                yp[at] = ym[at] = y[at];
-                const double h = (yp[at] + step[i]) - (ym[at] - step[i]);  // the representable 2h
-                // rows of RFEs i − 1..i + 1: their q̈ at offsetOf(r) + 6
-                for (int r = std::max(0, i - 1); r <= std::min(n - 1, i + 1); ++r) {
-                    const int pr = r / 2, pc = i / 2;
-                    Block& to = pc == pr ? out.diag[pr] : pc < pr ? out.lower[pr] : out.upper[pr];
-                    const int row = 6 + 3 * (r % 2), col = 3 * (i % 2) + (j < 3 ? j : 3 + j);
-                    const size_t from = static_cast<size_t>(offsetOf(r) + 6);
-                    for (int k = 0; k < 3; ++k) to(row + k, col) = (fp[from + k] - fm[from + k]) / h;
-                }
-            }
+            M(0, 2) = -g.Aa * L.w + g.qea * P.w - (kr[0][0] * dva + kr[0][1] * dvb);
+            M(1, 2) = -g.Ab * L.w + g.qeb * P.w - (kr[1][0] * dva + kr[1][1] * dvb);
+            M(0, 5) = g.qea * (L.w - P.w), M(1, 5) = g.qeb * (L.w - P.w);
+            const Eigen::Matrix<double, 2, 6> Bd = g.B.topRows<2>();
+            Kq -= Bd.transpose() * Eigen::Vector2d(e.dca, e.dcb).asDiagonal() * M;
+            Kv = -(g.B.transpose() * D.asDiagonal() * g.B);
         }
+        scatterSdeBlocks(div_, normalAxis, k, Kq, Kv, link.damped, out);
+    }
+    // the kinetic rows, Rayleigh's α and the loads' turning moment arms, per RFE
+    const double w = frame.omega, wd = frame.omegaDot, alpha = link.alpha, sg = link.sigma;
+    for (int i = 0; i < n; ++i) {
+        Block& D = out.diag[i / 2];
+        const int q = 3 * (i % 2), row = 6 + q;
+        // ẍ_a = … − ω̇ x_b + ω² x_a − 2ω v_b − α v_a, ẍ_b = … + ω̇ x_a + ω² x_b + 2ω v_a − α v_b,
+        // in the state's x = σ a
+        D(row, q) += w * w, D(row, q + 1) += -wd * sg, D(row, 6 + q + 1) += -2.0 * w * sg, D(row, 6 + q) += -alpha;
+        D(row + 1, q) += wd * sg, D(row + 1, q + 1) += w * w, D(row + 1, 6 + q) += 2.0 * w * sg, D(row + 1, 6 + q + 1) += -alpha;
+        D(row + 2, 6 + q + 2) += -alpha;
+    }
+    for (const InPlaneLink::Load& load : link.loads) {
+        const InPlanePose& p = pose[load.rfe + 1];
+        const int i = load.rfe, q = 3 * (i % 2);
+        out.diag[i / 2](6 + q + 2, q + 2) += load.arm * (-p.s * load.fa - p.c * load.fb) / link.inertia[i];
+    }
 }
 
 void addPlanarExactSpringTangent(const Model& view, const double* y, double sign, BlockJacobian& J) {
-    // exact_spring_tangent.cpp's B of one SDE in the plane, columns (u_l, φ_l, u_p, φ_p) with
-    // (a, b) for u (δ = J(φ) δφ = δφ about n):
-    //   δd = R_lᵀ(δu_p − δu_l) + Q (η_p,b, −η_p,a) δφ_p + (−A_b, A_a) δφ_l,  A = d + η_l,
-    //   δθ = δφ_p − δφ_l;
-    // −Bᵀ diag(c_a, c_b, k_n) B (and diag(dc_a, dc_b, dk_n) on the rates) to q̈ by 1/m, 1/I_n
+    // exact_spring_tangent.cpp's Bᵀ diag(c, k) B (and diag(dc, dk) on the rates) of every SDE in
+    // the plane (sdeGeometry's B), to q̈ by 1/m and 1/I_n
     const int normal = view.planarNormal();
     const double sigma = normal == 1 ? 1.0 : -1.0;
-    const int along = normal == 1 ? 0 : 1;
     const LinkDivision& div = view.division();
     const int n = div.n;
     thread_local std::vector<InPlanePose> pose;
     pose.assign(n + 1, InPlanePose{});
     for (int i = 0; i < n; ++i) pose[i + 1] = inPlanePose(y + offsetOf(i), sigma);
-    using Mat36 = Eigen::Matrix<double, 3, 6>;
-    using Mat66 = Eigen::Matrix<double, 6, 6>;
+    using Mat6 = Eigen::Matrix<double, 6, 6>;
     for (int k = 1; k <= n; ++k) {
-        const SpringDampingElement& sde = div.springs[k - 1];
-        const double etaLa = sigma * sde.etaL[along], etaLb = sde.etaL[2];
-        const double etaPa = sigma * sde.etaP[along], etaPb = sde.etaP[2];
-        const InPlanePose &L = pose[k - 1], &P = pose[k];
-        const double Da = P.ua - L.ua + (P.cm1 * etaPa + P.s * etaPb) - (L.cm1 * etaLa + L.s * etaLb);
-        const double Db = P.ub - L.ub + (-P.s * etaPa + P.cm1 * etaPb) - (-L.s * etaLa + L.cm1 * etaLb);
-        const double Aa = L.c * Da - L.s * Db + etaLa, Ab = L.s * Da + L.c * Db + etaLb;
-        const double cq = P.c * L.c + P.s * L.s, sq = P.s * L.c - P.c * L.s;
-        Mat36 B = Mat36::Zero();
-        B << -L.c, L.s, -Ab, L.c, -L.s, cq * etaPb - sq * etaPa,  //
-            -L.s, -L.c, Aa, L.s, L.c, -sq * etaPb - cq * etaPa,   //
-            0.0, 0.0, -1.0, 0.0, 0.0, 1.0;
-        // to the state's coordinates: a = σ x
-        for (int c : {0, 3}) B.col(c) *= sigma;
-        const Eigen::Vector3d stiffness(sde.c[along], sde.c[2], sde.k[normal]);
-        const Eigen::Vector3d damping(sde.dc[along], sde.dc[2], sde.dk[normal]);
-        auto scatter = [&](const Mat66& K, int column0) {
-            for (int r = 0; r < 2; ++r) {
-                const int rfe = k - 1 + r;  // 1..n, 0 the clamp
-                if (rfe == 0) continue;
-                const RigidElement& el = div.elements[rfe];
-                const double inertia = normal == 1 ? el.h1 + el.h3 : el.h2 + el.h3;
-                const double scale[3] = {sign / el.m, sign / el.m, sign / inertia};
-                for (int c = 0; c < 2; ++c) {
-                    const int col = k - 1 + c;
-                    if (col == 0) continue;
-                    const int pr = (rfe - 1) / 2, pc = (col - 1) / 2;
-                    Eigen::Matrix<double, 12, 12>& to = pc == pr ? J.diag[pr] : pc < pr ? J.lower[pr] : J.upper[pr];
-                    const int row = 6 + 3 * ((rfe - 1) % 2), at = column0 + 3 * ((col - 1) % 2);
-                    for (int i = 0; i < 3; ++i)
-                        for (int j = 0; j < 3; ++j) to(row + i, at + j) -= scale[i] * K(3 * r + i, 3 * c + j);
-                }
-            }
-        };
-        scatter(B.transpose() * stiffness.asDiagonal() * B, 0);
-        if (!damping.isZero(0.0)) scatter(B.transpose() * damping.asDiagonal() * B, 6);
+        const InPlaneSde e = inPlaneSde(div.springs[k - 1], normal);
+        const InPlaneSdeGeometry g = sdeGeometry(e, pose[k - 1], pose[k]);
+        const Eigen::Vector3d C(e.ca, e.cb, e.kn), D(e.dca, e.dcb, e.dkn);
+        const bool damped = !D.isZero(0.0);
+        const Mat6 Kq = -sign * (g.B.transpose() * C.asDiagonal() * g.B);
+        const Mat6 Kv = damped ? Mat6(-sign * (g.B.transpose() * D.asDiagonal() * g.B)) : Mat6(Mat6::Zero());
+        scatterSdeBlocks(div, normal, k, Kq, Kv, damped, J);
     }
 }
 

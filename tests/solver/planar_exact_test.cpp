@@ -150,30 +150,45 @@ TEST(PlanarExact, JacobianIsTheFullJacobiansInPlaneBlockAndTheReducedDerivative)
             // reduced index of RFE i's in-plane slot (0..2 q, 3..5 q̇) and the full one's
             auto reduced = [](int i, int j) { return 12 * (i / 2) + 3 * (i % 2) + (j < 3 ? j : 3 + j); };
             auto whole = [&](int i, int j) { return 12 * i + (j < 3 ? kept[j] : 6 + kept[j - 3]); };
-            double worstFull = 0.0, scale = 0.0;
-            for (int r = 0; r < n; ++r)
-                for (int c = 0; c < n; ++c)
-                    for (int a = 0; a < 6; ++a)
-                        for (int b = 0; b < 6; ++b) {
-                            const double f = entry(Jf, whole(r, a), whole(c, b)), v = entry(Jv, reduced(r, a), reduced(c, b));
-                            worstFull = std::max(worstFull, std::abs(f - v)), scale = std::max(scale, std::abs(f));
-                        }
-            ASSERT_GT(scale, 1e3);
-            EXPECT_LE(worstFull, 1e-7 * scale) << "normal " << normal << ", " << measure;
-            // and the reduced right-hand side's central differences, column by column (the
-            // phantom's columns as well: its rows are q̇ = v and q̈ = 0)
+            // row by row, against the row's largest entry (the stiff translational rows' entries
+            // are ~1e8, the rotational ones' far smaller)
             std::vector<double> fp(y.size()), fm(y.size());
-            double worstQuotient = 0.0;
+            std::vector<std::vector<double>> quotient(y.size(), std::vector<double>(y.size()));
             for (int c = 0; c < size; ++c) {
                 const double h = 1e-6;
                 std::vector<double> yp = y, ym = y;
                 yp[c] += h, ym[c] -= h;
                 view.stateDerivative(t, yp.data(), fp.data());
                 view.stateDerivative(t, ym.data(), fm.data());
-                for (int r = 0; r < size; ++r)
-                    worstQuotient = std::max(worstQuotient, std::abs(entry(Jv, r, c) - (fp[r] - fm[r]) / (2 * h)));
+                for (int r = 0; r < size; ++r) quotient[r][c] = (fp[r] - fm[r]) / (2 * h);
             }
-            EXPECT_LE(worstQuotient, 1e-7 * scale) << "normal " << normal << ", " << measure;
+            double worstFull = 0.0, worstQuotient = 0.0, largest = 0.0;
+            for (int r = 0; r < n; ++r)
+                for (int a = 0; a < 6; ++a) {
+                    double rowScale = 0.0, rowFull = 0.0, rowQuotient = 0.0;
+                    for (int c = 0; c < n; ++c)
+                        for (int b = 0; b < 6; ++b) {
+                            const double f = entry(Jf, whole(r, a), whole(c, b)), v = entry(Jv, reduced(r, a), reduced(c, b));
+                            rowScale = std::max(rowScale, std::abs(f));
+                            rowFull = std::max(rowFull, std::abs(f - v));
+                            rowQuotient = std::max(rowQuotient, std::abs(quotient[reduced(r, a)][reduced(c, b)] - v));
+                        }
+                    ASSERT_GT(rowScale, 0.0);
+                    largest = std::max(largest, rowScale);
+                    worstFull = std::max(worstFull, rowFull / rowScale);
+                    worstQuotient = std::max(worstQuotient, rowQuotient / rowScale);
+                }
+            ASSERT_GT(largest, 1e3);
+            // the full Jacobian's rotational kinetic terms are difference quotients themselves
+            EXPECT_LE(worstFull, 1e-9) << "normal " << normal << ", " << measure;
+            EXPECT_LE(worstQuotient, 1e-7) << "normal " << normal << ", " << measure;
+            // the phantom's rows (n odd): q̇ = v and q̈ = 0
+            const int phantom = 12 * (n / 2);
+            for (int j = 0; j < 3; ++j)
+                for (int c = 0; c < size; ++c) {
+                    EXPECT_EQ(entry(Jv, phantom + 3 + j, c), c == phantom + 9 + j ? 1.0 : 0.0);
+                    EXPECT_EQ(entry(Jv, phantom + 9 + j, c), 0.0);
+                }
         }
 }
 
