@@ -10,7 +10,8 @@
 namespace rfem {
 
 Energies Model::inPlaneEnergies(double t, const double* y, int normalAxis) const {
-    if (def_.variant == Variant::Exact || (normalAxis != 0 && normalAxis != 1)) return energies(t, y);
+    if (normalAxis != 0 && normalAxis != 1) return energies(t, y);
+    if (def_.variant == Variant::Exact) return planarExactEnergies(t, y, normalAxis);  // planar_exact.cpp
     Energies e;
     const BasePose base = basePose(t);
     const Eigen::Matrix3d R0 = base.A0.topLeftCorner<3, 3>(), R0dot = base.A0dot.topLeftCorner<3, 3>();

@@ -14,10 +14,11 @@
 // Vectors in the plane are written in the basis (a, b) of the right-handed triple (a, n, b),
 // b = axis 3: a = axis 1 for n = axis 2, a = −axis 2 for n = axis 1, so that one rotation
 // R(φ): (a, b) → (c a + s b, −s a + c b) serves both planes.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "planar_exact.hpp"
@@ -388,6 +389,56 @@ void addPlanarExactSpringTangent(const Model& view, const double* y, double sign
         const Mat6 Kv = damped ? Mat6(-sign * (g.B.transpose() * D.asDiagonal() * g.B)) : Mat6(Mat6::Zero());
         scatterSdeBlocks(div, normal, k, Kq, Kv, damped, J);
     }
+}
+
+Energies Model::planarExactEnergies(double t, const double* y, int normalAxis) const {
+    // exactEnergies on a full state (12n) whose out-of-plane entries are zero: per RFE the
+    // rotation about n (one sine and cosine), per SDE d and θ in the plane (sdeGeometry);
+    // SDE points off the plane: the general formula
+    const int along = normalAxis == 1 ? 0 : 1;
+    for (const SpringDampingElement& sde : div_.springs)
+        if (sde.etaL[normalAxis] != 0.0 || sde.etaP[normalAxis] != 0.0) return energies(t, y);
+    const double sigma = normalAxis == 1 ? 1.0 : -1.0;
+    const BasePose b = basePose(t);
+    const Eigen::Matrix3d R0 = b.A0.topLeftCorner<3, 3>(), Rd = b.A0dot.topLeftCorner<3, 3>();
+    const Eigen::Vector3d omega = vee(R0.transpose() * Rd), velocity = R0.transpose() * b.A0dot.topRightCorner<3, 1>();
+    // the RFE's pose and rates in the reduced layout [a, b, φ, ȧ, ḃ, φ̇] of inPlanePose
+    auto poseOf = [&](int i) {
+        if (i == 0) return InPlanePose{};
+        const double* q = y + 12 * (i - 1);
+        const double packed[9] = {q[along], q[2], q[3 + normalAxis], 0.0, 0.0, 0.0, q[6 + along], q[8], q[9 + normalAxis]};
+        return inPlanePose(packed, sigma);
+    };
+    Energies e;
+    InPlanePose last;
+    for (int i = 0; i <= div_.n; ++i) {
+        const RigidElement& el = div_.elements[i];
+        const InPlanePose p = poseOf(i);
+        // v_abs = v_O + Ω × x + ẋ in {r} axes, x = u + (0, 0, x3c): u and ẋ along a (= σ axis
+        // `along`) and axis 3
+        Eigen::Vector3d x = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+        x[along] = sigma * p.ua, x[2] = p.ub + el.x3c;
+        v[along] = sigma * p.va, v[2] = p.vb;
+        const Eigen::Vector3d vAbs = velocity + omega.cross(x) + v;
+        // a = RᵀΩ + w n, R the rotation by φ about n: in the basis (a, n, b) Rᵀ(Ω_a, Ω_n, Ω_b) =
+        // (c Ω_a − s Ω_b, Ω_n, s Ω_a + c Ω_b)
+        const double oa = sigma * omega[along], ob = omega[2];
+        Eigen::Vector3d a;  // body axes, in {r}'s order
+        a[normalAxis] = omega[normalAxis] + p.w;
+        a[along] = sigma * (p.c * oa - p.s * ob);
+        a[2] = p.s * oa + p.c * ob;
+        const Eigen::Vector3d inertia(el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2);
+        e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * a.dot(inertia.cwiseProduct(a));
+        if (i > 0) {
+            const InPlaneSde s = inPlaneSde(div_.springs[i - 1], normalAxis);
+            const InPlaneSdeGeometry g = sdeGeometry(s, last, p);
+            const double phiL = i > 1 ? y[12 * (i - 2) + 3 + normalAxis] : 0.0, phiP = y[12 * (i - 1) + 3 + normalAxis];
+            const double theta = relativeAngle(phiP - phiL);
+            e.elastic += 0.5 * (s.ca * g.da * g.da + s.cb * g.db * g.db + s.kn * theta * theta);
+        }
+        last = p;
+    }
+    return e;
 }
 
 }  // namespace rfem

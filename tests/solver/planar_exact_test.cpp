@@ -2,9 +2,9 @@
 // (exact_dynamics.cpp, the independent computation): the right-hand side equals the full one's
 // in-plane rows at random in-plane states with large rotations, for both planes and both SDE
 // rotation measures, with the base moving in the plane, gravity, a point load, SDE and
-// Rayleigh dampers; the reduced Jacobian equals the full Jacobian's in-plane rows and columns
-// and the difference quotients of the reduced right-hand side; and a planar run of the
-// uniform spin-up equals the full run with the scene's method.
+// Rayleigh dampers; so do the output samples' energies; the reduced Jacobian equals the full
+// Jacobian's in-plane rows and columns and the difference quotients of the reduced right-hand
+// side; and a planar run of the uniform spin-up equals the full run with the scene's method.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -226,6 +226,34 @@ TEST(PlanarExact, TurningTangentIsTheFullTangentsInPlaneBlock) {
             ASSERT_GT(scale, 1e3);
             ASSERT_GT(velocityScale, 0.0);  // the dampers' part is there too
             EXPECT_LE(worst, 1e-12 * scale) << "normal " << normal << ", " << measure;
+        }
+}
+
+// The output samples' energies of a planar exact run (planar_exact.cpp) against the full
+// model's exactEnergies on the same full state; also with {r} tilted on the joint (the spin
+// not about n: the formula holds for any base motion)
+TEST(PlanarExact, InPlaneEnergiesAreTheFullModelsEnergies) {
+    std::mt19937 tilts(41);
+    for (int normal = 0; normal <= 1; ++normal)
+        for (const char* measure : {"rotation-vector", "euler-xyz", "tilted"}) {
+            const bool tilted = std::string(measure) == "tilted";
+            ModelDefinition definition = spunBeam(normal, tilted ? "rotation-vector" : measure);
+            if (tilted) definition.base.lastToBase.topLeftCorner<3, 3>() *= test::randomRotation(tilts);
+            const Model full(definition);
+            const Model view = full.planarView(normal);
+            std::mt19937 rng(37);
+            for (int trial = 0; trial < 3; ++trial) {
+                const std::vector<double> y = randomInPlaneState(view, rng, 0.3 * (trial + 1));
+                std::vector<double> yFull(static_cast<size_t>(full.stateSize()));
+                view.embedPlanar(y.data(), yFull.data());
+                for (double t : {0.0, 3.7, 11.0, 20.0}) {
+                    const Energies a = full.energies(t, yFull.data()), b = full.inPlaneEnergies(t, yFull.data(), normal);
+                    ASSERT_GT(a.kinetic, 0.0);
+                    ASSERT_GT(a.elastic, 0.0);
+                    EXPECT_NEAR(b.kinetic, a.kinetic, 1e-12 * a.kinetic) << "normal " << normal << ", " << measure << ", t " << t;
+                    EXPECT_NEAR(b.elastic, a.elastic, 1e-12 * a.elastic) << "normal " << normal << ", " << measure << ", t " << t;
+                }
+            }
         }
 }
 

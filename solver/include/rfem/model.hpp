@@ -226,7 +226,7 @@ public:
     Energies energies(double t, const double* y) const;
     /// energies() for a state whose out-of-plane coordinates (for the plane normal to axis
     /// `normalAxis`, 0 or 1, of {r}) are zero, reading only the in-plane ones: the output
-    /// samples of a planar run (planar_energies.cpp). The exact variant: energies().
+    /// samples of a planar run (planar_energies.cpp; the exact variant's in planar_exact.cpp).
     Energies inPlaneEnergies(double t, const double* y, int normalAxis) const;
     /// Exact variant: re-expresses every rotation vector with |φ| > 5π/4 by the equivalent one
     /// of |φ| < 3π/4 (φ(1 − 2π/|φ|): the same rotation, with φ̇ giving the same angular
@@ -246,6 +246,7 @@ private:
     // the exact variant's own in-plane equations (planar_exact.cpp)
     void planarExactDerivative(int normalAxis, double t, const double* y, double* ydot) const;
     void planarExactJacobian(int normalAxis, double t, const double* y, BlockJacobian& out) const;
+    Energies planarExactEnergies(double t, const double* y, int normalAxis) const;
     bool hasOmega() const;
     // the exact variant (exact_dynamics.cpp)
     void exactStateDerivative(double t, const double* y, double* ydot) const;
