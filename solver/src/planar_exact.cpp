@@ -237,10 +237,10 @@ const InPlaneLink& cachedLink(std::uint64_t model, int normal, const ModelDefini
 //   δd = R_lᵀ(δu_p − δu_l) + K Q η_p δφ_p − K A δφ_l,  A = d + η_l,  δθ = δφ_p − δφ_l,
 // K = [[0, 1], [−1, 0]] (dR(φ)/dφ = K R(φ), R_lᵀ's derivative −K R_lᵀ)
 struct InPlaneSdeGeometry {
-    double da, db, Aa, Ab;  // d and A = d + η_l
-    double cq, sq;          // Q = R(φ_p − φ_l)
-    double qea, qeb;        // Q η_p
-    Eigen::Matrix<double, 3, 6> B;
+    double da = 0.0, db = 0.0, Aa = 0.0, Ab = 0.0;  // d and A = d + η_l
+    double cq = 1.0, sq = 0.0;                      // Q = R(φ_p − φ_l)
+    double qea = 0.0, qeb = 0.0;                    // Q η_p
+    Eigen::Matrix<double, 3, 6> B = Eigen::Matrix<double, 3, 6>::Zero();
 };
 
 InPlaneSdeGeometry sdeGeometry(const InPlaneSde& e, const InPlanePose& L, const InPlanePose& P) {
@@ -423,7 +423,7 @@ Energies Model::planarExactEnergies(double t, const double* y, int normalAxis) c
         // a = RᵀΩ + w n, R the rotation by φ about n: in the basis (a, n, b) Rᵀ(Ω_a, Ω_n, Ω_b) =
         // (c Ω_a − s Ω_b, Ω_n, s Ω_a + c Ω_b)
         const double oa = sigma * omega[along], ob = omega[2];
-        Eigen::Vector3d a;  // body axes, in {r}'s order
+        Eigen::Vector3d a = Eigen::Vector3d::Zero();  // body axes, in {r}'s order
         a[normalAxis] = omega[normalAxis] + p.w;
         a[along] = sigma * (p.c * oa - p.s * ob);
         a[2] = p.s * oa + p.c * ob;

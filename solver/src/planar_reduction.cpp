@@ -2,7 +2,8 @@
 // Where planarMotion() holds, the out-of-plane coordinates stay zero, so the reduced state is
 // embedded into the full one, the full equations are evaluated and their in-plane rows kept:
 // exact for every variant, with the variants' own code untouched (the small-angle variants in
-// the plane normal to axis 2 have an in-plane assembly of their own). Two RFEs share a 12-block
+// the plane normal to axis 2 have an in-plane assembly of their own, the exact variant in either
+// plane its in-plane equations, planar_exact.cpp). Two RFEs share a 12-block
 // of the reduced state, so that every method's block-tridiagonal interfaces apply on half as
 // many blocks; the Newton systems solve such Jacobians (rfesPerBlock = 2) on 3×3 blocks per RFE
 // (in_plane_newton_system.hpp).
