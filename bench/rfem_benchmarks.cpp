@@ -131,6 +131,9 @@ BENCHMARK_CAPTURE(runUniformSpinup, gauss6_full, {"model.coordinates=full"})->Un
 BENCHMARK_CAPTURE(runUniformSpinup, gauss6_planar, {"model.coordinates=planar"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runUniformSpinup, radau5_full, {"model.coordinates=full", "solver.method=radau5"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runUniformSpinup, radau5_planar, {"model.coordinates=planar", "solver.method=radau5"})->Unit(benchmark::kMillisecond);
+// the exact variant, planar (planar_exact.cpp) against full, the scene's gauss6
+BENCHMARK_CAPTURE(runUniformSpinup, exact_gauss6_full, {"model.coordinates=full", "model.variant=exact"})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(runUniformSpinup, exact_gauss6_planar, {"model.coordinates=planar", "model.variant=exact"})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(runSpinup, rk4_dt3e-4, {"solver.method=rk4", "solver.dt=3e-4"})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, bdf2_rtol1e-7, {"solver.method=cvode-bdf", "solver.max_order=2", "solver.rtol=1e-7", "solver.atol=1e-7"})
