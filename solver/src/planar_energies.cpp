@@ -73,7 +73,8 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
 }  // namespace
 
 Energies Model::inPlaneEnergies(double t, const double* y, int normalAxis) const {
-    if (def_.variant == Variant::Exact || (normalAxis != 0 && normalAxis != 1)) return energies(t, y);
+    if (normalAxis != 0 && normalAxis != 1) return energies(t, y);
+    if (def_.variant == Variant::Exact) return planarExactEnergies(t, y, normalAxis);  // planar_exact.cpp
     const BasePose base = basePose(t);
     return normalAxis == 1 ? energiesAbout<1>(div_, base, y) : energiesAbout<0>(div_, base, y);
 }

@@ -2,7 +2,8 @@
 // Where planarMotion() holds, the out-of-plane coordinates stay zero, so the reduced state is
 // embedded into the full one, the full equations are evaluated and their in-plane rows kept:
 // exact for every variant, with the variants' own code untouched (the small-angle variants in
-// the plane normal to axis 2 have an in-plane assembly of their own). Two RFEs share a 12-block
+// the plane normal to axis 2 have an in-plane assembly of their own, the exact variant in either
+// plane its in-plane equations, planar_exact.cpp). Two RFEs share a 12-block
 // of the reduced state, so that every method's block-tridiagonal interfaces apply on half as
 // many blocks; the Newton systems solve such Jacobians (rfesPerBlock = 2) on 3×3 blocks per RFE
 // (in_plane_newton_system.hpp).
@@ -24,6 +25,8 @@ struct Model::PlanarPacking {
     std::vector<int> index;              // fullIndex of every reduced state, precomputed
     long id = 0;                         // unique per view, for the per-thread zeroed buffer
     bool lean = false;                   // the in-plane assembly applies (planarSmallAngleDerivative)
+    bool exact = false;                  // the exact variant's in-plane equations apply (planar_exact.cpp)
+    int normal = 1;                      // the plane's normal axis of {r} (0 or 1)
     // what the in-plane assembly reads of RFE i and of SDE i (before it), one array per field
     // over 2 ⌈n/2⌉ RFEs (an odd n's phantom: unit masses, no springs), read two RFEs at a time:
     // m, x3c, h1, h3, rotary = h1 + h3 (the inertia about axis 2); SDE i's η3 on RFE i − 1 and
@@ -61,6 +64,12 @@ Model Model::planarView(int normalAxis) const {
     for (const SpringDampingElement& sde : div_.springs)
         onAxis = onAxis && sde.etaL[0] == 0.0 && sde.etaL[1] == 0.0 && sde.etaP[0] == 0.0 && sde.etaP[1] == 0.0;
     packing->lean = normalAxis == 1 && onAxis && def_.variant != Variant::Exact && def_.variant != Variant::Rigid;
+    // the exact variant in either plane, with SDE points in the plane
+    bool inPlanePoints = true;
+    for (const SpringDampingElement& sde : div_.springs)
+        inPlanePoints = inPlanePoints && sde.etaL[normalAxis] == 0.0 && sde.etaP[normalAxis] == 0.0;
+    packing->exact = def_.variant == Variant::Exact && inPlanePoints && div_.n > 0;
+    packing->normal = normalAxis;
     for (auto& field : packing->packed) field.assign(2 * static_cast<size_t>(packing->blocks), 0.0);
     if (div_.n % 2 == 1) packing->packed[PlanarPacking::M].back() = packing->packed[PlanarPacking::Rotary].back() = 1.0;
     for (int i = 0; i < div_.n; ++i) {
@@ -85,6 +94,8 @@ void writeInPlane(const std::vector<int>& index, const double* reduced, double* 
 }
 
 }  // namespace
+
+int Model::planarNormal() const { return planar_->normal; }
 
 void Model::embedPlanar(const double* reduced, double* full) const {
     std::fill(full, full + 12 * planar_->n, 0.0);
@@ -122,6 +133,7 @@ void Model::projectPlanar(const double* full, double* reduced) const {
 
 void Model::planarStateDerivative(double t, const double* y, double* ydot) const {
     if (planar_->lean) return planarSmallAngleDerivative(t, y, ydot);
+    if (planar_->exact) return planarExactDerivative(planar_->normal, t, y, ydot);
     const size_t size = 12 * static_cast<size_t>(planar_->n);
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarStates, 2 * size);
     // the out-of-plane entries of the full state are zeroed once per thread and view (nothing
@@ -270,6 +282,7 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
 
 void Model::planarStateJacobian(double t, const double* y, BlockJacobian& out) const {
     const PlanarPacking& p = *planar_;
+    if (p.exact) return planarExactJacobian(p.normal, t, y, out);
     const size_t size = 12 * static_cast<size_t>(p.n);
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarJacobianState, size);
     embedPlanar(y, work.data());
