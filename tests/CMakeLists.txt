@@ -50,7 +50,9 @@ target_precompile_headers(rfem_test_pch_host PRIVATE
 # same GoogleTest and Eigen templates, and instantiating them once per batch instead of once per
 # file halves the tests' compile time (measured: five solver tests 25 s of CPU together against
 # 51 s apart), which was half of each of scripts/test's two builds. So names at a test file's
-# namespace scope must be unique in its folder (an anonymous namespace does not separate them).
+# namespace scope must be unique in its folder (an anonymous namespace does not separate them):
+# helpers that two files need go to a shared header (test_support.hpp, cli_process.hpp, …), and a
+# file with many helpers of its own may keep them in a namespace of its own (snapshot_cli_test).
 # DEFINITIONS and LIBS apply to the whole group.
 #
 # gtest_discover_tests only learns the names when ctest runs (they come from the built

@@ -33,6 +33,16 @@ inline Peaks peaksOf(const RunResult& r) {
     return p;
 }
 
+/// Rotation angles [rad] for the rotation-vector code: tiny, at and around its series switch
+/// (0.05), large, beyond a half turn (a quaternion's w < 0).
+inline constexpr double kAngles[] = {0.0, 1e-7, 0.01, 0.0499, 0.0501, 0.3, 1.5, 3.0, 3.14159, 4.5, 6.0};
+
+/// A direction uniformly distributed on the unit sphere.
+inline Eigen::Vector3d randomUnit(std::mt19937& rng) {
+    std::normal_distribution<double> n(0.0, 1.0);
+    return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+}
+
 /// The test names of a suite instantiated over the two SDE rotation measures.
 inline std::string measureName(const ::testing::TestParamInfo<SdeRotation>& measure) {
     return measure.param == SdeRotation::EulerXyz ? "EulerXyz" : "RotationVector";

@@ -149,6 +149,7 @@ struct Candidate {  // a model and setting, run, with its budget
     Setting setting;
     std::vector<std::string> extra;  // reductions
     double peakRotation = 0.0;
+    const TipSeries* traces = nullptr;  // its run's, unreduced: what a reduction of it is measured against
 };
 
 }  // namespace
@@ -314,6 +315,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         Candidate c;
         c.row = advice.given, c.variant = scene->model.variant, c.n = n0, c.peakRotation = given.outcome.peakRotation;
         c.setting.label = "as given";
+        c.traces = &given.outcome.traces;
         candidates.push_back(c);
     }
     for (size_t i = 0; i < settingRuns.size(); ++i) {
@@ -334,6 +336,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         c.row.integration = errorsOf(integrationErrorSeries(s.probe.outcome.traces, *refined, methodOrder(Method::Gauss6)), peaks);
         modelCauses(c.variant, c.n, c.row);
         c.peakRotation = s.model->probe.outcome.peakRotation;
+        c.traces = &s.probe.outcome.traces;
         candidates.push_back(c);
     }
     auto meets = [&](const Candidate& c) {
@@ -406,8 +409,12 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             c.row.cpuSeconds = r.probe.outcome.record.cpuSeconds;
             c.row.total = errorsOf(seriesDifference(r.probe.outcome.traces, truth), peaks);
             c.row.hasReduction = true;
-            if (unreduced)
-                c.row.reduction = errorsOf(seriesDifference(r.probe.outcome.traces, unreduced->probe.outcome.traces), peaks);
+            // against the unreduced run of the same setting (the model probe's step would add the
+            // setting's integration error to the reduction's); modal: its own method is the reduction
+            const TipSeries* against = chosen.traces && r.setting.method != "modal" ? chosen.traces
+                                       : unreduced                            ? &unreduced->probe.outcome.traces
+                                                                              : nullptr;
+            if (against) c.row.reduction = errorsOf(seriesDifference(r.probe.outcome.traces, *against), peaks);
             if (r.setting.method == "modal") c.row.integration = TraceErrors{};  // adaptive: inside the reduction's
             const bool ok = !std::isnan(c.row.total.worst(o.traces)) && c.row.total.worst(o.traces) <= o.tolerance;
             char line[300];

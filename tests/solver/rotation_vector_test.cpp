@@ -10,13 +10,9 @@
 namespace rfem {
 namespace {
 
-// Rotation vectors of several sizes, in random directions: tiny, at the series switch, large
-const double kAngles[] = {0.0, 1e-7, 0.01, 0.0499, 0.0501, 0.3, 1.5, 3.0, 3.14159, 4.5, 6.0};
+// Rotation vectors of several sizes (kAngles), in random directions
+using test::kAngles, test::randomUnit;
 
-Eigen::Vector3d randomUnit(std::mt19937& rng) {
-    std::normal_distribution<double> n(0.0, 1.0);
-    return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-}
 
 TEST(RotationVector, ExpMapIsRodriguesAngleAxis) {
     std::mt19937 rng(1);

@@ -15,13 +15,8 @@
 namespace rfem {
 namespace {
 
-// tiny, at and around the series switch (0.05), large, beyond a half turn (w < 0)
-const double kAngles[] = {0.0, 1e-7, 0.01, 0.0499, 0.0501, 0.3, 1.5, 3.0, 3.14159, 4.5, 6.0};
+using test::kAngles, test::randomUnit;
 
-Eigen::Vector3d randomUnit(std::mt19937& rng) {
-    std::normal_distribution<double> n(0.0, 1.0);
-    return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-}
 
 Eigen::Matrix3d angleAxis(const Eigen::Vector3d& phi) {
     const double angle = phi.norm();
