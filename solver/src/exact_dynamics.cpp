@@ -73,6 +73,28 @@ BaseMotionMemo& baseMotionMemo() {
 
 Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2}; }
 
+// 1/m and 1/I of every RFE of one model, per thread, formed when the model changes: the
+// right-hand side multiplies by them instead of dividing (a division costs what ~10 products do)
+struct InverseMasses {
+    std::vector<double> mass;
+    std::vector<Vec3> inertia;
+};
+
+const InverseMasses& inverseMasses(std::uint64_t model, const LinkDivision& div) {
+    thread_local std::uint64_t of = 0;  // 0: none yet (models count from 1)
+    thread_local InverseMasses inverses;
+    if (of != model || inverses.mass.size() != div.elements.size()) {
+        inverses.mass.resize(div.elements.size());
+        inverses.inertia.resize(div.elements.size());
+        for (size_t i = 0; i < div.elements.size(); ++i) {
+            inverses.mass[i] = 1.0 / div.elements[i].m;
+            inverses.inertia[i] = principalInertia(div.elements[i]).cwiseInverse();
+        }
+        of = model;
+    }
+    return inverses;
+}
+
 // Poses and velocities of RFEs 0..n from the state; per thread, to avoid allocating per call.
 struct ChainState {
     std::vector<RotationVectorMaps> maps;  // of φ_i (RFEs 1..n at 1..n): computed once per evaluation
@@ -156,13 +178,14 @@ Vec3 jacobianRate(const RotationVectorMaps& maps, const Vec3& phi, const Vec3& p
 Vec3 jacobianRate(const RotationVectorTurn& turn, const Vec3&, const Vec3& phidot) { return rightJacobianRate(turn, phidot); }
 
 template <class Maps>
-Vec3 rotationalAcceleration(const RigidElement& el, const Maps& maps, const Mat3& R, const Vec3& w, const Vec3& phi,
-                            const Vec3& phidot, Vec3 torque, double alpha, const FrameMotion& base) {
+Vec3 rotationalAcceleration(const RigidElement& el, const Vec3& inverseInertia, const Maps& maps, const Mat3& R,
+                            const Vec3& w, const Vec3& phi, const Vec3& phidot, Vec3 torque, double alpha,
+                            const FrameMotion& base) {
     const Vec3 inertia = principalInertia(el);
     if (alpha != 0.0) torque -= alpha * inertia.cwiseProduct(w);
     const Vec3 omegaBody = R.transpose() * base.omega;
     const Vec3 a = omegaBody + w;
-    const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseQuotient(inertia);
+    const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseProduct(inverseInertia);
     const Vec3 wdot = adot - R.transpose() * base.omegaDot + w.cross(omegaBody);
     return jacobianInverseTimes(maps, phi, wdot - jacobianRate(maps, phi, phidot));
 }
@@ -188,6 +211,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
+    const InverseMasses& inverses = inverseMasses(instance_, div_);
     for (size_t k = 0; k < def_.loads.size(); ++k) {
         const int i = loadElement_[k];
         if (i == 0) continue;  // carried by the clamp
@@ -205,11 +229,11 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
         Vec3 force = s.load[i].force + el.m * gravity;
         if (def_.rayleigh.alpha != 0.0) force -= def_.rayleigh.alpha * el.m * vel.v;
         // translation in {r}: m(a_O + Ω̇×x + Ω×(Ω×x) + 2Ω×ẋ + ẍ) = f
-        const Vec3 xdd = force / el.m - base.acceleration - base.omegaDot.cross(x) -
+        const Vec3 xdd = force * inverses.mass[i] - base.acceleration - base.omegaDot.cross(x) -
                          base.omega.cross(base.omega.cross(x)) - 2.0 * base.omega.cross(vel.v);
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = rotationalAcceleration(el, s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
+        const Vec3 phidd = rotationalAcceleration(el, inverses.inertia[i], s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
                                                   def_.rayleigh.alpha, base);
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
@@ -232,6 +256,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const double alpha = def_.rayleigh.alpha;
+    const InverseMasses& inverses = inverseMasses(instance_, div_);
     for (int m = 0; m < n; ++m) {
         out.diag[m].setZero();
         out.lower[m].setZero();
@@ -255,7 +280,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
     };
     std::vector<Mat3>& torqueToPhidd = torqueMaps(n);
     for (int i = 1; i <= n; ++i)
-        torqueToPhidd[i] = s.maps[i].Jinv * principalInertia(div_.elements[i]).cwiseInverse().asDiagonal();
+        torqueToPhidd[i] = s.maps[i].Jinv * inverses.inertia[i].asDiagonal();
     for (int k = 1; k <= n; ++k) {
         const int l = k - 1, p = k;
         const Eigen::Matrix<double, 12, 24> G =
@@ -263,7 +288,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
         for (int r = 0; r < 2; ++r) {
             const int rfe = r == 0 ? l : p;
             if (rfe == 0) continue;
-            const double invMass = 1.0 / div_.elements[rfe].m;
+            const double invMass = inverses.mass[rfe];
             for (int c = 0; c < 2; ++c) {
                 const int col = c == 0 ? l : p;
                 if (col == 0) continue;
@@ -287,7 +312,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
         auto phidd = [&](const Vec3& f, const Vec3& fd, const RotationVectorMaps& maps) {
             const Mat3 R = Mat3::Identity() + maps.turn;
             const Vec3 torque = sdeTorque + pointLoadTorque(def_, loadElement_, div_, i, R);
-            return rotationalAcceleration(el, maps, R, maps.J * fd, f, fd, torque, alpha, base);
+            return rotationalAcceleration(el, inverses.inertia[i], maps, R, maps.J * fd, f, fd, torque, alpha, base);
         };
         for (int c = 0; c < 6; ++c) {
             const bool rate = c >= 3;

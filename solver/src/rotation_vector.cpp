@@ -8,7 +8,7 @@
 namespace rfem {
 namespace {
 
-constexpr double kSeriesBelow = 0.05;
+constexpr double kSeriesBelow = 0.05, kSeriesBelow2 = kSeriesBelow * kSeriesBelow;  // on |φ|, on |φ|²
 
 // The coefficients of the maps as functions of θ = |φ|: R − I = sinc S + a S², J = I − a S + b S²,
 // J⁻¹ = I + S/2 + c S², with da/dθ / θ and db/dθ / θ for J̇. One sincos of θ/2 gives them all:
@@ -17,27 +17,37 @@ struct MapCoefficients {
     double sinc, a, b, c, aPrimeOverTheta, bPrimeOverTheta;
 };
 
-// J⁻¹'s c = 1/θ² − cot(θ/2)/(2θ) alone (an SDE's E⁻¹ needs no more), sh, ch = sin, cos θ/2
-double inverseSeries(double t2) { return 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0; }
-double inverseClosed(double theta, double t2, double sh, double ch) { return 1.0 / t2 - ch / (2.0 * theta * sh); }
+// c0 + c1 x + c2 x² + c3 x³ by Horner's rule (the series' coefficients folded at compile time:
+// no division at run time)
+constexpr double series(double x, double c0, double c1, double c2, double c3) { return c0 + x * (c1 + x * (c2 + x * c3)); }
 
-MapCoefficients mapCoefficients(double theta) {
-    const double t2 = theta * theta;
-    if (theta < kSeriesBelow)
-        return {1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0,
-                0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0,
-                1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0,
+// J⁻¹'s c = 1/θ² − cot(θ/2)/(2θ) alone (an SDE's E⁻¹ needs no more), sh, ch = sin, cos θ/2; one
+// division, r = 1/(θ sh), gives 1/θ = sh r
+double inverseSeries(double t2) { return series(t2, 1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 1.0 / 1209600.0); }
+double inverseClosed(double theta, double sh, double ch) {
+    const double r = 1.0 / (theta * sh), inv = sh * r;
+    return inv * inv - 0.5 * ch * r;
+}
+
+// of t2 = |φ|²: the square root is taken for the closed forms alone
+MapCoefficients mapCoefficients(double t2) {
+    if (t2 < kSeriesBelow2)
+        return {series(t2, 1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0),
+                series(t2, 0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0),
+                series(t2, 1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0),
                 inverseSeries(t2),
-                -1.0 / 12.0 + t2 / 180.0 - t2 * t2 / 6720.0 + t2 * t2 * t2 / 453600.0,
-                -1.0 / 60.0 + t2 / 1260.0 - t2 * t2 / 60480.0 + t2 * t2 * t2 / 4989600.0};
-    const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
-    const double s = 2.0 * sh * ch, oneMinusCos = 2.0 * sh * sh, t4 = t2 * t2;
-    return {s / theta,
-            oneMinusCos / t2,
-            (theta - s) / (t2 * theta),
-            inverseClosed(theta, t2, sh, ch),
-            (theta * s - 2.0 * oneMinusCos) / t4,
-            oneMinusCos / t4 - 3.0 * (theta - s) / (t4 * theta)};
+                series(t2, -1.0 / 12.0, 1.0 / 180.0, -1.0 / 6720.0, 1.0 / 453600.0),
+                series(t2, -1.0 / 60.0, 1.0 / 1260.0, -1.0 / 60480.0, 1.0 / 4989600.0)};
+    const double theta = std::sqrt(t2), sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
+    // one division: r = 1/(θ sh) gives 1/θ = sh r and cot(θ/2)/θ = ch r
+    const double r = 1.0 / (theta * sh), inv = sh * r, inv2 = inv * inv, inv4 = inv2 * inv2;
+    const double s = 2.0 * sh * ch, oneMinusCos = 2.0 * sh * sh;
+    return {s * inv,
+            oneMinusCos * inv2,
+            (theta - s) * inv2 * inv,
+            inv2 - 0.5 * ch * r,
+            (theta * s - 2.0 * oneMinusCos) * inv4,
+            oneMinusCos * inv4 - 3.0 * (theta - s) * inv4 * inv};
 }
 
 // S² = φφᵀ − |φ|² I for S = [φ]×, without a matrix product
@@ -66,7 +76,7 @@ Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi) { return Eigen::Mat
 
 Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi) {
     const double t2 = phi.squaredNorm();
-    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    const MapCoefficients k = mapCoefficients(t2);
     return combination(0.0, k.sinc, crossMatrix(phi), k.a, crossSquare(phi, t2));
 }
 
@@ -78,16 +88,16 @@ Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
 Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
     // skew part sin|φ| φ/|φ|, cos|φ| = 1 + tr T / 2
     const Eigen::Vector3d s = 0.5 * Eigen::Vector3d(T(2, 1) - T(1, 2), T(0, 2) - T(2, 0), T(1, 0) - T(0, 1));
-    const double sine = s.norm(), cosine = 1.0 + 0.5 * T.trace();
+    const double sine2 = s.squaredNorm(), cosine = 1.0 + 0.5 * T.trace();
     // near a half turn the skew part loses the axis: take it from the symmetric part
     if (cosine < -0.5) return vectorOfRotation(Eigen::Matrix3d::Identity() + T);
     // a small rotation (sin|φ| < 0.05, cos|φ| > 0, as an SDE's): |φ|/sin|φ| = asin(x)/x by its
-    // series in x = sin|φ| (truncation below 1e-17), without the atan2
-    if (sine < kSeriesBelow && cosine > 0.0) {
-        const double x2 = sine * sine;
+    // series in x = sin|φ| (truncation below 1e-17), without the atan2 (nor a square root)
+    if (sine2 < kSeriesBelow2 && cosine > 0.0) {
+        const double x2 = sine2;
         return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))))) * s;
     }
-    const double angle = std::atan2(sine, cosine), a2 = angle * angle;
+    const double sine = std::sqrt(sine2), angle = std::atan2(sine, cosine), a2 = angle * angle;
     const double angleOverSine =
         angle < kSeriesBelow ? 1.0 + a2 / 6.0 + 7.0 * a2 * a2 / 360.0 + 31.0 * a2 * a2 * a2 / 15120.0 : angle / sine;
     return angleOverSine * s;
@@ -95,22 +105,28 @@ Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
 
 Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
     const double t2 = phi.squaredNorm();
-    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    const MapCoefficients k = mapCoefficients(t2);
     return combination(1.0, -k.a, crossMatrix(phi), k.b, crossSquare(phi, t2));
 }
 
 Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
     // c = 1/θ² − cot(θ/2)/(2θ), finite through θ = π, singular at 2π
-    const double t2 = phi.squaredNorm(), theta = std::sqrt(t2);
-    const double c = theta < kSeriesBelow ? inverseSeries(theta * theta)  // θ², as mapCoefficients has it
-                                          : inverseClosed(theta, theta * theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
+    const double t2 = phi.squaredNorm();
+    double c = inverseSeries(t2);  // as mapCoefficients has it
+    if (t2 >= kSeriesBelow2) {
+        const double theta = std::sqrt(t2);
+        c = inverseClosed(theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
+    }
     return combination(1.0, 0.5, crossMatrix(phi), c, crossSquare(phi, t2));
 }
 
 RightJacobianInverseAction::RightJacobianInverseAction(const Eigen::Vector3d& phi) : phi_(phi), t2_(phi.squaredNorm()) {
-    const double theta = std::sqrt(t2_);
-    c_ = theta < kSeriesBelow ? inverseSeries(theta * theta)
-                              : inverseClosed(theta, theta * theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
+    if (t2_ < kSeriesBelow2) {  // an SDE's relative rotation mostly: no square root
+        c_ = inverseSeries(t2_);
+    } else {
+        const double theta = std::sqrt(t2_);
+        c_ = inverseClosed(theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
+    }
 }
 
 Eigen::Vector3d RightJacobianInverseAction::times(const Eigen::Vector3d& v) const {
@@ -123,7 +139,7 @@ Eigen::Vector3d RightJacobianInverseAction::transposeTimes(const Eigen::Vector3d
 
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
     // J̇ = −(a'θ̇) S − a Ṡ + (b'θ̇) S² + b (Ṡ S + S Ṡ) with θ̇ = φ·φ̇/θ; applied to φ̇ the Ṡ φ̇ terms vanish
-    const MapCoefficients k = mapCoefficients(phi.norm());
+    const MapCoefficients k = mapCoefficients(phi.squaredNorm());
     const double p = phi.dot(phidot);
     const Eigen::Vector3d c = phi.cross(phidot);
     return -k.aPrimeOverTheta * p * c + k.bPrimeOverTheta * p * phi.cross(c) + k.b * phidot.cross(c);
@@ -133,7 +149,7 @@ RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
     // the expressions of turnOfVector, rightJacobian and rightJacobianInverse, term for term (so
     // the values are theirs bit for bit), with the coefficients and S² formed once
     const double t2 = phi.squaredNorm();
-    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    const MapCoefficients k = mapCoefficients(t2);
     const Eigen::Matrix3d S = crossMatrix(phi), S2 = crossSquare(phi, t2);
     RotationVectorMaps m;
     m.turn = combination(0.0, k.sinc, S, k.a, S2);
@@ -151,7 +167,7 @@ Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::V
 
 RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi) {
     const double t2 = phi.squaredNorm();
-    const MapCoefficients k = mapCoefficients(std::sqrt(t2));
+    const MapCoefficients k = mapCoefficients(t2);
     RotationVectorTurn m;
     m.turn = combination(0.0, k.sinc, crossMatrix(phi), k.a, crossSquare(phi, t2));
     m.phi = phi;
@@ -167,16 +183,19 @@ Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::V
 }
 
 TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
-    // sinc, a and b of mapCoefficients only
-    const double t2 = phi.squaredNorm(), theta = std::sqrt(t2);
-    double sinc = 1.0 - t2 / 6.0 + t2 * t2 / 120.0 - t2 * t2 * t2 / 5040.0;
-    double a = 0.5 - t2 / 24.0 + t2 * t2 / 720.0 - t2 * t2 * t2 / 40320.0;
-    double b = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0 - t2 * t2 * t2 / 362880.0;
-    if (theta >= kSeriesBelow) {
-        const double sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta), s = 2.0 * sh * ch;
-        sinc = s / theta;
-        a = 2.0 * sh * sh / t2;
-        b = (theta - s) / (t2 * theta);
+    // sinc, a and b of mapCoefficients only (the same expressions)
+    const double t2 = phi.squaredNorm();
+    double sinc, a, b;
+    if (t2 < kSeriesBelow2) {
+        sinc = series(t2, 1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0);
+        a = series(t2, 0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0);
+        b = series(t2, 1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0);
+    } else {
+        const double theta = std::sqrt(t2), sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta), s = 2.0 * sh * ch;
+        const double inv = 1.0 / theta, inv2 = inv * inv;
+        sinc = s * inv;
+        a = 2.0 * sh * sh * inv2;
+        b = (theta - s) * inv2 * inv;
     }
     const Eigen::Vector3d c = phi.cross(phidot);
     return {combination(0.0, sinc, crossMatrix(phi), a, crossSquare(phi, t2)), phidot - a * c + b * phi.cross(c)};
