@@ -26,13 +26,15 @@ void subtractProduct(SplitComplexBlock& x, const SplitComplexBlock& y, const Spl
 }  // namespace
 
 SplitComplexBlock inverse(const SplitComplexBlock& M) {
-    // rows of [M | I], real and imaginary parts apart, contiguous for the row operations
-    double re[6][12], im[6][12];
+    // Gauss–Jordan in place (half the work of one on [M | I]): after step c, column c holds the
+    // column of the inverse that [M | I] would have turned from a unit vector then, with the
+    // same operations on the same numbers (its unit and zeros are written first), so the values
+    // are those of the augmented form; the row swaps are undone on the columns at the end.
+    // Real and imaginary parts apart, rows contiguous for the row operations.
+    double re[6][6], im[6][6];
     for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) {
-            re[r][c] = M.re(r, c), im[r][c] = M.im(r, c);
-            re[r][6 + c] = r == c ? 1.0 : 0.0, im[r][6 + c] = 0.0;
-        }
+        for (int c = 0; c < 6; ++c) re[r][c] = M.re(r, c), im[r][c] = M.im(r, c);
+    int swappedWith[6];
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         double best = std::abs(re[c][c]) + std::abs(im[c][c]);
@@ -40,12 +42,14 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
             const double size = std::abs(re[r][c]) + std::abs(im[r][c]);
             if (size > best) best = size, pivot = r;
         }
+        swappedWith[c] = pivot;
         if (pivot != c)
-            for (int j = 0; j < 12; ++j) std::swap(re[c][j], re[pivot][j]), std::swap(im[c][j], im[pivot][j]);
-        // row c /= its pivot p: times conj(p)/|p|²; columns left of c are zero in every row but their own
+            for (int j = 0; j < 6; ++j) std::swap(re[c][j], re[pivot][j]), std::swap(im[c][j], im[pivot][j]);
+        // row c /= its pivot p: times conj(p)/|p|²; its column c becomes the inverse's unit 1/p
         const double pr = re[c][c], pi = im[c][c], norm2 = pr * pr + pi * pi;
         const double sr = pr / norm2, si = -pi / norm2;
-        for (int j = 0; j < 12; ++j) {
+        re[c][c] = 1.0, im[c][c] = 0.0;
+        for (int j = 0; j < 6; ++j) {
             const double a = re[c][j], b = im[c][j];
             re[c][j] = a * sr - b * si;
             im[c][j] = a * si + b * sr;
@@ -53,16 +57,20 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
             const double fr = re[r][c], fi = im[r][c];
-            for (int j = 0; j < 12; ++j) {
+            re[r][c] = 0.0, im[r][c] = 0.0;  // the unit vector's zero there
+            for (int j = 0; j < 6; ++j) {
                 const double a = re[c][j], b = im[c][j];
                 re[r][j] -= fr * a - fi * b;
                 im[r][j] -= fr * b + fi * a;
             }
         }
     }
+    for (int c = 5; c >= 0; --c)
+        if (swappedWith[c] != c)
+            for (int r = 0; r < 6; ++r) std::swap(re[r][c], re[r][swappedWith[c]]), std::swap(im[r][c], im[r][swappedWith[c]]);
     SplitComplexBlock X;
     for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) X.re(r, c) = re[r][6 + c], X.im(r, c) = im[r][6 + c];
+        for (int c = 0; c < 6; ++c) X.re(r, c) = re[r][c], X.im(r, c) = im[r][c];
     return X;
 }
 
