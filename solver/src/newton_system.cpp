@@ -12,37 +12,39 @@ using Vec6 = NewtonSystem::Vec6;
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
 // (The complex matrices are factored on split parts: split_complex_block_lu.hpp.)
-// Row by row on contiguous rows, whole rows at a time (fixed trip counts vectorise; the entries
-// of M left of the pivot column are never read again).
+// Row by row on contiguous rows, whole rows at a time (fixed trip counts vectorise).
+// In place (6 columns, not [A | I]'s 12): after step c, column c holds the column of the inverse
+// that [A | I] turns from a unit vector then, by the same operations on the same numbers (its
+// unit and zeros written first), so the values are the augmented form's; the row swaps are
+// undone on the columns at the end.
 Block6 inverse6(const Block6& A) {
-    double m[6][6], x[6][6];
+    double m[6][6];
     for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) {
-            m[r][c] = A(r, c);
-            x[r][c] = r == c ? 1.0 : 0.0;
-        }
+        for (int c = 0; c < 6; ++c) m[r][c] = A(r, c);
+    int swappedWith[6];
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         for (int r = c + 1; r < 6; ++r)
             if (std::abs(m[r][c]) > std::abs(m[pivot][c])) pivot = r;
+        swappedWith[c] = pivot;
         if (pivot != c)
-            for (int j = 0; j < 6; ++j) {
-                std::swap(m[c][j], m[pivot][j]);
-                std::swap(x[c][j], x[pivot][j]);
-            }
+            for (int j = 0; j < 6; ++j) std::swap(m[c][j], m[pivot][j]);
         const double scale = 1.0 / m[c][c];
+        m[c][c] = 1.0;
         for (int j = 0; j < 6; ++j) m[c][j] *= scale;
-        for (int j = 0; j < 6; ++j) x[c][j] *= scale;
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
             const double f = m[r][c];
+            m[r][c] = 0.0;
             for (int j = 0; j < 6; ++j) m[r][j] -= f * m[c][j];
-            for (int j = 0; j < 6; ++j) x[r][j] -= f * x[c][j];
         }
     }
+    for (int c = 5; c >= 0; --c)
+        if (swappedWith[c] != c)
+            for (int r = 0; r < 6; ++r) std::swap(m[r][c], m[r][swappedWith[c]]);
     Block6 X;
     for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) X(r, c) = x[r][c];
+        for (int c = 0; c < 6; ++c) X(r, c) = m[r][c];
     return X;
 }
 
