@@ -50,17 +50,16 @@ MapCoefficients mapCoefficients(double t2) {
             oneMinusCos * inv4 - 3.0 * (theta - s) * inv4 * inv};
 }
 
-// S² = φφᵀ − |φ|² I for S = [φ]×, without a matrix product
-Eigen::Matrix3d crossSquare(const Eigen::Vector3d& phi, double t2) {
-    Eigen::Matrix3d S2 = phi * phi.transpose();
-    S2.diagonal().array() -= t2;
-    return S2;
-}
-
-// x I + y S + z S², entry by entry
-Eigen::Matrix3d combination(double x, double y, const Eigen::Matrix3d& S, double z, const Eigen::Matrix3d& S2) {
-    Eigen::Matrix3d M = y * S + z * S2;
-    M.diagonal().array() += x;
+// x I + y S + z S² for S = [φ]×, S² = φφᵀ − |φ|² I, entry by entry from φ (t2 = |φ|²): each of
+// y φ_k and z φ_i φ_j formed once for the two entries that share it (the values those of
+// y S + z S² + x I taken matrix by matrix, bit for bit)
+Eigen::Matrix3d combination(double x, double y, const Eigen::Vector3d& phi, double z, double t2) {
+    const double y0 = y * phi[0], y1 = y * phi[1], y2 = y * phi[2];
+    const double z01 = z * (phi[0] * phi[1]), z02 = z * (phi[0] * phi[2]), z12 = z * (phi[1] * phi[2]);
+    Eigen::Matrix3d M;
+    M << z * (phi[0] * phi[0] - t2) + x, -y2 + z01, y1 + z02,  //
+        y2 + z01, z * (phi[1] * phi[1] - t2) + x, -y0 + z12,  //
+        -y1 + z02, y0 + z12, z * (phi[2] * phi[2] - t2) + x;
     return M;
 }
 
@@ -77,7 +76,7 @@ Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi) { return Eigen::Mat
 Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi) {
     const double t2 = phi.squaredNorm();
     const MapCoefficients k = mapCoefficients(t2);
-    return combination(0.0, k.sinc, crossMatrix(phi), k.a, crossSquare(phi, t2));
+    return combination(0.0, k.sinc, phi, k.a, t2);
 }
 
 Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
@@ -106,7 +105,7 @@ Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
 Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
     const double t2 = phi.squaredNorm();
     const MapCoefficients k = mapCoefficients(t2);
-    return combination(1.0, -k.a, crossMatrix(phi), k.b, crossSquare(phi, t2));
+    return combination(1.0, -k.a, phi, k.b, t2);
 }
 
 Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
@@ -117,7 +116,7 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
         const double theta = std::sqrt(t2);
         c = inverseClosed(theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
     }
-    return combination(1.0, 0.5, crossMatrix(phi), c, crossSquare(phi, t2));
+    return combination(1.0, 0.5, phi, c, t2);
 }
 
 RightJacobianInverseAction::RightJacobianInverseAction(const Eigen::Vector3d& phi) : phi_(phi), t2_(phi.squaredNorm()) {
@@ -147,14 +146,13 @@ Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vecto
 
 RotationVectorMaps rotationVectorMaps(const Eigen::Vector3d& phi) {
     // the expressions of turnOfVector, rightJacobian and rightJacobianInverse, term for term (so
-    // the values are theirs bit for bit), with the coefficients and S² formed once
+    // the values are theirs bit for bit), with the coefficients formed once
     const double t2 = phi.squaredNorm();
     const MapCoefficients k = mapCoefficients(t2);
-    const Eigen::Matrix3d S = crossMatrix(phi), S2 = crossSquare(phi, t2);
     RotationVectorMaps m;
-    m.turn = combination(0.0, k.sinc, S, k.a, S2);
-    m.J = combination(1.0, -k.a, S, k.b, S2);
-    m.Jinv = combination(1.0, 0.5, S, k.c, S2);
+    m.turn = combination(0.0, k.sinc, phi, k.a, t2);
+    m.J = combination(1.0, -k.a, phi, k.b, t2);
+    m.Jinv = combination(1.0, 0.5, phi, k.c, t2);
     m.a = k.a, m.b = k.b, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
     return m;
 }
@@ -169,7 +167,7 @@ RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi) {
     const double t2 = phi.squaredNorm();
     const MapCoefficients k = mapCoefficients(t2);
     RotationVectorTurn m;
-    m.turn = combination(0.0, k.sinc, crossMatrix(phi), k.a, crossSquare(phi, t2));
+    m.turn = combination(0.0, k.sinc, phi, k.a, t2);
     m.phi = phi;
     m.a = k.a, m.b = k.b, m.c = k.c, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
     return m;
@@ -198,7 +196,7 @@ TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phido
         b = (theta - s) * inv2 * inv;
     }
     const Eigen::Vector3d c = phi.cross(phidot);
-    return {combination(0.0, sinc, crossMatrix(phi), a, crossSquare(phi, t2)), phidot - a * c + b * phi.cross(c)};
+    return {combination(0.0, sinc, phi, a, t2), phidot - a * c + b * phi.cross(c)};
 }
 
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {
