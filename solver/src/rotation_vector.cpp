@@ -74,9 +74,14 @@ Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& w) {
 Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi) { return Eigen::Matrix3d::Identity() + turnOfVector(phi); }
 
 Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi) {
+    // sinc and a alone, by mapCoefficients' expressions (the same values)
     const double t2 = phi.squaredNorm();
-    const MapCoefficients k = mapCoefficients(t2);
-    return combination(0.0, k.sinc, phi, k.a, t2);
+    if (t2 < kSeriesBelow2)
+        return combination(0.0, series(t2, 1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0), phi,
+                           series(t2, 0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0), t2);
+    const double theta = std::sqrt(t2), sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta);
+    const double r = 1.0 / (theta * sh), inv = sh * r, inv2 = inv * inv;
+    return combination(0.0, 2.0 * sh * ch * inv, phi, 2.0 * sh * sh * inv2, t2);
 }
 
 Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
