@@ -212,6 +212,9 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
     const InverseMasses& inverses = inverseMasses(instance_, div_);
+    // Ω̇×x + Ω×(Ω×x) = K x, K = [Ω̇]× + [Ω]×² = [Ω̇]× + ΩΩᵀ − |Ω|² I: once per evaluation, not per RFE
+    Mat3 frameTerms = crossMatrix(base.omegaDot) + base.omega * base.omega.transpose();
+    frameTerms.diagonal().array() -= base.omega.squaredNorm();
     for (size_t k = 0; k < def_.loads.size(); ++k) {
         const int i = loadElement_[k];
         if (i == 0) continue;  // carried by the clamp
@@ -229,8 +232,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
         Vec3 force = s.load[i].force + el.m * gravity;
         if (def_.rayleigh.alpha != 0.0) force -= def_.rayleigh.alpha * el.m * vel.v;
         // translation in {r}: m(a_O + Ω̇×x + Ω×(Ω×x) + 2Ω×ẋ + ẍ) = f
-        const Vec3 xdd = force * inverses.mass[i] - base.acceleration - base.omegaDot.cross(x) -
-                         base.omega.cross(base.omega.cross(x)) - 2.0 * base.omega.cross(vel.v);
+        const Vec3 xdd = force * inverses.mass[i] - base.acceleration - frameTerms * x - 2.0 * base.omega.cross(vel.v);
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
         const Vec3 phidd = rotationalAcceleration(el, inverses.inertia[i], s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
