@@ -133,14 +133,6 @@ RightJacobianInverseAction::RightJacobianInverseAction(const Eigen::Vector3d& ph
     }
 }
 
-Eigen::Vector3d RightJacobianInverseAction::times(const Eigen::Vector3d& v) const {
-    return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v);
-}
-
-Eigen::Vector3d RightJacobianInverseAction::transposeTimes(const Eigen::Vector3d& v) const {
-    return v - 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v);
-}
-
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
     // J̇ = −(a'θ̇) S − a Ṡ + (b'θ̇) S² + b (Ṡ S + S Ṡ) with θ̇ = φ·φ̇/θ; applied to φ̇ the Ṡ φ̇ terms vanish
     const MapCoefficients k = mapCoefficients(phi.squaredNorm());
@@ -176,13 +168,6 @@ RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi) {
     m.phi = phi;
     m.a = k.a, m.b = k.b, m.c = k.c, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
     return m;
-}
-
-Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot) {
-    const Eigen::Vector3d& phi = turn.phi;
-    const double p = phi.dot(phidot);
-    const Eigen::Vector3d c = phi.cross(phidot);
-    return -turn.aPrimeOverTheta * p * c + turn.bPrimeOverTheta * p * phi.cross(c) + turn.b * phidot.cross(c);
 }
 
 TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {

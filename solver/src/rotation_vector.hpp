@@ -38,8 +38,11 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
 class RightJacobianInverseAction {
 public:
     explicit RightJacobianInverseAction(const Eigen::Vector3d& phi);
-    Eigen::Vector3d times(const Eigen::Vector3d& v) const;
-    Eigen::Vector3d transposeTimes(const Eigen::Vector3d& v) const;
+    // inline: a call per SDE and evaluation, a few products each
+    Eigen::Vector3d times(const Eigen::Vector3d& v) const { return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v); }
+    Eigen::Vector3d transposeTimes(const Eigen::Vector3d& v) const {
+        return v - 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v);
+    }
 
 private:
     Eigen::Vector3d phi_;
@@ -86,8 +89,13 @@ struct RotationVectorTurn {
     }
 };
 RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi);
-/// J̇ φ̇ from the turn's coefficients.
-Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot);
+/// J̇ φ̇ from the turn's coefficients (inline: once per RFE and evaluation).
+inline Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot) {
+    const Eigen::Vector3d& phi = turn.phi;
+    const double p = phi.dot(phidot);
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return -turn.aPrimeOverTheta * p * c + turn.bPrimeOverTheta * p * phi.cross(c) + turn.b * phidot.cross(c);
+}
 
 /// The body-fixed X-Y-Z Euler angles θ of R = Rx(θ1) Ry(θ2) Rz(θ3), θ1, θ3 ∈ (−π, π],
 /// θ2 ∈ [−π/2, π/2].
