@@ -89,18 +89,9 @@ Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R) {
     return aa.angle() * aa.axis();
 }
 
-Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
-    // skew part sin|φ| φ/|φ|, cos|φ| = 1 + tr T / 2
-    const Eigen::Vector3d s = 0.5 * Eigen::Vector3d(T(2, 1) - T(1, 2), T(0, 2) - T(2, 0), T(1, 0) - T(0, 1));
-    const double sine2 = s.squaredNorm(), cosine = 1.0 + 0.5 * T.trace();
+Eigen::Vector3d vectorOfLargerTurn(const Eigen::Matrix3d& T, const Eigen::Vector3d& s, double sine2, double cosine) {
     // near a half turn the skew part loses the axis: take it from the symmetric part
     if (cosine < -0.5) return vectorOfRotation(Eigen::Matrix3d::Identity() + T);
-    // a small rotation (sin|φ| < 0.05, cos|φ| > 0, as an SDE's): |φ|/sin|φ| = asin(x)/x by its
-    // series in x = sin|φ| (truncation below 1e-17), without the atan2 (nor a square root)
-    if (sine2 < kSeriesBelow2 && cosine > 0.0) {
-        const double x2 = sine2;
-        return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))))) * s;
-    }
     const double sine = std::sqrt(sine2), angle = std::atan2(sine, cosine), a2 = angle * angle;
     const double angleOverSine =
         angle < kSeriesBelow ? 1.0 + a2 / 6.0 + 7.0 * a2 * a2 / 360.0 + 31.0 * a2 * a2 * a2 / 15120.0 : angle / sine;

@@ -23,7 +23,20 @@ Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R);
 
 /// The rotation vector of R = I + T (|φ| ≤ π) from its turn T = R − I, with the digits of a
 /// small rotation kept (from the skew part of T, not from R).
-Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T);
+/// (Inline: an SDE's small relative rotation by the series, the rest by vectorOfLargerTurn.)
+Eigen::Vector3d vectorOfLargerTurn(const Eigen::Matrix3d& T, const Eigen::Vector3d& skew, double sine2, double cosine);
+inline Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
+    // skew part sin|φ| φ/|φ|, cos|φ| = 1 + tr T / 2
+    const Eigen::Vector3d s = 0.5 * Eigen::Vector3d(T(2, 1) - T(1, 2), T(0, 2) - T(2, 0), T(1, 0) - T(0, 1));
+    const double sine2 = s.squaredNorm(), cosine = 1.0 + 0.5 * T.trace();
+    // a small rotation (sin|φ| < 0.05, cos|φ| > 0, as an SDE's): |φ|/sin|φ| = asin(x)/x by its
+    // series in x = sin|φ| (truncation below 1e-17), without the atan2 (nor a square root)
+    if (sine2 < 0.05 * 0.05 && cosine > 0.0) {
+        const double x2 = sine2;
+        return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))))) * s;
+    }
+    return vectorOfLargerTurn(T, s, sine2, cosine);
+}
 
 /// Right Jacobian J(φ) = I − a[φ]× + b[φ]×², a = (1 − cos|φ|)/|φ|², b = (|φ| − sin|φ|)/|φ|³:
 /// body angular velocity ω = J φ̇ of R = exp([φ]×).
