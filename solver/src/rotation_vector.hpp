@@ -23,7 +23,20 @@ Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R);
 
 /// The rotation vector of R = I + T (|φ| ≤ π) from its turn T = R − I, with the digits of a
 /// small rotation kept (from the skew part of T, not from R).
-Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T);
+/// (Inline: an SDE's small relative rotation by the series, the rest by vectorOfLargerTurn.)
+Eigen::Vector3d vectorOfLargerTurn(const Eigen::Matrix3d& T, const Eigen::Vector3d& skew, double sine2, double cosine);
+inline Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
+    // skew part sin|φ| φ/|φ|, cos|φ| = 1 + tr T / 2
+    const Eigen::Vector3d s = 0.5 * Eigen::Vector3d(T(2, 1) - T(1, 2), T(0, 2) - T(2, 0), T(1, 0) - T(0, 1));
+    const double sine2 = s.squaredNorm(), cosine = 1.0 + 0.5 * T.trace();
+    // a small rotation (sin|φ| < 0.05, cos|φ| > 0, as an SDE's): |φ|/sin|φ| = asin(x)/x by its
+    // series in x = sin|φ| (truncation below 1e-17), without the atan2 (nor a square root)
+    if (sine2 < 0.05 * 0.05 && cosine > 0.0) {
+        const double x2 = sine2;
+        return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))))) * s;
+    }
+    return vectorOfLargerTurn(T, s, sine2, cosine);
+}
 
 /// Right Jacobian J(φ) = I − a[φ]× + b[φ]×², a = (1 − cos|φ|)/|φ|², b = (|φ| − sin|φ|)/|φ|³:
 /// body angular velocity ω = J φ̇ of R = exp([φ]×).
@@ -38,8 +51,11 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
 class RightJacobianInverseAction {
 public:
     explicit RightJacobianInverseAction(const Eigen::Vector3d& phi);
-    Eigen::Vector3d times(const Eigen::Vector3d& v) const;
-    Eigen::Vector3d transposeTimes(const Eigen::Vector3d& v) const;
+    // inline: a call per SDE and evaluation, a few products each
+    Eigen::Vector3d times(const Eigen::Vector3d& v) const { return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v); }
+    Eigen::Vector3d transposeTimes(const Eigen::Vector3d& v) const {
+        return v - 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v);
+    }
 
 private:
     Eigen::Vector3d phi_;
@@ -86,8 +102,13 @@ struct RotationVectorTurn {
     }
 };
 RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi);
-/// J̇ φ̇ from the turn's coefficients.
-Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot);
+/// J̇ φ̇ from the turn's coefficients (inline: once per RFE and evaluation).
+inline Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot) {
+    const Eigen::Vector3d& phi = turn.phi;
+    const double p = phi.dot(phidot);
+    const Eigen::Vector3d c = phi.cross(phidot);
+    return -turn.aPrimeOverTheta * p * c + turn.bPrimeOverTheta * p * phi.cross(c) + turn.b * phidot.cross(c);
+}
 
 /// The body-fixed X-Y-Z Euler angles θ of R = Rx(θ1) Ry(θ2) Rz(θ3), θ1, θ3 ∈ (−π, π],
 /// θ2 ∈ [−π/2, π/2].
