@@ -44,7 +44,6 @@ add_library(rfem_solver STATIC
   src/planar_exact.cpp
   src/planar_reduction.cpp
   src/rotation_vector.cpp
-  src/unit_quaternion.cpp
   src/exact_sde.cpp
   src/exact_dynamics.cpp
   src/exact_sde_jacobian.cpp
