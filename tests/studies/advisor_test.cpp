@@ -3,6 +3,7 @@
 // variant at large n, tight tolerances), and its choices on the paper's maneuvers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -204,6 +205,18 @@ TEST(AdvisorLong, SpinUpInPlaneAtTwoPercentAcceptsNonlinear) {
     const Advice a = adviseOn("spinup.toml", {}, 0.02, {true, false, false, false});
     EXPECT_TRUE(a.meetsTolerance);
     EXPECT_EQ(a.variant, Variant::Nonlinear);
+}
+
+// Kane's uniform beam stays in its plane: the recommendation takes planar coordinates, and their
+// reduction error, against the full run of the same setting, is round-off (the planar equations
+// are the full ones' in-plane rows), not that setting's integration error against a finer step.
+TEST(AdvisorLong, UniformSpinUpTakesPlanarCoordinatesAtRoundOff) {
+    const Advice a = adviseOn("uniform_spinup.toml", {}, 0.01, {true, true, true, true});
+    EXPECT_TRUE(a.meetsTolerance);
+    EXPECT_EQ(a.variant, Variant::Exact) << "the small-angle model cannot shorten (U)";
+    EXPECT_NE(std::find(a.overrides.begin(), a.overrides.end(), "model.coordinates=planar"), a.overrides.end());
+    ASSERT_TRUE(a.recommended.hasReduction);
+    for (int k : {0, 3}) EXPECT_LT(a.recommended.reduction.rel[k], 1e-9) << "trace " << k;  // U2, U (U3, θ stay 0)
 }
 
 TEST(AdvisorLong, SlowDeploymentAcceptsLinear) {
