@@ -21,6 +21,8 @@ constexpr double kOfferedRtol = 1e-7, kOfferedAtol = 1e-9;
 constexpr double kModelShare = 0.8;
 // CPU times within this factor are taken as equal (a shared machine's noise)
 constexpr double kCostNoise = 1.25;
+// the candidates' runs shorter than this [s CPU] are timed twice (ProbeRunner::run)
+constexpr double kRetimeBelow = 0.25;
 
 // The fewer terms, the simpler the model (the order the advisor prefers at equal cost).
 int simplicity(Variant v) {
@@ -78,18 +80,30 @@ struct Probe {
 class ProbeRunner {
 public:
     ProbeRunner(Executor& executor, double budget) : executor_(executor), budget_(budget) {}
-    // runs every probe of `batch` (in parallel on the executor) and fills its outcome
+    // runs every probe of `batch` (in parallel on the executor) and fills its outcome. A run
+    // shorter than kRetimeBelow is run twice and keeps the lower CPU: the candidates are chosen by
+    // their CPU, and a run of a few tens of ms on a shared machine (the other workers, their
+    // caches) can take a quarter longer once in a while (its results are the same)
     void run(std::vector<Probe*> batch) {
         std::vector<BudgetedTask> tasks;
         for (Probe* p : batch) {
             const RunSpec spec = p->spec;
-            tasks.push_back({budget_, [spec](RunBudget& b) { return std::vector<RunOutcome>{runSpec(spec, b)}; }});
+            tasks.push_back({budget_, [spec](RunBudget& b) {
+                std::vector<RunOutcome> runs{runSpec(spec, b)};
+                if (runs[0].record.status == BenchStatus::Ok && runs[0].record.cpuSeconds < kRetimeBelow)
+                    runs.push_back(runSpec(spec, b));
+                return runs;
+            }});
         }
         std::vector<std::vector<RunOutcome>> done = executor_.run(tasks);
         for (size_t i = 0; i < batch.size(); ++i) {
-            batch[i]->outcome = std::move(done[i].at(0));
-            ++count;
-            if (!std::isnan(batch[i]->outcome.record.cpuSeconds)) cpu += batch[i]->outcome.record.cpuSeconds;
+            std::vector<RunOutcome>& runs = done[i];
+            for (const RunOutcome& r : runs)
+                if (!std::isnan(r.record.cpuSeconds)) cpu += r.record.cpuSeconds;
+            batch[i]->outcome = std::move(runs.at(0));
+            if (runs.size() > 1 && runs[1].record.status == BenchStatus::Ok)
+                batch[i]->outcome.record.cpuSeconds = std::min(batch[i]->outcome.record.cpuSeconds, runs[1].record.cpuSeconds);
+            count += static_cast<int>(runs.size());  // runs, retimings included
         }
     }
     int count = 0;
