@@ -122,56 +122,59 @@ TEST(PlanarExact, RelativeRotationBeyondAHalfTurnIsWrappedAsTheRotationVector) {
     EXPECT_LE(worst, 1e-12 * scale);
 }
 
-// the (row, column) entry of a block Jacobian of 12-blocks as a dense matrix's
-double entry(const BlockJacobian& J, int row, int col) {
-    const int rb = row / 12, cb = col / 12;
-    if (cb == rb) return J.diag[rb](row % 12, col % 12);
-    if (cb == rb - 1) return J.lower[rb](row % 12, col % 12);
-    if (cb == rb + 1) return J.upper[rb](row % 12, col % 12);
-    return 0.0;
+// the state index of RFE i's in-plane slot j (0..2 q, 3..5 q̇) on the view (two RFEs per
+// 12-block) and on the full model (kept: the in-plane components of q_i)
+int reducedIndex(int i, int j) { return 12 * (i / 2) + 3 * (i % 2) + (j < 3 ? j : 3 + j); }
+int fullIndex(const std::array<int, 3>& kept, int i, int j) { return 12 * i + (j < 3 ? kept[j] : 6 + kept[j - 3]); }
+
+// the spun beam, its planar view, a random reduced state and the same state embedded in the full one
+struct EmbeddedState {
+    Model full, view;
+    std::array<int, 3> kept;
+    std::vector<double> y, yFull;
+};
+EmbeddedState embeddedState(int normal, const char* measure, unsigned seed) {
+    Model full(spunBeam(normal, measure));
+    Model view = full.planarView(normal);
+    std::mt19937 rng(seed);
+    std::vector<double> y = randomInPlaneState(view, rng, 0.5);
+    std::vector<double> yFull(static_cast<size_t>(full.stateSize()));
+    view.embedPlanar(y.data(), yFull.data());
+    return {std::move(full), std::move(view), keptOf(normal), std::move(y), std::move(yFull)};
 }
 
 TEST(PlanarExact, JacobianIsTheFullJacobiansInPlaneBlockAndTheReducedDerivative) {
     for (int normal = 0; normal <= 1; ++normal)
         for (const char* measure : {"rotation-vector", "euler-xyz"}) {
-            const Model full(spunBeam(normal, measure));
-            const Model view = full.planarView(normal);
-            const std::array<int, 3> kept = keptOf(normal);
-            std::mt19937 rng(29);
-            const std::vector<double> y = randomInPlaneState(view, rng, 0.5);
-            std::vector<double> yFull(static_cast<size_t>(full.stateSize()));
-            view.embedPlanar(y.data(), yFull.data());
+            const EmbeddedState e = embeddedState(normal, measure, 29);
+            const Model& view = e.view;
             const double t = 7.0;
             BlockJacobian Jv, Jf;
-            view.stateJacobian(t, y.data(), Jv);
-            full.stateJacobian(t, yFull.data(), Jf);
+            view.stateJacobian(t, e.y.data(), Jv);
+            e.full.stateJacobian(t, e.yFull.data(), Jf);
             ASSERT_EQ(Jv.rfesPerBlock, 2);
-            const int n = full.rfeCount(), size = view.stateSize();
-            // reduced index of RFE i's in-plane slot (0..2 q, 3..5 q̇) and the full one's
-            auto reduced = [](int i, int j) { return 12 * (i / 2) + 3 * (i % 2) + (j < 3 ? j : 3 + j); };
-            auto whole = [&](int i, int j) { return 12 * i + (j < 3 ? kept[j] : 6 + kept[j - 3]); };
+            const Eigen::MatrixXd Dv = test::denseJacobian(Jv), Df = test::denseJacobian(Jf);
+            const int n = e.full.rfeCount(), size = view.stateSize();
+            auto whole = [&](int i, int j) { return fullIndex(e.kept, i, j); };
             // row by row, against the row's largest entry (the stiff translational rows' entries
             // are ~1e8, the rotational ones' far smaller)
-            std::vector<double> fp(y.size()), fm(y.size());
-            std::vector<std::vector<double>> quotient(y.size(), std::vector<double>(y.size()));
-            for (int c = 0; c < size; ++c) {
-                const double h = 1e-6;
-                std::vector<double> yp = y, ym = y;
-                yp[c] += h, ym[c] -= h;
-                view.stateDerivative(t, yp.data(), fp.data());
-                view.stateDerivative(t, ym.data(), fm.data());
-                for (int r = 0; r < size; ++r) quotient[r][c] = (fp[r] - fm[r]) / (2 * h);
-            }
+            const Eigen::MatrixXd quotient = test::finiteDifferenceJacobian(
+                [&](const Eigen::VectorXd& x) {
+                    Eigen::VectorXd f(size);
+                    view.stateDerivative(t, x.data(), f.data());
+                    return f;
+                },
+                Eigen::Map<const Eigen::VectorXd>(e.y.data(), size), 1e-6);
             double worstFull = 0.0, worstQuotient = 0.0, largest = 0.0;
             for (int r = 0; r < n; ++r)
                 for (int a = 0; a < 6; ++a) {
                     double rowScale = 0.0, rowFull = 0.0, rowQuotient = 0.0;
                     for (int c = 0; c < n; ++c)
                         for (int b = 0; b < 6; ++b) {
-                            const double f = entry(Jf, whole(r, a), whole(c, b)), v = entry(Jv, reduced(r, a), reduced(c, b));
+                            const double f = Df(whole(r, a), whole(c, b)), v = Dv(reducedIndex(r, a), reducedIndex(c, b));
                             rowScale = std::max(rowScale, std::abs(f));
                             rowFull = std::max(rowFull, std::abs(f - v));
-                            rowQuotient = std::max(rowQuotient, std::abs(quotient[reduced(r, a)][reduced(c, b)] - v));
+                            rowQuotient = std::max(rowQuotient, std::abs(quotient(reducedIndex(r, a), reducedIndex(c, b)) - v));
                         }
                     ASSERT_GT(rowScale, 0.0);
                     largest = std::max(largest, rowScale);
@@ -186,8 +189,8 @@ TEST(PlanarExact, JacobianIsTheFullJacobiansInPlaneBlockAndTheReducedDerivative)
             const int phantom = 12 * (n / 2);
             for (int j = 0; j < 3; ++j)
                 for (int c = 0; c < size; ++c) {
-                    EXPECT_EQ(entry(Jv, phantom + 3 + j, c), c == phantom + 9 + j ? 1.0 : 0.0);
-                    EXPECT_EQ(entry(Jv, phantom + 9 + j, c), 0.0);
+                    EXPECT_EQ(Dv(phantom + 3 + j, c), c == phantom + 9 + j ? 1.0 : 0.0);
+                    EXPECT_EQ(Dv(phantom + 9 + j, c), 0.0);
                 }
         }
 }
@@ -197,29 +200,23 @@ TEST(PlanarExact, JacobianIsTheFullJacobiansInPlaneBlockAndTheReducedDerivative)
 TEST(PlanarExact, TurningTangentIsTheFullTangentsInPlaneBlock) {
     for (int normal = 0; normal <= 1; ++normal)
         for (const char* measure : {"rotation-vector", "euler-xyz"}) {
-            const Model full(spunBeam(normal, measure));
-            const Model view = full.planarView(normal);
-            const std::array<int, 3> kept = keptOf(normal);
-            std::mt19937 rng(31);
-            const std::vector<double> y = randomInPlaneState(view, rng, 0.5);
-            std::vector<double> yFull(static_cast<size_t>(full.stateSize()));
-            view.embedPlanar(y.data(), yFull.data());
+            const EmbeddedState e = embeddedState(normal, measure, 31);
             using Block = Eigen::Matrix<double, 12, 12>;
             BlockJacobian Tv, Tf;
-            const int n = full.rfeCount(), blocks = (n + 1) / 2;
+            const int n = e.full.rfeCount(), blocks = (n + 1) / 2;
             Tv.lower.assign(blocks, Block::Zero()), Tv.diag.assign(blocks, Block::Zero()), Tv.upper.assign(blocks, Block::Zero());
             Tv.rfesPerBlock = 2;
             Tf.lower.assign(n, Block::Zero()), Tf.diag.assign(n, Block::Zero()), Tf.upper.assign(n, Block::Zero());
-            addExactSpringTangent(view, y.data(), 1.0, Tv);
-            addExactSpringTangent(full, yFull.data(), 1.0, Tf);
-            auto reduced = [](int i, int j) { return 12 * (i / 2) + 3 * (i % 2) + (j < 3 ? j : 3 + j); };
-            auto whole = [&](int i, int j) { return 12 * i + (j < 3 ? kept[j] : 6 + kept[j - 3]); };
+            addExactSpringTangent(e.view, e.y.data(), 1.0, Tv);
+            addExactSpringTangent(e.full, e.yFull.data(), 1.0, Tf);
+            const Eigen::MatrixXd Dv = test::denseJacobian(Tv), Df = test::denseJacobian(Tf);
             double worst = 0.0, scale = 0.0, velocityScale = 0.0;
             for (int r = 0; r < n; ++r)
                 for (int c = 0; c < n; ++c)
                     for (int a = 0; a < 6; ++a)
                         for (int b = 0; b < 6; ++b) {
-                            const double f = entry(Tf, whole(r, a), whole(c, b)), v = entry(Tv, reduced(r, a), reduced(c, b));
+                            const double f = Df(fullIndex(e.kept, r, a), fullIndex(e.kept, c, b)),
+                                         v = Dv(reducedIndex(r, a), reducedIndex(c, b));
                             worst = std::max(worst, std::abs(f - v)), scale = std::max(scale, std::abs(f));
                             if (b >= 3) velocityScale = std::max(velocityScale, std::abs(f));
                         }
