@@ -23,6 +23,10 @@ constexpr double kModelShare = 0.8;
 constexpr double kCostNoise = 1.25;
 // the candidates' runs shorter than this [s CPU] are timed twice (ProbeRunner::run)
 constexpr double kRetimeBelow = 0.25;
+// a reduction is taken only when cheaper than the unreduced run, so its probe is cancelled past
+// this multiple of that run's CPU (with kRetimeBelow as the least budget, for noise): on the 60 s
+// deployment, modal with 12 modes would otherwise spend 14 s to be told it costs 480x
+constexpr double kReductionBudgetFactor = 3.0;
 
 // The fewer terms, the simpler the model (the order the advisor prefers at equal cost).
 int simplicity(Variant v) {
@@ -84,11 +88,13 @@ public:
     // shorter than kRetimeBelow is run twice and keeps the lower CPU: the candidates are chosen by
     // their CPU, and a run of a few tens of ms on a shared machine (the other workers, their
     // caches) can take a quarter longer once in a while (its results are the same)
-    void run(std::vector<Probe*> batch) {
+    void run(std::vector<Probe*> batch) { run(batch, budget_); }
+    // the same with a lower CPU budget per run [s] (never above the user's)
+    void run(std::vector<Probe*> batch, double budget) {
         std::vector<BudgetedTask> tasks;
         for (Probe* p : batch) {
             const RunSpec spec = p->spec;
-            tasks.push_back({budget_, [spec](RunBudget& b) {
+            tasks.push_back({std::min(budget, budget_), [spec](RunBudget& b) {
                 std::vector<RunOutcome> runs{runSpec(spec, b)};
                 if (runs[0].record.status == BenchStatus::Ok && runs[0].record.cpuSeconds < kRetimeBelow)
                     runs.push_back(runSpec(spec, b));
@@ -165,6 +171,31 @@ struct Candidate {  // a model and setting, run, with its budget
     double peakRotation = 0.0;
     const TipSeries* traces = nullptr;  // its run's, unreduced: what a reduction of it is measured against
 };
+
+double reductionBudget(double unreducedCpu) {
+    return std::max(kRetimeBelow, kReductionBudgetFactor * unreducedCpu);
+}
+
+// The small-angle variants are nested: each computes a subset of the terms of the next in
+// simplicity() (linear is nonlinear without Ω, the static ones drop B, C and F too), so at the same
+// n and setting a simpler one costs no more than a richer one. The cost a candidate is ranked by
+// is its CPU or, where lower, that of a richer small-angle candidate of the same n and setting:
+// a shared machine's noise (seen: a 60 s deployment's linear run timed 30 % above nonlinear's
+// under ctest -j2) cannot then rank the richer model below the simpler one. The CPU printed stays
+// the measured one. The exact variant's equations are others, so its cost is its own.
+std::vector<double> rankingCosts(const std::vector<Candidate>& candidates) {
+    std::vector<double> cost;
+    for (const Candidate& c : candidates) {
+        double least = c.row.cpuSeconds;
+        if (c.variant != Variant::Exact)
+            for (const Candidate& richer : candidates)
+                if (richer.variant != Variant::Exact && simplicity(richer.variant) > simplicity(c.variant) && richer.n == c.n &&
+                    richer.setting.label == c.setting.label && richer.extra == c.extra)
+                    least = std::min(least, richer.row.cpuSeconds);
+        cost.push_back(least);
+    }
+    return cost;
+}
 
 }  // namespace
 
@@ -359,14 +390,16 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
     };
     // the cheapest; of those within kCostNoise of it (timing noise on a shared machine), the
     // simplest model: no more model than the scene needs
+    const std::vector<double> cost = rankingCosts(candidates);
     const Candidate* best = nullptr;
     double cheapest = std::numeric_limits<double>::infinity();
-    for (const Candidate& c : candidates)
-        if (meets(c)) cheapest = std::min(cheapest, c.row.cpuSeconds);
-    for (const Candidate& c : candidates) {
-        if (!meets(c) || c.row.cpuSeconds > kCostNoise * cheapest) continue;
+    for (size_t i = 0; i < candidates.size(); ++i)
+        if (meets(candidates[i])) cheapest = std::min(cheapest, cost[i]);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        const Candidate& c = candidates[i];
+        if (!meets(c) || cost[i] > kCostNoise * cheapest) continue;
         if (!best || simplicity(c.variant) < simplicity(best->variant) ||
-            (simplicity(c.variant) == simplicity(best->variant) && c.row.cpuSeconds < best->row.cpuSeconds))
+            (simplicity(c.variant) == simplicity(best->variant) && cost[i] < cost[best - candidates.data()]))
             best = &c;
     }
 
@@ -401,7 +434,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         {
             std::vector<Probe*> batch;
             for (Reduction& r : reductions) batch.push_back(&r.probe);
-            runner.run(batch);
+            runner.run(batch, reductionBudget(chosen.row.cpuSeconds));
         }
         const ModelProbe* unreduced = modelProbe(chosen.variant, chosen.n);
         for (Reduction& r : reductions) {
@@ -409,6 +442,13 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                 std::string why = r.probe.outcome.record.message;
                 if (why.size() > 160) why = why.substr(0, 157) + "...";
                 reductionLines.push_back(r.what + ": not applicable (" + why + ")");
+                continue;
+            }
+            if (r.probe.outcome.record.status == BenchStatus::Timeout) {
+                char line[200];
+                std::snprintf(line, sizeof line, "%s: not taken, cancelled after %.3g s CPU (the unreduced run takes %.3g s)",
+                              r.what.c_str(), reductionBudget(chosen.row.cpuSeconds), chosen.row.cpuSeconds);
+                reductionLines.push_back(line);
                 continue;
             }
             if (!r.probe.ok()) {

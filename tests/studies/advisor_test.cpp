@@ -183,13 +183,34 @@ TEST(AdvisorLong, PredictionsWithinAFactorThreeOfMeasuredErrorsOnTheSpinUp) {
     checkPredictions(loadScene(test::scenePath("spinup.toml")), 30.0);
 }
 
-Advice adviseOn(const std::string& file, const std::vector<std::string>& overrides, double tol, std::array<bool, 4> traces) {
+Advice adviseOn(const std::string& file, const std::vector<std::string>& overrides, double tol, std::array<bool, 4> traces,
+                Executor* executor = nullptr) {
     const Scene s = loadScene(test::scenePath(file), overrides);
-    ThreadExecutor executor(2);
+    ThreadExecutor threads(2);
     AdviseOptions o;
     o.tolerance = tol, o.traces = traces, o.sceneName = file;
-    return advise(s, o, executor);
+    return advise(s, o, executor ? *executor : threads);
 }
+
+// A shared machine's noise, made to order: the CPU of every run of one variant's probes is
+// reported `factor` times what it was (their results untouched).
+class SlowedVariantExecutor final : public Executor {
+public:
+    SlowedVariantExecutor(const std::string& variant, double factor) : prefix_(variant + ", n = "), factor_(factor) {}
+    std::vector<std::vector<RunOutcome>> run(const std::vector<BudgetedTask>& tasks) override {
+        std::vector<std::vector<RunOutcome>> done = threads_.run(tasks);
+        for (std::vector<RunOutcome>& runs : done)
+            for (RunOutcome& r : runs)
+                if (r.record.family.rfind(prefix_, 0) == 0) r.record.cpuSeconds *= factor_, ++slowed;
+        return done;
+    }
+    int slowed = 0;
+
+private:
+    ThreadExecutor threads_{2};
+    std::string prefix_;
+    double factor_;
+};
 
 TEST(AdvisorLong, SpinUpAtOnePercentNeedsTheExactVariant) {
     const Advice a = adviseOn("spinup.toml", {}, 0.01, {true, true, true, true});
@@ -219,11 +240,16 @@ TEST(AdvisorLong, UniformSpinUpTakesPlanarCoordinatesAtRoundOff) {
     for (int k : {0, 3}) EXPECT_LT(a.recommended.reduction.rel[k], 1e-9) << "trace " << k;  // U2, U (U3, θ stay 0)
 }
 
+// Linear is nonlinear without Ω, so at the same n and step it costs no more, however the clock
+// reads: with every linear run timed 1.5x over (past the 25 % taken as noise; CI's 2-core
+// machine under ctest -j2 once timed it 30 % over and the advisor took nonlinear) it still wins.
 TEST(AdvisorLong, SlowDeploymentAcceptsLinear) {
+    SlowedVariantExecutor noisy("linear", 1.5);
     const Advice a = adviseOn("deployment.toml",
                               {"time.end=60", "base.joints[0].profile.duration=60", "base.joints[1].profile.duration=60",
                                "base.joints[2].profile.duration=60"},
-                              0.01, {true, true, true, false});
+                              0.01, {true, true, true, false}, &noisy);
+    EXPECT_GT(noisy.slowed, 0);
     EXPECT_TRUE(a.meetsTolerance);
     EXPECT_EQ(a.variant, Variant::Linear);
 }
