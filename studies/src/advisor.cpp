@@ -126,11 +126,18 @@ struct Setting {  // a method and its step or tolerances, as overrides
     std::string label;
 };
 
-Setting collocation(double dt, double rtol, double atol) {
-    return {"gauss6",
-            {"solver.method=gauss6", "solver.dt=" + number(dt), "solver.rtol=" + number(rtol), "solver.atol=" + number(atol)},
-            "gauss6 dt = " + number(dt) + " s"};
+Setting collocation(Method method, double dt, double rtol, double atol) {
+    const std::string m = methodName(method);
+    return {m, {"solver.method=" + m, "solver.dt=" + number(dt), "solver.rtol=" + number(rtol), "solver.atol=" + number(atol)},
+            m + " dt = " + number(dt) + " s"};
 }
+
+// The fixed-step methods the settings are offered in: gauss6 (order 6, no numerical damping) and
+// radau5 (order 5, L-stable). On the exact variant at large n radau5 is the cheaper at equal error:
+// gauss6 keeps the stiff axial and shear modes' numerical oscillation undamped, and its Newton
+// iteration, with one matrix for stages whose stiff springs turn, contracts slowly there (WII,
+// exact, n = 24: radau5 dt 0.08 s 0.053 s of CPU, 1.5e-5 of U2's peak; gauss6 dt 0.04 s 0.13 s).
+constexpr Method kOfferedMethods[] = {Method::Gauss6, Method::Radau5};
 
 // One model candidate: a variant at an n, on the probe setting.
 struct ModelProbe {
@@ -224,7 +231,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                                        "solver.atol=" + number(std::max(scene->solver.atol / 100, 1e-15))};
     }
     const double dtProbe = proposedCollocationStep(*scene) / 2;
-    const Setting probeSetting = collocation(dtProbe, kProbeRtol, kProbeAtol);
+    const Setting probeSetting = collocation(Method::Gauss6, dtProbe, kProbeRtol, kProbeAtol);
     std::vector<int> ladder;
     if (n0 % 2 == 0 && n0 / 2 >= 2) ladder.push_back(n0 / 2);
     for (int m : {n0, 2 * n0, 4 * n0}) ladder.push_back(m);
@@ -342,13 +349,16 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         if (f == 1.0 || f * proposed <= scene->time.end / 8.0) steps.push_back(f * proposed);
     struct SettingRun {
         const ModelProbe* model;
+        Method method;
         double dt;
         Probe probe;
     };
     std::vector<SettingRun> settingRuns;
     for (const ModelProbe* mp : withinModel)
-        for (double dt : steps)
-            settingRuns.push_back({mp, dt, {specOf(scene, name, mp->variant, mp->n, collocation(dt, kOfferedRtol, kOfferedAtol)), {}}});
+        for (Method method : kOfferedMethods)
+            for (double dt : steps)
+                settingRuns.push_back({mp, method, dt,
+                                       {specOf(scene, name, mp->variant, mp->n, collocation(method, dt, kOfferedRtol, kOfferedAtol)), {}}});
     {
         std::vector<Probe*> batch;
         for (SettingRun& s : settingRuns) batch.push_back(&s.probe);
@@ -366,19 +376,22 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
     for (size_t i = 0; i < settingRuns.size(); ++i) {
         const SettingRun& s = settingRuns[i];
         if (!s.probe.ok()) continue;
-        // its refinement: the next smaller step of the same model, or the probe itself
+        // its refinement: the next smaller step of the same model and method, or the model's probe
+        // (gauss6 at half the proposed step, Newton tighter; for radau5 at the proposed step the
+        // estimate then holds radau5's error and the probe's, far smaller at order 6 and h/2)
         const TipSeries* refined = &s.model->probe.outcome.traces;
         for (const SettingRun& r : settingRuns)
-            if (r.model == s.model && std::abs(r.dt - s.dt / 2) < 1e-9 * s.dt && r.probe.ok()) refined = &r.probe.outcome.traces;
+            if (r.model == s.model && r.method == s.method && std::abs(r.dt - s.dt / 2) < 1e-9 * s.dt && r.probe.ok())
+                refined = &r.probe.outcome.traces;
         const bool refinedIsProbe = refined == &s.model->probe.outcome.traces;
         if (refinedIsProbe && std::abs(dtProbe - s.dt / 2) > 1e-9 * s.dt) continue;  // no h/2 run: unjudged
         Candidate c;
         c.variant = s.model->variant, c.n = s.model->n;
-        c.setting = collocation(s.dt, kOfferedRtol, kOfferedAtol);
+        c.setting = collocation(s.method, s.dt, kOfferedRtol, kOfferedAtol);
         c.row.label = modelLabel(c.variant, c.n) + ", " + c.setting.label;
         c.row.cpuSeconds = s.probe.outcome.record.cpuSeconds;
         c.row.total = errorsOf(seriesDifference(s.probe.outcome.traces, truth), peaks);
-        c.row.integration = errorsOf(integrationErrorSeries(s.probe.outcome.traces, *refined, methodOrder(Method::Gauss6)), peaks);
+        c.row.integration = errorsOf(integrationErrorSeries(s.probe.outcome.traces, *refined, methodOrder(s.method)), peaks);
         modelCauses(c.variant, c.n, c.row);
         c.peakRotation = s.model->probe.outcome.peakRotation;
         c.traces = &s.probe.outcome.traces;
@@ -579,8 +592,10 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         } else if (std::isnan(chosen.row.integration.worst(o.traces))) {
             line = chosen.setting.label + ": the probes' setting (1/60 of the first period), integration error not estimated";
         } else {
+            Method method = Method::Gauss6;
+            parseMethod(chosen.setting.method, method);
             line = chosen.setting.label + ": integration error " + worstText(chosen.row.integration, o.traces) +
-                   " of peak (from dt and dt/2, order 6)";
+                   " of peak (from dt and dt/2, order " + std::to_string(methodOrder(method)) + ")";
         }
         if (!asGiven) {
             for (const std::string& ov : chosen.setting.overrides) {

@@ -167,8 +167,15 @@ void checkPredictions(const Scene& scene, double endTime) {
     expectWithinFactorThree(a.given.variant, errorsOf(seriesDifference(nonlinear, exact), peaks), "variant");
     expectWithinFactorThree(a.given.total, errorsOf(seriesDifference(given, truth), peaks), "total as given");
     ASSERT_TRUE(a.meetsTolerance);
-    const TraceErrors recommended = errorsOf(seriesDifference(traces(s, a.overrides), truth), peaks);
+    const TipSeries run = traces(s, a.overrides);
+    const TraceErrors recommended = errorsOf(seriesDifference(run, truth), peaks);
     expectWithinFactorThree(a.recommended.total, recommended, "total recommended");
+    // the recommendation's integration (gauss6 or radau5, from its run at dt/2 or the probe's)
+    // against the same model integrated tightly
+    std::vector<std::string> tightly = a.overrides;
+    tightly.insert(tightly.end(), tight.begin(), tight.end());
+    expectWithinFactorThree(a.recommended.integration, errorsOf(seriesDifference(run, traces(s, tightly)), peaks),
+                            "integration recommended");
     for (int k = 0; k < 4; ++k)
         if (!std::isnan(recommended.rel[k])) {
             EXPECT_LT(recommended.rel[k], o.tolerance) << kTraceNames[k];
@@ -216,6 +223,9 @@ TEST(AdvisorLong, SpinUpAtOnePercentNeedsTheExactVariant) {
     const Advice a = adviseOn("spinup.toml", {}, 0.01, {true, true, true, true});
     EXPECT_TRUE(a.meetsTolerance);
     EXPECT_EQ(a.variant, Variant::Exact);
+    // L-stable radau5, not gauss6: on the exact variant gauss6's Newton iteration needs 2.5x the
+    // CPU at the same error here (README, "The exact variant")
+    EXPECT_NE(std::find(a.overrides.begin(), a.overrides.end(), "solver.method=radau5"), a.overrides.end());
     EXPECT_GT(a.given.variant.rel[2], 0.1) << "the small-angle model twists ~18 % too far";
     EXPECT_GT(a.given.variant.rel[3], 0.5) << "and cannot shorten";
 }
