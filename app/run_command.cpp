@@ -181,6 +181,7 @@ int runCommand(const RunCommandOptions& options) {
         RunControl control;
         control.keepSamples = false;
         control.keepStates = warningsNeedRotations(scene);  // only onSample sees them
+        control.energies = csv != nullptr;  // the CSV's columns; the summary reads none
         control.cancel = &stop;
         control.onSample = [&](const Sample& s) {
             traces.add(s);

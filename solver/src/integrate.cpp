@@ -22,14 +22,16 @@ double threadCpuSeconds() {
 }
 
 // planeNormal ≥ 0: y's coordinates out of the plane normal to that axis are zero (a planar run)
-Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState, int planeNormal = -1) {
+Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState, bool energies,
+                  int planeNormal = -1) {
     Sample s;
     s.t = t;
     std::vector<double>& q = scratchBuffer(ScratchSlot::SampleCoordinates, static_cast<size_t>(model.dofs()));
     for (int i = 0; i < model.rfeCount(); ++i)
         for (int j = 0; j < 6; ++j) q[6 * i + j] = y[12 * i + j];
     s.tip = model.tipDisplacement(q.data());
-    s.energy = planeNormal >= 0 ? model.inPlaneEnergies(t, y.data(), planeNormal) : model.energies(t, y.data());
+    if (energies)
+        s.energy = planeNormal >= 0 ? model.inPlaneEnergies(t, y.data(), planeNormal) : model.energies(t, y.data());
     if (keepState) s.y = y;
     return s;
 }
@@ -164,7 +166,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
             for (int i = 0; i < model.rfeCount(); ++i)
                 for (int j = 0; j < 6; ++j) y[static_cast<size_t>(12 * i + j)] = e.q[static_cast<size_t>(6 * i + j)];
-            Sample s = makeSample(model, 0.0, y, keepStates);
+            Sample s = makeSample(model, 0.0, y, keepStates, control.energies);
             if (control.onSample) control.onSample(s);
             if (control.keepSamples) result.samples.push_back(std::move(s));
         } else {
@@ -212,7 +214,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
     // the last accepted sample: the back of result.samples, or `latest` when they are not kept
     const bool keep = control.keepSamples;
-    Sample latest = makeSample(model, 0.0, y, keepStates, planeNormal);
+    Sample latest = makeSample(model, 0.0, y, keepStates, control.energies, planeNormal);
     if (keep) {
         result.samples.reserve(static_cast<size_t>(outputs) + 1);
         result.samples.push_back(std::move(latest));
@@ -251,7 +253,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             }
         }
         const bool finite = finiteState(y);
-        Sample s = makeSample(model, tout, y, keepStates, planeNormal);
+        Sample s = makeSample(model, tout, y, keepStates, control.energies, planeNormal);
         const double tipDisplacement = std::hypot(s.tip.U2, s.tip.U3, s.tip.U);
         if (!finite || !(tipDisplacement <= limit)) {
             result.status = RunStatus::Diverged;

@@ -28,6 +28,33 @@ TEST(Simulation, AdvancingOutputByOutputGivesIntegratesSamples) {
     }
 }
 
+// RunControl::energies = false leaves the samples' energies zero and changes nothing else (the
+// state, the tips and the steps are the run with them); with them, the energies are the model's.
+TEST(Simulation, SamplesWithoutEnergiesAreTheSameRun) {
+    for (const char* coordinates : {"full", "planar"}) {
+        const Scene s = loadScene(test::scenePath("uniform_spinup.toml"),
+                                  {"time.end=0.5", "beam.n=5", std::string("model.coordinates=") + coordinates});
+        const Model model(s.model);
+        RunControl with, without;
+        with.keepStates = without.keepStates = true;
+        without.energies = false;
+        const RunResult a = integrate(model, s.solver, s.time, with), b = integrate(model, s.solver, s.time, without);
+        ASSERT_EQ(a.status, RunStatus::Ok) << a.message;
+        ASSERT_EQ(b.samples.size(), a.samples.size());
+        EXPECT_EQ(b.stats.rhsEvaluations, a.stats.rhsEvaluations);
+        for (size_t k = 0; k < a.samples.size(); ++k) {
+            ASSERT_EQ(b.samples[k].y, a.samples[k].y) << coordinates << " at t = " << a.samples[k].t;
+            EXPECT_EQ(b.samples[k].tip.U2, a.samples[k].tip.U2);
+            EXPECT_EQ(b.samples[k].energy.kinetic, 0.0);
+            EXPECT_EQ(b.samples[k].energy.elastic, 0.0);
+        }
+        const Sample& last = a.samples.back();
+        EXPECT_GT(last.energy.kinetic, 0.0) << coordinates;
+        const double kinetic = model.energies(last.t, last.y.data()).kinetic;  // planar: its in-plane sum, to round-off
+        EXPECT_NEAR(last.energy.kinetic, kinetic, 1e-12 * kinetic) << coordinates;
+    }
+}
+
 TEST(Simulation, StartsFromAGivenTimeAndState) {
     const Scene s = loadScene(test::scenePath("spinup.toml"), {"time.end=1", "beam.n=3", "solver.method=rk4", "solver.dt=1e-4"});
     const Model model(s.model);

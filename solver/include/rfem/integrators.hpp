@@ -109,6 +109,9 @@ struct RunControl {
     bool keepSamples = true;                 ///< Store the samples in RunResult::samples; false:
                                              ///< only onSample sees them (a caller that streams
                                              ///< them saves the memory, and its page faults).
+    bool energies = true;                    ///< Compute Sample::energy; false: left zero, for a
+                                             ///< caller that reads no energy (the output samples'
+                                             ///< energies are 5–13 % of a run).
     SampleCallback onSample;                 ///< Optional, called with each new sample.
     const std::atomic<bool>* cancel = nullptr;  ///< Optional, polled once per output interval.
     std::vector<double> initialState;        ///< y(0) (12n); empty: at rest, undeformed.
