@@ -177,6 +177,7 @@ struct Candidate {  // a model and setting, run, with its budget
     std::vector<std::string> extra;  // reductions
     double peakRotation = 0.0;
     const TipSeries* traces = nullptr;  // its run's, unreduced: what a reduction of it is measured against
+    std::string integrationFrom;        // how its integration error was estimated (the reasoning's words)
 };
 
 double reductionBudget(double unreducedCpu) {
@@ -392,6 +393,8 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         c.row.cpuSeconds = s.probe.outcome.record.cpuSeconds;
         c.row.total = errorsOf(seriesDifference(s.probe.outcome.traces, truth), peaks);
         c.row.integration = errorsOf(integrationErrorSeries(s.probe.outcome.traces, *refined, methodOrder(s.method)), peaks);
+        c.integrationFrom = std::string("from dt and ") + (refinedIsProbe && s.method != Method::Gauss6 ? "gauss6 at " : "") +
+                            "dt/2, order " + std::to_string(methodOrder(s.method));
         modelCauses(c.variant, c.n, c.row);
         c.peakRotation = s.model->probe.outcome.peakRotation;
         c.traces = &s.probe.outcome.traces;
@@ -592,10 +595,8 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         } else if (std::isnan(chosen.row.integration.worst(o.traces))) {
             line = chosen.setting.label + ": the probes' setting (1/60 of the first period), integration error not estimated";
         } else {
-            Method method = Method::Gauss6;
-            parseMethod(chosen.setting.method, method);
-            line = chosen.setting.label + ": integration error " + worstText(chosen.row.integration, o.traces) +
-                   " of peak (from dt and dt/2, order " + std::to_string(methodOrder(method)) + ")";
+            line = chosen.setting.label + ": integration error " + worstText(chosen.row.integration, o.traces) + " of peak (" +
+                   chosen.integrationFrom + ")";
         }
         if (!asGiven) {
             for (const std::string& ov : chosen.setting.overrides) {
