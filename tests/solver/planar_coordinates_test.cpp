@@ -102,9 +102,10 @@ TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnes) {
     }
 }
 
-// Issue 13's figure: the scene itself at n = 60 (30 s), gauss6 (its method) and radau5. U2
-// differs by ~7e-10 of its peak; U, whose peak is 0.25 mm, by ~2.3e-8 of it with gauss6 (6e-12 m,
-// far inside the scene's Newton tolerances: atol 1e-9 m), i.e. ~8e-12 of the largest trace's peak.
+// Issue 13's figure: the scene itself at n = 60 (30 s), gauss6 (its method) and radau5, each
+// trace to 1e-8 of its own peak. Newton on each takes its own path within its tolerances, so
+// they bound the difference: with the scene's atol 1e-10 m U (peak 0.25 mm) differs by ~2e-9 of
+// its peak with gauss6 and U2 by ~2e-9 of its; at atol 1e-9 m U differed by 2.3e-8 (6e-12 m).
 TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnesAtSixtyRfes) {
     for (const char* method : {"gauss6", "radau5"}) {
         const std::vector<std::string> common = {"beam.n=60", std::string("solver.method=") + method};
@@ -118,7 +119,6 @@ TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnesAtSixtyRfes) {
         ASSERT_EQ(b.status, RunStatus::Ok) << b.message;
         ASSERT_EQ(a.samples.size(), b.samples.size());
         const Peaks p = peaksOf(a);
-        const double largest = std::max(p.U2, p.U);
         double u2 = 0.0, u = 0.0;
         for (size_t k = 0; k < a.samples.size(); ++k) {
             u2 = std::max(u2, std::abs(a.samples[k].tip.U2 - b.samples[k].tip.U2));
@@ -126,8 +126,7 @@ TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnesAtSixtyRfes) {
         }
         EXPECT_GT(p.U2, 0.5) << method;
         EXPECT_LE(u2, 1e-8 * p.U2) << method;
-        EXPECT_LE(u, 1e-8 * largest) << method;
-        EXPECT_LE(u, 5e-8 * p.U) << method;
+        EXPECT_LE(u, 1e-8 * p.U) << method;
     }
 }
 

@@ -211,7 +211,7 @@ TEST(SceneFiles, UniformSpinupIsKanesUniformBeam) {
     EXPECT_EQ(s.solver.method, Method::Gauss6);
     EXPECT_EQ(s.solver.dt, 0.02);
     EXPECT_EQ(s.solver.rtol, 1e-7);
-    EXPECT_EQ(s.solver.atol, 1e-9);
+    EXPECT_EQ(s.solver.atol, 1e-10);
 
     ASSERT_EQ(s.model.base.joints.size(), 1u);
     const DhJoint& j = s.model.base.joints[0];
