@@ -55,6 +55,7 @@ struct CollocationMethod {
     Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
     Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
     Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j (same step)
+    Eigen::Matrix3d stagePredictor;               // stagePredictorFor(1)
     // the exact variant: a turned matrix slower than this is replaced by a full Jacobian for the
     // next step (slower than kRefreshRate alone, it is turned again). Measured on WII, radau5 at
     // 0.7 against 0.25: 20 Jacobians instead of 68 at n = 60 (Newton iterations 1508, 1507), 34
@@ -62,6 +63,7 @@ struct CollocationMethod {
     // iterates more at n = 6, dt 50 and 80 ms); gauss6 at n = 60 does not (1073 rejected steps
     // against 272 at 0.9), so it keeps kRefreshRate
     double slowTurnRate = kRefreshRate;
+    bool lStable = false;  // R(∞) = 0: the stiff modes are damped (radau5)
 
     // the collocation polynomial of a step, u(s) = y0 + Σ_j L_j(s) Z_j on the nodes {0, c_j}
     double lagrange(int j, double s) const {
@@ -78,10 +80,24 @@ struct CollocationMethod {
             for (int j = 0; j < 3; ++j) P(i, j) = lagrange(j, 1.0 + r * c[i]) - end[j];
         return P;
     }
+    // The quadratic through the last step's stage velocities V_j = v0' + Z'_j alone (not through
+    // v0' or the step's end), continued r times as long: V_i ≈ Σ_j ℓ_j(1 + r c_i) V_j, so that
+    // Z_i ≈ Σ_j ℓ_j(1 + r c_i) Z'_j + v0' − v0 (the ℓ_j sum to 1). See CollocationStepper::predict.
+    Eigen::Matrix3d stagePredictorFor(double r) const {
+        Eigen::Matrix3d P;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                double l = 1.0;
+                for (int k = 0; k < 3; ++k)
+                    if (k != j) l *= (1.0 + r * c[i] - c[k]) / (c[j] - c[k]);
+                P(i, j) = l;
+            }
+        return P;
+    }
 
     CollocationMethod(const char* methodName, const double (&nodes)[3], const Eigen::Matrix3d& matrix,
-                      double slowTurn = kRefreshRate)
-        : name(methodName), A(matrix), slowTurnRate(slowTurn) {
+                      double slowTurn = kRefreshRate, bool lStableMethod = false)
+        : name(methodName), A(matrix), slowTurnRate(slowTurn), lStable(lStableMethod) {
         for (int i = 0; i < 3; ++i) c[i] = nodes[i];
         Ainv = A.inverse();
         // A⁻¹ w = (α + iβ) w, w = a + ib, gives A⁻¹a = αa − βb and A⁻¹b = βa + αb: with
@@ -106,6 +122,7 @@ struct CollocationMethod {
         };
         for (int j = 0; j < 3; ++j) end[j] = lagrange(j, 1.0), slope[j] = lagrangeSlope(j, 1.0);
         predictor = predictorFor(1.0);
+        stagePredictor = stagePredictorFor(1.0);
     }
 };
 
@@ -128,7 +145,7 @@ const CollocationMethod& radauIIA() {
         A << (88.0 - 7.0 * r) / 360.0, (296.0 - 169.0 * r) / 1800.0, (-2.0 + 3.0 * r) / 225.0,
              (296.0 + 169.0 * r) / 1800.0, (88.0 + 7.0 * r) / 360.0, (-2.0 - 3.0 * r) / 225.0,
              (16.0 - r) / 36.0, (16.0 + r) / 36.0, 1.0 / 9.0;
-        return CollocationMethod("radau5", {(4.0 - r) / 10.0, (4.0 + r) / 10.0, 1.0}, A, 0.7);
+        return CollocationMethod("radau5", {(4.0 - r) / 10.0, (4.0 + r) / 10.0, 1.0}, A, 0.7, true);
     }();
     return method;
 }
@@ -155,7 +172,8 @@ public:
                        double outputInterval, const double* y0)
         : method_(method), model_(model), options_(options), dofs_(model.dofs()),
           // the turning tangent: on the full model's blocks or a planar view's (planar_exact.cpp)
-          turning_(model.variant() == Variant::Exact) {
+          turning_(model.variant() == Variant::Exact),
+          stagePrediction_(turning_ && !method.lStable) {
         // steps of solver.dt, outputs interpolated between them; a dt below the output interval
         // is rounded to divide it, as for the other fixed-step methods
         h_ = options.dt >= outputInterval ? options.dt : outputInterval / std::ceil(outputInterval / options.dt - 1e-9);
@@ -184,6 +202,7 @@ public:
         split(y, q1_, v1_);
         a1_ = acceleration(t, q1_, v1_);
         zvLast_.setZero();
+        predictorHistory_ = false;
         refreshNeeded_ = true;
         turnWasSlow_ = true;
     }
@@ -395,6 +414,34 @@ private:
         return false;
     }
 
+    // The stages' first guess, from the last step's (none after a restart: Z = 0). As a rule the
+    // collocation polynomial continued, Z_i ≈ u(1 + r c_i) − u(1), of order h⁴. But gauss6 damps
+    // nothing (R(∞) = −1): the stiff axial and shear modes keep a numerical oscillation at the
+    // step's own frequency, which flips the sign of their share of v at each step's end while the
+    // stages stay near their quasi-static values. The continued polynomial runs through that end
+    // and misses those stages by the oscillation's size; on the paper's model, whose stiff springs
+    // are constant, one Newton iteration removes such a miss, but on the exact variant the
+    // turning springs pump the oscillation and one matrix for all stages cannot follow their turn
+    // (WII at n = 60: a median first correction of 4000–30000 in units of the tolerances against
+    // 70–140 with radau5; 272 shortened steps, 477 Jacobians, 5550 iterations). So gauss6 on the
+    // exact variant continues the quadratic through the stage velocities alone (order h³ for the
+    // soft modes, quasi-static for the stiff ones): there no step shortened, 43 Jacobians and
+    // 1763 iterations. At full steps after full steps only: where steps are shortened the motion
+    // is violent, and the higher order of the continued polynomial is what Newton needs there.
+    bool stagePredicted(double h) const {
+        return stagePrediction_ && predictorHistory_ && !extrapolateThisStep_ && level_ == 0 && h == lastStep_;
+    }
+    void predict(double h) {
+        if (stagePredicted(h)) {
+            combine(zvLast_, method_.stagePredictor, zv_);
+            // + v0' − v0: v1_ holds the last step's start until this step ends (step() swapped them)
+            for (int i = 0; i < 3; ++i) zv_.col(i) += v1_ - v0_;
+        } else {
+            const double r = h / lastStep_;
+            combine(zvLast_, r == 1.0 ? method_.predictor : method_.predictorFor(r), zv_);
+        }
+    }
+
     // One step from t1 on: of h when Newton converges there (with the frozen matrix, else with a
     // new one), else of h/2, h/4, ... down to h/2^kMaxHalvings; after shorter steps the step grows
     // back to h once it is on the grid of the longer one again.
@@ -415,8 +462,7 @@ private:
                     store(scaleV_.data() + d, hh / (atol + rtolH * load(v0_.data() + d).abs()));
                 }
             }
-            const Eigen::Matrix3d predictor = h == lastStep_ ? method_.predictor : method_.predictorFor(h / lastStep_);
-            combine(zvLast_, predictor, zv_);
+            predict(h);
             // a slow matrix is first turned to this step where its stiff blocks turn (no
             // right-hand side), and replaced only if the turned one was slow as well
             bool turned = false;
@@ -433,7 +479,7 @@ private:
             bool converged = solveStages(h, slowest);
             if (!converged && !jacobianFresh_ && turning_ && !turned) {
                 ++stats_.rejectedSteps;  // the frozen matrix is too old: turned, and the step again
-                combine(zvLast_, predictor, zv_);
+                predict(h);
                 turnJacobian(h);
                 turned = true;
                 converged = solveStages(h, slowest);
@@ -441,12 +487,24 @@ private:
             if (!converged && !jacobianFresh_) {
                 // the frozen matrix is too old: a new one, and the step again
                 ++stats_.rejectedSteps;
-                combine(zvLast_, predictor, zv_);
+                predict(h);
+                refreshJacobian(h);
+                turned = false;
+                converged = solveStages(h, slowest);
+            }
+            if (!converged && stagePredicted(h)) {
+                // a violent step (WI under gravity, its tip turning by 3 rad) where the stages'
+                // quadratic misses: the continued polynomial, as on the other variants, for the
+                // rest of this step, with a Jacobian at its middle stage
+                ++stats_.rejectedSteps;
+                extrapolateThisStep_ = true;
+                predict(h);
                 refreshJacobian(h);
                 turned = false;
                 converged = solveStages(h, slowest);
             }
             if (converged) {
+                extrapolateThisStep_ = false;
                 jacobianFresh_ = false;
                 refreshNeeded_ = slowest > kRefreshRate;
                 turnWasSlow_ = turned && slowest > method_.slowTurnRate;
@@ -479,6 +537,7 @@ private:
             }
         }
         zvLast_.swap(zv_);
+        predictorHistory_ = true;
         ++stats_.steps;
         stats_.lastStepSize = h;
         if (stats_.steps > options_.maxSteps)
@@ -533,6 +592,9 @@ private:
     SolverOptions options_;
     int dofs_;
     bool turning_;  // the exact variant: J − T kept in soft_, T added per step
+    bool stagePrediction_;  // gauss6 on the exact variant: predict() from the stage velocities
+    bool predictorHistory_ = false;  // zvLast_ and v1_ hold the last step's (not after a restart)
+    bool extrapolateThisStep_ = false;  // the stage predictor failed in this step (step())
     double h_ = 0.0;
     double origin_ = 0.0;  // the step grid is origin + k h
     long ticks_ = 0;       // steps from the origin in units of h / 2^kMaxHalvings

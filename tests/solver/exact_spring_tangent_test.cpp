@@ -155,5 +155,23 @@ TEST(ExactNewton, Radau5TurnsASlowTurnedMatrixAgainInsteadOfAFullJacobian) {
     }
 }
 
+// gauss6 damps nothing, so on the exact variant the stiff modes keep a numerical oscillation at
+// the step's frequency that the turning springs pump; the collocation polynomial continued
+// through the step's end missed the next stages by it (at n = 6: 161 Jacobians; at n = 24: 318,
+// 3575 iterations and 30 shortened steps). From the last stages alone the steps stay whole and
+// the Jacobians few (9 and 12; the paper's model 9 and 20).
+TEST(ExactNewton, Gauss6PredictsTheStagesFromTheLastStagesNotTheStepsEnd) {
+    for (const char* n : {"6", "24"}) {
+        const Scene scene = loadScene(test::scenePath("spinup.toml"), {"model.variant=exact", std::string("beam.n=") + n});
+        ASSERT_EQ(scene.solver.method, Method::Gauss6);
+        const Model model(scene.model);
+        const RunResult r = integrate(model, scene.solver, scene.time);
+        ASSERT_EQ(r.status, RunStatus::Ok) << n;
+        EXPECT_EQ(r.stats.steps, 600) << n << ": no step shortened";
+        EXPECT_LE(r.stats.jacobianEvaluations, 25) << n;
+        EXPECT_LE(r.stats.newtonIterations, 3.0 * r.stats.steps) << n;
+    }
+}
+
 }  // namespace
 }  // namespace rfem
