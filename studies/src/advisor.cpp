@@ -133,10 +133,9 @@ Setting collocation(Method method, double dt, double rtol, double atol) {
 }
 
 // The fixed-step methods the settings are offered in: gauss6 (order 6, no numerical damping) and
-// radau5 (order 5, L-stable). On the exact variant at large n radau5 is the cheaper at equal error:
-// gauss6 keeps the stiff axial and shear modes' numerical oscillation undamped, and its Newton
-// iteration, with one matrix for stages whose stiff springs turn, contracts slowly there (WII,
-// exact, n = 24: radau5 dt 0.08 s 0.053 s of CPU, 1.5e-5 of U2's peak; gauss6 dt 0.04 s 0.13 s).
+// radau5 (order 5, L-stable, it damps the stiff modes). On the exact variant radau5 is often the
+// cheaper at equal error (WII, exact, n = 24: radau5 dt 0.08 s 0.053 s of CPU, 1.5e-5 of U2's
+// peak; gauss6 dt 0.04 s 0.13 s, before its stage predictor 0.17 s); which one is, the probes say.
 constexpr Method kOfferedMethods[] = {Method::Gauss6, Method::Radau5};
 
 // One model candidate: a variant at an n, on the probe setting.
