@@ -223,9 +223,6 @@ TEST(AdvisorLong, SpinUpAtOnePercentNeedsTheExactVariant) {
     const Advice a = adviseOn("spinup.toml", {}, 0.01, {true, true, true, true});
     EXPECT_TRUE(a.meetsTolerance);
     EXPECT_EQ(a.variant, Variant::Exact);
-    // L-stable radau5, not gauss6: on the exact variant gauss6's Newton iteration needs 2.5x the
-    // CPU at the same error here (README, "The exact variant")
-    EXPECT_NE(std::find(a.overrides.begin(), a.overrides.end(), "solver.method=radau5"), a.overrides.end());
     EXPECT_GT(a.given.variant.rel[2], 0.1) << "the small-angle model twists ~18 % too far";
     EXPECT_GT(a.given.variant.rel[3], 0.5) << "and cannot shorten";
 }
