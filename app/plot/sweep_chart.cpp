@@ -4,24 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plot/chart_style.hpp"
 #include "plot/log_axis.hpp"
 #include "plot/nice_ticks.hpp"
 
 namespace rfem::plot {
 namespace {
 
-const ImU32 kBackground = IM_COL32(22, 24, 28, 255);
-const ImU32 kFrame = IM_COL32(150, 155, 165, 255);
-const ImU32 kGrid = IM_COL32(55, 60, 68, 255);
-const ImU32 kText = IM_COL32(220, 222, 228, 255);
-const ImU32 kFailed = IM_COL32(235, 60, 50, 255);
 const ImU32 kLine = IM_COL32(90, 170, 255, 255);
 const ImU32 kMark = IM_COL32(170, 170, 175, 255);
-
-void drawCross(ImDrawList* d, ImVec2 c, float r, ImU32 color, float thickness = 2.2f) {
-    d->AddLine(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), color, thickness);
-    d->AddLine(ImVec2(c.x - r, c.y + r), ImVec2(c.x + r, c.y - r), color, thickness);
-}
 
 // A linear or logarithmic axis over the finite values (positive ones when logarithmic).
 struct Axis {

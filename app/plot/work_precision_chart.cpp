@@ -4,17 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plot/chart_style.hpp"
 #include "plot/log_axis.hpp"
 
 namespace rfem::plot {
 namespace {
 
-const ImU32 kBackground = IM_COL32(22, 24, 28, 255);
-const ImU32 kFrame = IM_COL32(150, 155, 165, 255);
-const ImU32 kGrid = IM_COL32(55, 60, 68, 255);
 const ImU32 kMinorGrid = IM_COL32(36, 39, 45, 255);
-const ImU32 kText = IM_COL32(220, 222, 228, 255);
-const ImU32 kFailed = IM_COL32(235, 60, 50, 255);
 const ImU32 kFloor = IM_COL32(200, 200, 205, 255);
 const ImU32 kPredicted = IM_COL32(240, 180, 40, 255);
 
@@ -26,11 +22,6 @@ struct Range {
 };
 
 float legendHeight(size_t rows, float font) { return 1.15f * font * static_cast<float>(rows) + 0.6f * font; }
-
-void drawCross(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
-    d->AddLine(ImVec2(c.x - r, c.y - r), ImVec2(c.x + r, c.y + r), color, 2.2f);
-    d->AddLine(ImVec2(c.x - r, c.y + r), ImVec2(c.x + r, c.y - r), color, 2.2f);
-}
 
 void drawDiamond(ImDrawList* d, ImVec2 c, float r, ImU32 color) {
     d->AddQuad(ImVec2(c.x, c.y - r), ImVec2(c.x + r, c.y), ImVec2(c.x, c.y + r), ImVec2(c.x - r, c.y), color, 2.2f);
