@@ -22,8 +22,6 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-Vec3 vee(const Mat3& S) { return 0.5 * Vec3(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1)); }
-
 // The motion of {r} in its own axes: angular velocity Ω and acceleration Ω̇ ([Ω]× = R0ᵀṘ0),
 // velocity and acceleration of its origin.
 struct FrameMotion {

@@ -10,8 +10,6 @@
 namespace rfem {
 namespace {
 
-Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 struct Kinematics {
     Eigen::Matrix3d Q;     // R_lᵀ R_p
     Eigen::Vector3d theta, d, etaL, etaP;

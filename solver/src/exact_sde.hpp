@@ -19,6 +19,9 @@
 
 namespace rfem {
 
+/// An SDE's triple (η_l, η_p, c, k, dc, dk of SpringDampingElement) as a vector, in its units.
+inline Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
 /// Pose of an RFE relative to {r}: rotation R [-], the same less the identity (kept apart so
 /// that small rotations keep their digits in the SDE deformation), and u, the displacement of
 /// the mass centre from its undeformed place (0, 0, x3c) in {r} axes [m].

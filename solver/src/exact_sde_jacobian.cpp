@@ -14,8 +14,6 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Local = Eigen::Matrix<double, 3, 24>;  // columns x_l, δ_l, v_l, w_l, x_p, δ_p, v_p, w_p
 
-Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 constexpr int kX = 0, kDelta = 3, kV = 6, kW = 9, kP = 12;  // offsets; + kP for p
 
 // ∂(E⁻¹(θ) g)/∂θ, or of E⁻ᵀ(θ) g with `transposed`

@@ -14,8 +14,6 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Mat6x12 = Eigen::Matrix<double, 6, 12>;
 
-Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 }  // namespace
 
 void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {

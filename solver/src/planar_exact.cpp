@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "planar_exact.hpp"
+#include "rotation_vector.hpp"
 
 namespace rfem {
 namespace {
@@ -189,8 +190,6 @@ void inPlaneRates(const InPlaneLink& link, const InPlaneFrame& frame, const doub
         for (int j = 0; j < 3; ++j) out[j] = 0.0, out[6 + j] = 0.0;
     }
 }
-
-Eigen::Vector3d vee(const Eigen::Matrix3d& S) { return 0.5 * Eigen::Vector3d(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1)); }
 
 InPlaneFrame inPlaneFrame(const BasePose& b, const Eigen::Vector3d& gravity, int normal) {
     // Ω and Ω̇ as exact_dynamics.cpp's frame motion: [Ω]× = R0ᵀṘ0, Ω̇ from its derivative

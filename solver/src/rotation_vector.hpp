@@ -11,6 +11,11 @@ namespace rfem {
 /// [w]×, the cross-product matrix: [w]× v = w × v.
 Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& w);
 
+/// w of the skew part of S, ½(S − Sᵀ) = [w]×: the inverse of crossMatrix on skew matrices.
+inline Eigen::Vector3d vee(const Eigen::Matrix3d& S) {
+    return 0.5 * Eigen::Vector3d(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1));
+}
+
 /// R = exp([φ]×) (Rodrigues).
 Eigen::Matrix3d rotationOfVector(const Eigen::Vector3d& phi);
 
