@@ -19,7 +19,7 @@
 namespace rfem {
 namespace {
 
-constexpr int kMaxNewtonIterations = 40;
+constexpr int kMaxEquilibriumIterations = 40;
 constexpr double kSmallestLoadIncrement = 1.0 / 1024.0;
 
 // The definition with every joint held at its value at t0 and the loads and gravity scaled by
@@ -110,7 +110,7 @@ std::string newton(const Model& model, double t0, const SolverOptions& options, 
     Balance balance(model, t0);
     Eigen::VectorXd x = q;
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    for (int iteration = 1; iteration <= kMaxNewtonIterations; ++iteration) {
+    for (int iteration = 1; iteration <= kMaxEquilibriumIterations; ++iteration) {
         const Eigen::VectorXd r = balance.residual(x, out.residualEvaluations);
         if (!r.allFinite()) return "the unbalanced forces are no longer finite";
         const Eigen::SparseMatrix<double> J = balance.tangent(x, out.jacobianEvaluations);
@@ -129,7 +129,7 @@ std::string newton(const Model& model, double t0, const SolverOptions& options, 
             return "";
         }
     }
-    return "Newton did not converge in " + std::to_string(kMaxNewtonIterations) + " iterations";
+    return "Newton did not converge in " + std::to_string(kMaxEquilibriumIterations) + " iterations";
 }
 
 // The smallest real part of eig(M⁻¹ K_T), K_T = −∂r/∂q: negative means the equilibrium is unstable.

@@ -15,10 +15,10 @@
 namespace rfem {
 namespace {
 
-constexpr const char* kMethod = "arkode-dirk";
-void check(int flag, const char* function) { sundials::check(flag, kMethod, function); }
+constexpr const char* kArkodeMethod = "arkode-dirk";
+void checkArkode(int flag, const char* function) { sundials::check(flag, kArkodeMethod, function); }
 template <class T>
-T* checkHandle(T* handle, const char* function) { return sundials::checkHandle(handle, kMethod, function); }
+T* checkArkodeHandle(T* handle, const char* function) { return sundials::checkHandle(handle, kArkodeMethod, function); }
 
 struct ArkodeDeleter { void operator()(void* mem) const { ARKStepFree(&mem); } };
 
@@ -27,19 +27,19 @@ public:
     ArkodeDirkStepper(const Model& model, const SolverOptions& options, const double* y0) : model_(model) {
         const sunindextype N = model.stateSize();
         SUNContext ctx = nullptr;
-        check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+        checkArkode(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
         context_.reset(ctx);
-        y_.reset(checkHandle(N_VNew_Serial(N, ctx), "N_VNew_Serial"));
+        y_.reset(checkArkodeHandle(N_VNew_Serial(N, ctx), "N_VNew_Serial"));
         std::copy(y0, y0 + N, N_VGetArrayPointer(y_.get()));
-        memory_.reset(checkHandle(ARKStepCreate(nullptr, &ArkodeDirkStepper::rhs, 0.0, y_.get(), ctx), "ARKStepCreate"));
+        memory_.reset(checkArkodeHandle(ARKStepCreate(nullptr, &ArkodeDirkStepper::rhs, 0.0, y_.get(), ctx), "ARKStepCreate"));
         void* mem = memory_.get();
-        check(ARKStepSetErrHandlerFn(mem, &ArkodeDirkStepper::recordError, this), "ARKStepSetErrHandlerFn");
-        check(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
-        check(ARKStepSStolerances(mem, options.rtol, options.atol), "ARKStepSStolerances");
-        check(ARKStepSetOrder(mem, std::min(5, std::max(2, options.maxOrder))), "ARKStepSetOrder");
-        check(ARKStepSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "ARKStepSetMaxNumSteps");
+        checkArkode(ARKStepSetErrHandlerFn(mem, &ArkodeDirkStepper::recordError, this), "ARKStepSetErrHandlerFn");
+        checkArkode(ARKStepSetUserData(mem, this), "ARKStepSetUserData");
+        checkArkode(ARKStepSStolerances(mem, options.rtol, options.atol), "ARKStepSStolerances");
+        checkArkode(ARKStepSetOrder(mem, std::min(5, std::max(2, options.maxOrder))), "ARKStepSetOrder");
+        checkArkode(ARKStepSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "ARKStepSetMaxNumSteps");
         // the maximum-order predictor: fewer Newton iterations and rejected steps on this problem
-        check(ARKStepSetPredictorMethod(mem, 1), "ARKStepSetPredictorMethod");
+        checkArkode(ARKStepSetPredictorMethod(mem, 1), "ARKStepSetPredictorMethod");
         IntegratorProbe probe;
         probe.gamma = [mem](double& g) { return ARKStepGetCurrentGamma(mem, &g); };
         probe.time = [mem](double& t) { return ARKStepGetCurrentTime(mem, &t); };
@@ -47,8 +47,8 @@ public:
         probe.steps = [mem](long& n) { return ARKStepGetNumSteps(mem, &n); };
         probe.convergenceFailures = [mem](long& n) { return ARKStepGetNumNonlinSolvConvFails(mem, &n); };
         structured_ = std::make_unique<StructuredLinearSolver>(model, probe);
-        solver_.reset(checkHandle(structured_->create(ctx), "SUNLinSolNewEmpty"));
-        check(ARKStepSetLinearSolver(mem, solver_.get(), nullptr), "ARKStepSetLinearSolver");
+        solver_.reset(checkArkodeHandle(structured_->create(ctx), "SUNLinSolNewEmpty"));
+        checkArkode(ARKStepSetLinearSolver(mem, solver_.get(), nullptr), "ARKStepSetLinearSolver");
     }
 
     void advanceTo(double tout, double* y) override {
@@ -62,7 +62,7 @@ public:
     void restartFrom(double t, const double* y) override {
         totals_.beforeRestart(counters());
         std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
-        check(ARKStepReInit(memory_.get(), nullptr, &ArkodeDirkStepper::rhs, t, y_.get()), "ARKStepReInit");
+        checkArkode(ARKStepReInit(memory_.get(), nullptr, &ArkodeDirkStepper::rhs, t, y_.get()), "ARKStepReInit");
     }
 
     RunStats stats() const override {

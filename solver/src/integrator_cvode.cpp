@@ -19,10 +19,10 @@
 namespace rfem {
 namespace {
 
-constexpr const char* kMethod = "cvode-bdf";
-void check(int flag, const char* function) { sundials::check(flag, kMethod, function); }
+constexpr const char* kCvodeMethod = "cvode-bdf";
+void checkCvode(int flag, const char* function) { sundials::check(flag, kCvodeMethod, function); }
 template <class T>
-T* checkHandle(T* handle, const char* function) { return sundials::checkHandle(handle, kMethod, function); }
+T* checkCvodeHandle(T* handle, const char* function) { return sundials::checkHandle(handle, kCvodeMethod, function); }
 
 struct CvodeDeleter { void operator()(void* mem) const { CVodeFree(&mem); } };
 
@@ -32,18 +32,18 @@ public:
         : model_(model) {
         const sunindextype N = model.stateSize();
         SUNContext ctx = nullptr;
-        check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+        checkCvode(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
         context_.reset(ctx);
-        y_.reset(checkHandle(N_VNew_Serial(N, ctx), "N_VNew_Serial"));
+        y_.reset(checkCvodeHandle(N_VNew_Serial(N, ctx), "N_VNew_Serial"));
         std::copy(y0, y0 + N, N_VGetArrayPointer(y_.get()));
-        memory_.reset(checkHandle(CVodeCreate(CV_BDF, ctx), "CVodeCreate"));
+        memory_.reset(checkCvodeHandle(CVodeCreate(CV_BDF, ctx), "CVodeCreate"));
         void* mem = memory_.get();
-        check(CVodeSetErrHandlerFn(mem, &CvodeBdfStepper::recordError, this), "CVodeSetErrHandlerFn");
-        check(CVodeInit(mem, &CvodeBdfStepper::rhs, 0.0, y_.get()), "CVodeInit");
-        check(CVodeSetUserData(mem, this), "CVodeSetUserData");
-        check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
-        check(CVodeSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "CVodeSetMaxNumSteps");
-        check(CVodeSetMaxOrd(mem, options.maxOrder), "CVodeSetMaxOrd");
+        checkCvode(CVodeSetErrHandlerFn(mem, &CvodeBdfStepper::recordError, this), "CVodeSetErrHandlerFn");
+        checkCvode(CVodeInit(mem, &CvodeBdfStepper::rhs, 0.0, y_.get()), "CVodeInit");
+        checkCvode(CVodeSetUserData(mem, this), "CVodeSetUserData");
+        checkCvode(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances");
+        checkCvode(CVodeSetMaxNumSteps(mem, std::max(1L, options.maxSteps)), "CVodeSetMaxNumSteps");
+        checkCvode(CVodeSetMaxOrd(mem, options.maxOrder), "CVodeSetMaxOrd");
         if (options.jacobian == JacobianKind::Analytic) {
             IntegratorProbe probe;
             probe.gamma = [mem](double& g) { return CVodeGetCurrentGamma(mem, &g); };
@@ -52,12 +52,12 @@ public:
             probe.steps = [mem](long& n) { return CVodeGetNumSteps(mem, &n); };
             probe.convergenceFailures = [mem](long& n) { return CVodeGetNumNonlinSolvConvFails(mem, &n); };
             structured_ = std::make_unique<StructuredLinearSolver>(model, probe);
-            solver_.reset(checkHandle(structured_->create(ctx), "SUNLinSolNewEmpty"));
-            check(CVodeSetLinearSolver(mem, solver_.get(), nullptr), "CVodeSetLinearSolver");
+            solver_.reset(checkCvodeHandle(structured_->create(ctx), "SUNLinSolNewEmpty"));
+            checkCvode(CVodeSetLinearSolver(mem, solver_.get(), nullptr), "CVodeSetLinearSolver");
         } else {
-            matrix_.reset(checkHandle(SUNBandMatrix(N, Model::kUpperBandwidth, Model::kLowerBandwidth, ctx), "SUNBandMatrix"));
-            solver_.reset(checkHandle(SUNLinSol_Band(y_.get(), matrix_.get(), ctx), "SUNLinSol_Band"));
-            check(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+            matrix_.reset(checkCvodeHandle(SUNBandMatrix(N, Model::kUpperBandwidth, Model::kLowerBandwidth, ctx), "SUNBandMatrix"));
+            solver_.reset(checkCvodeHandle(SUNLinSol_Band(y_.get(), matrix_.get(), ctx), "SUNLinSol_Band"));
+            checkCvode(CVodeSetLinearSolver(mem, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
         }
     }
 
@@ -72,7 +72,7 @@ public:
     void restartFrom(double t, const double* y) override {
         totals_.beforeRestart(counters());
         std::copy(y, y + model_.stateSize(), N_VGetArrayPointer(y_.get()));
-        check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
+        checkCvode(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
     }
 
     RunStats stats() const override {

@@ -20,8 +20,8 @@ constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a
                  a65 = -5103.0 / 18656;
 constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
 // difference of the 5th- and 4th-order weights: the local error estimate
-constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
-                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+constexpr double err1 = 71.0 / 57600, err3 = -71.0 / 16695, err4 = 71.0 / 1920, err5 = -17253.0 / 339200,
+                 err6 = 22.0 / 525, err7 = -1.0 / 40;
 // dense output (Hairer, Nørsett & Wanner, Solving ODEs I, DOPRI5's continuous extension)
 constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
                  d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
@@ -126,7 +126,7 @@ private:
         rhs(t + h, y1_.data(), k7_.data());  // FSAL: k1 of the next step
         double sum = 0.0;
         for (size_t k = 0; k < N; ++k) {
-            const double e = h * (e1 * k1_[k] + e3 * k3_[k] + e4 * k4_[k] + e5 * k5_[k] + e6 * k6_[k] + e7 * k7_[k]);
+            const double e = h * (err1 * k1_[k] + err3 * k3_[k] + err4 * k4_[k] + err5 * k5_[k] + err6 * k6_[k] + err7 * k7_[k]);
             const double sc = options_.atol + options_.rtol * std::max(std::abs(y_[k]), std::abs(y1_[k]));
             sum += (e / sc) * (e / sc);
         }

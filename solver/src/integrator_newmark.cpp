@@ -17,7 +17,7 @@
 namespace rfem {
 namespace {
 
-constexpr int kMaxNewtonIterations = 12;
+constexpr int kMaxNewmarkIterations = 12;
 constexpr int kJacobianAge = 50;  // steps before the iteration matrix is refreshed anyway
 constexpr int kMaxRefreshes = 3;  // new matrices within one step when Newton is slow
 
@@ -131,14 +131,14 @@ private:
             // modified Newton stalled or slow (a stale matrix, or one of a predictor far from
             // the solution, as in violent large-rotation steps): a new matrix at this iterate
             const bool slow = it > 0 && norm > 0.5 * previous;
-            const bool late = it + 1 >= kMaxNewtonIterations / 2;
+            const bool late = it + 1 >= kMaxNewmarkIterations / 2;
             if ((slow || late) && itersOnMatrix >= 2 && refreshes < kMaxRefreshes) {
                 refreshIterationMatrix(t + h, h);
                 itersOnMatrix = 0;
                 ++refreshes;
-            } else if (it + 1 >= kMaxNewtonIterations) {
+            } else if (it + 1 >= kMaxNewmarkIterations) {
                 std::ostringstream why;
-                why << "the Newton iteration did not converge in " << kMaxNewtonIterations
+                why << "the Newton iteration did not converge in " << kMaxNewmarkIterations
                     << " iterations (last correction " << norm << " × tolerance)";
                 fail(t, why.str());
             }
