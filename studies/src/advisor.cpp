@@ -41,7 +41,7 @@ int simplicity(Variant v) {
     return 5;
 }
 
-std::string number(double v) {
+std::string sixDigits(double v) {
     char text[40];
     std::snprintf(text, sizeof text, "%.6g", v);
     return text;
@@ -128,8 +128,8 @@ struct Setting {  // a method and its step or tolerances, as overrides
 
 Setting collocation(double dt, double rtol, double atol) {
     return {"gauss6",
-            {"solver.method=gauss6", "solver.dt=" + number(dt), "solver.rtol=" + number(rtol), "solver.atol=" + number(atol)},
-            "gauss6 dt = " + number(dt) + " s"};
+            {"solver.method=gauss6", "solver.dt=" + sixDigits(dt), "solver.rtol=" + sixDigits(rtol), "solver.atol=" + sixDigits(atol)},
+            "gauss6 dt = " + sixDigits(dt) + " s"};
 }
 
 // One model candidate: a variant at an n, on the probe setting.
@@ -218,10 +218,10 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
     int order = methodOrder(scene->solver.method);
     if (scene->solver.method == Method::Dopri5 && scene->solver.fixedStep) order = 5;
     if (order > 0) {
-        givenRefined.spec.overrides = {"solver.dt=" + number(scene->solver.dt / 2)};
+        givenRefined.spec.overrides = {"solver.dt=" + sixDigits(scene->solver.dt / 2)};
     } else {
-        givenRefined.spec.overrides = {"solver.rtol=" + number(std::max(scene->solver.rtol / 100, 1e-13)),
-                                       "solver.atol=" + number(std::max(scene->solver.atol / 100, 1e-15))};
+        givenRefined.spec.overrides = {"solver.rtol=" + sixDigits(std::max(scene->solver.rtol / 100, 1e-13)),
+                                       "solver.atol=" + sixDigits(std::max(scene->solver.atol / 100, 1e-15))};
     }
     const double dtProbe = proposedCollocationStep(*scene) / 2;
     const Setting probeSetting = collocation(dtProbe, kProbeRtol, kProbeAtol);
@@ -291,8 +291,8 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
 
     // --- the scene as given
     advice.given.label = modelLabel(scene->model.variant, n0) + ", " + methodName(scene->solver.method) +
-                         (order > 0 ? " dt = " + number(scene->solver.dt) + " s"
-                                    : " rtol = " + number(scene->solver.rtol));
+                         (order > 0 ? " dt = " + sixDigits(scene->solver.dt) + " s"
+                                    : " rtol = " + sixDigits(scene->solver.rtol));
     if (given.ok()) {
         advice.given.cpuSeconds = given.outcome.record.cpuSeconds;
         advice.given.total = errorsOf(seriesDifference(given.outcome.traces, truth), peaks);
@@ -427,7 +427,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             for (int modes : {6, 12}) {
                 const Setting modal{"modal",
                                     {"solver.method=modal", "solver.modes=" + std::to_string(modes),
-                                     "solver.rtol=" + number(kOfferedRtol), "solver.atol=" + number(kOfferedAtol)},
+                                     "solver.rtol=" + sixDigits(kOfferedRtol), "solver.atol=" + sixDigits(kOfferedAtol)},
                                     "modal " + std::to_string(modes) + " modes"};
                 reductions.push_back({"modal, " + std::to_string(modes) + " modes", modal, {}, {spec(modal, {}), {}}});
             }
@@ -617,7 +617,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                 if (size(c) > size(dominant)) dominant = c;
             line += ": the closest, " + chosen.row.label + ", is off by " + worstText(chosen.row.total, o.traces) + " (" +
                     names[dominant] + " dominates); a tolerance of " + percent(1.05 * chosen.row.total.worst(o.traces)) +
-                    " would cost " + number(chosen.row.cpuSeconds) + " s of CPU a run";
+                    " would cost " + sixDigits(chosen.row.cpuSeconds) + " s of CPU a run";
         }
         advice.reasoning.push_back(line);
     }

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tip_components.hpp"
+
 namespace rfem::studies {
 namespace {
 
-std::array<double, 4> asArray(const TipDisplacement& d) { return {d.U2, d.U3, d.theta, d.U}; }
 TipDisplacement fromArray(const std::array<double, 4>& v) { return {v[0], v[1], v[2], v[3]}; }
 
 // The samples of a and b at the same times, combined by f.

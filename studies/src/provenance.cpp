@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "rfem/studies/sha256.hpp"
+#include "text_trim.hpp"
 
 #ifndef RFEM_VERSION
 #error "RFEM_VERSION must be defined (studies/CMakeLists.txt)"
@@ -12,12 +13,6 @@
 
 namespace rfem::studies {
 namespace {
-
-std::string trimmed(const std::string& s) {
-    const size_t first = s.find_first_not_of(" \t");
-    if (first == std::string::npos) return "";
-    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
 
 std::string oneLine(std::string s) {
     for (char& c : s)

@@ -26,7 +26,7 @@ double maxOf(std::initializer_list<double> values) {
     return best;
 }
 
-std::string number(double v) {
+std::string csvNumber(double v) {
     if (!std::isfinite(v)) return "";
     char text[32];
     std::snprintf(text, sizeof text, "%.6g", v);
@@ -61,10 +61,10 @@ std::string benchCsv(const std::vector<BenchRecord>& records, const std::string&
     std::string csv = comments + benchCsvHeader() + "\n";
     for (const BenchRecord& r : records) {
         csv += quoted(r.method) + "," + quoted(r.family) + "," + std::to_string(r.n) + "," + quoted(r.setting) + "," +
-               benchStatusName(r.status) + "," + number(r.maxRelativeError());
-        for (double e : r.maxRelError) csv += "," + number(e);
-        for (double e : r.maxAbsError) csv += "," + number(e);
-        csv += "," + number(r.cpuSeconds) + "," + std::to_string(r.steps) + "," + std::to_string(r.rhsEvaluations) +
+               benchStatusName(r.status) + "," + csvNumber(r.maxRelativeError());
+        for (double e : r.maxRelError) csv += "," + csvNumber(e);
+        for (double e : r.maxAbsError) csv += "," + csvNumber(e);
+        csv += "," + csvNumber(r.cpuSeconds) + "," + std::to_string(r.steps) + "," + std::to_string(r.rhsEvaluations) +
                "," + std::to_string(r.jacobianEvaluations) + "," + quoted(r.message) + "\n";
     }
     return csv;

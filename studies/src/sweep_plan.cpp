@@ -6,22 +6,19 @@
 #include <cstdlib>
 #include <set>
 
+#include "text_trim.hpp"
+
 namespace rfem::studies {
 namespace {
 
 constexpr size_t kMaxPoints = 1000000000;
-
-std::string trimmed(const std::string& s) {
-    const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
 
 [[noreturn]] void fail(const std::string& vary, const std::string& why) {
     throw SweepSpecError("--vary " + vary + ": " + why);
 }
 
 // A whole number read from the text, or NaN.
-double number(const std::string& text) {
+double parsedNumber(const std::string& text) {
     const std::string t = trimmed(text);
     if (t.empty()) return NAN;
     errno = 0;
@@ -89,7 +86,7 @@ SweepAxis parseSweepAxis(const std::string& vary) {
     if (spec.front() == '[') {
         if (spec.back() != ']') fail(vary, "a list ends with ']', as in [a, b, c]");
         axis.values = listItems(vary, spec);
-        for (const std::string& v : axis.values) axis.numbers.push_back(number(v));
+        for (const std::string& v : axis.values) axis.numbers.push_back(parsedNumber(v));
         return axis;
     }
     std::string range = spec;
@@ -101,7 +98,7 @@ SweepAxis parseSweepAxis(const std::string& vary) {
     }
     if (fields.size() != 3)
         fail(vary, "SPEC is a list [a, b, c], a range a:b:count or log:a:b:count (given: '" + spec + "')");
-    const double a = number(fields[0]), b = number(fields[1]), countValue = number(fields[2]);
+    const double a = parsedNumber(fields[0]), b = parsedNumber(fields[1]), countValue = parsedNumber(fields[2]);
     if (!std::isfinite(a) || !std::isfinite(b))
         fail(vary, "the range's ends must be finite numbers (given: '" + fields[0] + "', '" + fields[1] + "')");
     if (!(countValue >= 0) || countValue != std::floor(countValue) || countValue > static_cast<double>(kMaxPoints))

@@ -9,7 +9,7 @@
 namespace rfem::studies {
 namespace {
 
-std::string joined(const std::vector<std::string>& values) {
+std::string pointKey(const std::vector<std::string>& values) {
     std::string key;
     for (const std::string& v : values) key += v + '\x1f';
     return key;
@@ -40,7 +40,7 @@ size_t SweepStore::resume(std::string& note) {
         return 0;
     }
     std::unordered_map<std::string, size_t> pointOf;
-    for (size_t p = 0; p < study_.size(); ++p) pointOf.emplace(joined(study_.plan().values(p)), p);
+    for (size_t p = 0; p < study_.size(); ++p) pointOf.emplace(pointKey(study_.plan().values(p)), p);
     const size_t keys = study_.plan().axes.size();
     const int status = table.column("status");
     std::lock_guard<std::mutex> lock(mutex_);
@@ -48,7 +48,7 @@ size_t SweepStore::resume(std::string& note) {
     for (const std::vector<std::string>& row : table.rows) {
         if (row.size() != table.header.size()) continue;  // not a whole row
         if (row[static_cast<size_t>(status)] == "cancelled") continue;  // run it again
-        const auto it = pointOf.find(joined(std::vector<std::string>(row.begin(), row.begin() + static_cast<long>(keys))));
+        const auto it = pointOf.find(pointKey(std::vector<std::string>(row.begin(), row.begin() + static_cast<long>(keys))));
         if (it == pointOf.end() || done_[it->second]) continue;  // not a point of this study
         std::string line;
         for (size_t k = 0; k < row.size(); ++k) line += (k ? "," : "") + csvField(row[k]);

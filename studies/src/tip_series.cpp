@@ -4,13 +4,9 @@
 #include <cmath>
 
 #include "rfem/studies/record.hpp"
+#include "tip_components.hpp"
 
 namespace rfem::studies {
-namespace {
-
-std::array<double, 4> asArray(const TipDisplacement& d) { return {d.U2, d.U3, d.theta, d.U}; }
-
-}  // namespace
 
 TraceComparison compareTraces(const TipSeries& a, const TipSeries& reference) {
     TraceComparison c;

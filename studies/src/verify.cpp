@@ -170,7 +170,7 @@ void fillErrors(VerifyQuantity& q) {
     }
 }
 
-std::string number(double v, const char* format = "%.6e") {
+std::string formatted(double v, const char* format = "%.6e") {
     if (!std::isfinite(v)) return "";
     char text[40];
     std::snprintf(text, sizeof text, format, v);
@@ -243,7 +243,7 @@ VerifyResult runVerify(const Scene& scene, const std::vector<int>& ns) {
     result.quantities = {f1, f2, m2, m1, b1, b2, tw};
     for (VerifyQuantity& q : result.quantities) fillErrors(q);
 
-    result.notes.push_back(std::to_string(segments.size()) + " segment(s), L = " + number(linkLength(segments), "%.6g") +
+    result.notes.push_back(std::to_string(segments.size()) + " segment(s), L = " + formatted(linkLength(segments), "%.6g") +
                            " m, clamped at rest (the scene's n, variant, base, gravity and loads are not used)");
     result.notes.push_back("statics: Timoshenko beam theory (bending + shear" + std::string(offset ? ", + the twist e*P" : "") +
                            "), exact per segment; 'division formula': the RFEM division's own exact answer");
@@ -263,10 +263,10 @@ std::string verifyCsv(const VerifyResult& r) {
     out << "n,quantity,unit,rfem,theory,relative_error,observed_order,division_formula,error_vs_division_formula\n";
     for (const VerifyQuantity& q : r.quantities)
         for (size_t k = 0; k < r.ns.size(); ++k) {
-            out << r.ns[k] << ',' << q.key << ',' << q.unit << ',' << number(q.value[k], "%.15e") << ','
-                << (q.available ? number(q.theory, "%.15e") : "") << ',' << number(q.error[k], "%.6e") << ','
-                << number(q.order[k], "%.4f") << ',' << (q.hasDivisionFormula ? number(q.division[k], "%.15e") : "") << ','
-                << (q.hasDivisionFormula ? number(q.divisionError[k], "%.3e") : "") << '\n';
+            out << r.ns[k] << ',' << q.key << ',' << q.unit << ',' << formatted(q.value[k], "%.15e") << ','
+                << (q.available ? formatted(q.theory, "%.15e") : "") << ',' << formatted(q.error[k], "%.6e") << ','
+                << formatted(q.order[k], "%.4f") << ',' << (q.hasDivisionFormula ? formatted(q.division[k], "%.15e") : "") << ','
+                << (q.hasDivisionFormula ? formatted(q.divisionError[k], "%.3e") : "") << '\n';
         }
     return out.str();
 }
@@ -276,16 +276,16 @@ std::string verifyTable(const VerifyResult& r) {
     for (const std::string& note : r.notes) out << note << '\n';
     for (const VerifyQuantity& q : r.quantities) {
         out << '\n' << q.label << " [" << q.unit << "]";
-        if (q.available) out << ": theory " << number(q.theory, "%.10e");
+        if (q.available) out << ": theory " << formatted(q.theory, "%.10e");
         else out << ": theory not available";
         out << '\n';
         out << "     n  rfem               rel. error   order" << (q.hasDivisionFormula ? "  vs division formula" : "") << '\n';
         for (size_t k = 0; k < r.ns.size(); ++k) {
             char line[160];
-            std::snprintf(line, sizeof line, "  %4d  %-17s  %-11s  %-5s", r.ns[k], number(q.value[k], "%.10e").c_str(),
-                          number(q.error[k], "%.3e").c_str(), number(q.order[k], "%.2f").c_str());
+            std::snprintf(line, sizeof line, "  %4d  %-17s  %-11s  %-5s", r.ns[k], formatted(q.value[k], "%.10e").c_str(),
+                          formatted(q.error[k], "%.3e").c_str(), formatted(q.order[k], "%.2f").c_str());
             out << line;
-            if (q.hasDivisionFormula) out << "  " << number(q.divisionError[k], "%.1e");
+            if (q.hasDivisionFormula) out << "  " << formatted(q.divisionError[k], "%.1e");
             out << '\n';
         }
     }
