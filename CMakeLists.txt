@@ -28,6 +28,18 @@ option(RFEM_FUZZ "Build the libFuzzer target of the scene loader (clang only; pr
 # instrumented code; the solver shares nothing between threads), so no separate TSan build of
 # the whole solver is needed (preset "tsan" still makes one).
 option(RFEM_TSAN_TESTS "Build the hand-off tests also under ThreadSanitizer (not with RFEM_SANITIZE)" ON)
+# Unity builds of the project's own libraries (preset asan, where they cut the build's time):
+# the files of a library compiled in batches, so that each batch parses Eigen, SUNDIALS and the
+# standard headers and instantiates their templates once. Off by default, so that the Release
+# build, whose instruction counts the README quotes, keeps its inlining. The files of a library
+# share a translation unit, so their names at namespace scope, anonymous ones included, must
+# not clash (a helper two files need goes to a shared internal header); a file that cannot
+# share one gets SKIP_UNITY_BUILD_INCLUSION (CMake already leaves out the files with compile
+# definitions of their own, such as scene_loader.cpp with toml++). Batches of up to 16 files are
+# known to compile; a whole library in one (batch 0) would not: DOPRI5's tableau constant c2 is
+# shadowed by locals of the Newton systems.
+option(RFEM_UNITY_LIBRARIES "Build the project's libraries as unity builds (preset asan)" OFF)
+set(RFEM_UNITY_LIBRARY_BATCH 8 CACHE STRING "Source files per unity translation unit of a library (RFEM_UNITY_LIBRARIES)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -130,4 +142,24 @@ if(RFEM_BUILD_PYTHON)
 endif()
 if(RFEM_INSTALL)
   include(cmake/install.cmake)
+endif()
+
+# RFEM_UNITY_LIBRARIES: every static library of this project (those compiled with its warnings;
+# not the third-party code such as the ImGui backends or the glad loader) under dir.
+function(rfem_unity_libraries dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    get_target_property(links ${target} LINK_LIBRARIES)
+    if(type STREQUAL "STATIC_LIBRARY" AND "${links}" MATCHES "rfem_warnings")
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${RFEM_UNITY_LIBRARY_BATCH})
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(subdir IN LISTS subdirs)
+    rfem_unity_libraries(${subdir})
+  endforeach()
+endfunction()
+if(RFEM_UNITY_LIBRARIES)
+  rfem_unity_libraries(${PROJECT_SOURCE_DIR})
 endif()
