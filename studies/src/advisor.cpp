@@ -41,7 +41,7 @@ int simplicity(Variant v) {
     return 5;
 }
 
-std::string number(double v) {
+std::string sixDigits(double v) {
     char text[40];
     std::snprintf(text, sizeof text, "%.6g", v);
     return text;
@@ -128,8 +128,8 @@ struct Setting {  // a method and its step or tolerances, as overrides
 
 Setting collocation(Method method, double dt, double rtol, double atol) {
     const std::string m = methodName(method);
-    return {m, {"solver.method=" + m, "solver.dt=" + number(dt), "solver.rtol=" + number(rtol), "solver.atol=" + number(atol)},
-            m + " dt = " + number(dt) + " s"};
+    return {m, {"solver.method=" + m, "solver.dt=" + sixDigits(dt), "solver.rtol=" + sixDigits(rtol), "solver.atol=" + sixDigits(atol)},
+            m + " dt = " + sixDigits(dt) + " s"};
 }
 
 // The fixed-step methods the settings are offered in: gauss6 (order 6, no numerical damping) and
@@ -225,10 +225,10 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
     int order = methodOrder(scene->solver.method);
     if (scene->solver.method == Method::Dopri5 && scene->solver.fixedStep) order = 5;
     if (order > 0) {
-        givenRefined.spec.overrides = {"solver.dt=" + number(scene->solver.dt / 2)};
+        givenRefined.spec.overrides = {"solver.dt=" + sixDigits(scene->solver.dt / 2)};
     } else {
-        givenRefined.spec.overrides = {"solver.rtol=" + number(std::max(scene->solver.rtol / 100, 1e-13)),
-                                       "solver.atol=" + number(std::max(scene->solver.atol / 100, 1e-15))};
+        givenRefined.spec.overrides = {"solver.rtol=" + sixDigits(std::max(scene->solver.rtol / 100, 1e-13)),
+                                       "solver.atol=" + sixDigits(std::max(scene->solver.atol / 100, 1e-15))};
     }
     const double dtProbe = proposedCollocationStep(*scene) / 2;
     const Setting probeSetting = collocation(Method::Gauss6, dtProbe, kProbeRtol, kProbeAtol);
@@ -298,8 +298,8 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
 
     // --- the scene as given
     advice.given.label = modelLabel(scene->model.variant, n0) + ", " + methodName(scene->solver.method) +
-                         (order > 0 ? " dt = " + number(scene->solver.dt) + " s"
-                                    : " rtol = " + number(scene->solver.rtol));
+                         (order > 0 ? " dt = " + sixDigits(scene->solver.dt) + " s"
+                                    : " rtol = " + sixDigits(scene->solver.rtol));
     if (given.ok()) {
         advice.given.cpuSeconds = given.outcome.record.cpuSeconds;
         advice.given.total = errorsOf(seriesDifference(given.outcome.traces, truth), peaks);
@@ -442,7 +442,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             for (int modes : {6, 12}) {
                 const Setting modal{"modal",
                                     {"solver.method=modal", "solver.modes=" + std::to_string(modes),
-                                     "solver.rtol=" + number(kOfferedRtol), "solver.atol=" + number(kOfferedAtol)},
+                                     "solver.rtol=" + sixDigits(kOfferedRtol), "solver.atol=" + sixDigits(kOfferedAtol)},
                                     "modal " + std::to_string(modes) + " modes"};
                 reductions.push_back({"modal, " + std::to_string(modes) + " modes", modal, {}, {spec(modal, {}), {}}});
             }
@@ -632,7 +632,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                 if (size(c) > size(dominant)) dominant = c;
             line += ": the closest, " + chosen.row.label + ", is off by " + worstText(chosen.row.total, o.traces) + " (" +
                     names[dominant] + " dominates); a tolerance of " + percent(1.05 * chosen.row.total.worst(o.traces)) +
-                    " would cost " + number(chosen.row.cpuSeconds) + " s of CPU a run";
+                    " would cost " + sixDigits(chosen.row.cpuSeconds) + " s of CPU a run";
         }
         advice.reasoning.push_back(line);
     }
