@@ -55,7 +55,7 @@ struct CollocationMethod {
     Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
     Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
     Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j (same step)
-    Eigen::Matrix3d stagePredictor;               // stagePredictorFor(1)
+    Eigen::Matrix3d stagePredictor;               // the stage predictor's (stagePredictorMatrix)
     // the exact variant: a turned matrix slower than this is replaced by a full Jacobian for the
     // next step (slower than kRefreshRate alone, it is turned again). Measured on WII, radau5 at
     // 0.7 against 0.25: 20 Jacobians instead of 68 at n = 60 (Newton iterations 1508, 1507), 34
@@ -81,15 +81,16 @@ struct CollocationMethod {
         return P;
     }
     // The quadratic through the last step's stage velocities V_j = v0' + Z'_j alone (not through
-    // v0' or the step's end), continued r times as long: V_i ≈ Σ_j ℓ_j(1 + r c_i) V_j, so that
-    // Z_i ≈ Σ_j ℓ_j(1 + r c_i) Z'_j + v0' − v0 (the ℓ_j sum to 1). See CollocationStepper::predict.
-    Eigen::Matrix3d stagePredictorFor(double r) const {
+    // v0' or the step's end), continued into a next step as long: V_i ≈ Σ_j ℓ_j(1 + c_i) V_j, so
+    // that Z_i ≈ Σ_j ℓ_j(1 + c_i) Z'_j + v0' − v0 (the ℓ_j sum to 1). See CollocationStepper::predict
+    // (used at full steps after full steps only).
+    Eigen::Matrix3d stagePredictorMatrix() const {
         Eigen::Matrix3d P;
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) {
                 double l = 1.0;
                 for (int k = 0; k < 3; ++k)
-                    if (k != j) l *= (1.0 + r * c[i] - c[k]) / (c[j] - c[k]);
+                    if (k != j) l *= (1.0 + c[i] - c[k]) / (c[j] - c[k]);
                 P(i, j) = l;
             }
         return P;
@@ -122,7 +123,7 @@ struct CollocationMethod {
         };
         for (int j = 0; j < 3; ++j) end[j] = lagrange(j, 1.0), slope[j] = lagrangeSlope(j, 1.0);
         predictor = predictorFor(1.0);
-        stagePredictor = stagePredictorFor(1.0);
+        stagePredictor = stagePredictorMatrix();
     }
 };
 

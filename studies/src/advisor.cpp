@@ -432,6 +432,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             Probe probe;
         };
         std::vector<Reduction> reductions;
+        const double reductionCpu = reductionBudget(chosen.row.cpuSeconds);  // each reduction probe's budget [s]
         auto spec = [&](const Setting& s, const std::vector<std::string>& extra) {
             RunSpec r = specOf(scene, name, chosen.variant, chosen.n, s, extra);
             if (asGiven && s.overrides.empty()) r.method = methodName(scene->solver.method);
@@ -449,7 +450,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         {
             std::vector<Probe*> batch;
             for (Reduction& r : reductions) batch.push_back(&r.probe);
-            runner.run(batch, reductionBudget(chosen.row.cpuSeconds));
+            runner.run(batch, reductionCpu);
         }
         const ModelProbe* unreduced = modelProbe(chosen.variant, chosen.n);
         for (Reduction& r : reductions) {
@@ -462,7 +463,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             if (r.probe.outcome.record.status == BenchStatus::Timeout) {
                 char line[200];
                 std::snprintf(line, sizeof line, "%s: not taken, cancelled after %.3g s CPU (the unreduced run takes %.3g s)",
-                              r.what.c_str(), reductionBudget(chosen.row.cpuSeconds), chosen.row.cpuSeconds);
+                              r.what.c_str(), reductionCpu, chosen.row.cpuSeconds);
                 reductionLines.push_back(line);
                 continue;
             }
