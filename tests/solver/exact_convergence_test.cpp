@@ -92,7 +92,8 @@ TEST(LongExactConvergence, BothMeasuresHaveTheSameLimitEulerAnglesAtFirstOrder) 
 
 // The step of the README's speed table (issue 14) and of spinup.toml's comment: exact radau5 at
 // dt 90 ms, the scene's tolerances, keeps U2, U3 and U within 1e-5 m of a tight exact run over
-// the whole 30 s (measured 8.3e-6 m in U2), where dt 100 ms does not (1.35e-5 m).
+// the whole 30 s (measured 8.3e-6 m in U2), where dt 100 ms does not (1.35e-5 m); the scene's
+// gauss6 at dt 50 ms stays within 2e-6 m.
 TEST(LongExactStep, Radau5At90MsStaysWithinTenMicronsOfATightRun) {
     const auto run = [](const std::vector<std::string>& settings) {
         std::vector<std::string> overrides{"model.variant=\"exact\"", "solver.method=\"radau5\""};
@@ -116,6 +117,15 @@ TEST(LongExactStep, Radau5At90MsStaysWithinTenMicronsOfATightRun) {
     std::printf("exact radau5: max tip error %.3e m at dt 90 ms, %.3e m at dt 100 ms\n", at90, at100);
     EXPECT_LT(at90, 1e-5);
     EXPECT_GT(at100, 1e-5);
+    // and the scene's own gauss6 at dt 50 ms, whose stage predictor lets Newton stop at its
+    // tolerance (README: 6.5e-7 m in U2 and 1.9e-5 rad in θ, from 1.8e-7 m and 6.9e-6 rad)
+    const RunResult gauss6 = run({"solver.method=\"gauss6\"", "solver.dt=0.05"});
+    double theta = 0.0;
+    for (size_t k = 0; k < std::min(gauss6.samples.size(), tight.samples.size()); ++k)
+        theta = std::max(theta, std::abs(gauss6.samples[k].tip.theta - tight.samples[k].tip.theta));
+    std::printf("exact gauss6 at dt 50 ms: max tip error %.3e m, theta %.3e rad\n", tipError(gauss6), theta);
+    EXPECT_LT(tipError(gauss6), 2e-6);
+    EXPECT_LT(theta, 5e-5);
 }
 
 }  // namespace
