@@ -97,16 +97,20 @@ void printSummary(const Scene& scene, const studies::Provenance& provenance, con
     std::printf("model     %s, n = %d (%d DOFs), L = %.6g m\n", variantName(model.variant()).c_str(),
                 model.rfeCount(), model.dofs(), model.division().length);
     std::printf("method    %s", methodName(r.method).c_str());
-    // the step taken; before the first, the one asked for
-    const double dt = r.stats.steps > 0 ? r.stats.lastStepSize : scene.solver.dt;
+    // the step asked for, and the last one taken where it differs (rounded to divide the output
+    // interval, or shortened where Newton failed): a failed run's last step is not its dt
+    char step[96];
+    const double dt = scene.solver.dt, last = r.stats.lastStepSize;
+    if (r.stats.steps > 0 && std::abs(last - dt) > 1e-12 * dt)
+        std::snprintf(step, sizeof step, "dt = %.6g s (last step %.6g s)", dt, last);
+    else
+        std::snprintf(step, sizeof step, "dt = %.6g s", dt);
     if (fixedStepExplicit(scene.solver))
-        std::printf(", dt = %.6g s\n", dt);
+        std::printf(", %s\n", step);
     else if (r.method == Method::Newmark)
-        std::printf(", dt = %.6g s, hht_alpha = %g, Newton rtol = %.3g\n", dt, scene.solver.hhtAlpha,
-                    scene.solver.rtol);
+        std::printf(", %s, hht_alpha = %g, Newton rtol = %.3g\n", step, scene.solver.hhtAlpha, scene.solver.rtol);
     else if (stepsSpanOutputs(r.method))
-        std::printf(", dt = %.6g s, Newton rtol = %.3g, atol = %.3g\n", dt, scene.solver.rtol,
-                    scene.solver.atol);
+        std::printf(", %s, Newton rtol = %.3g, atol = %.3g\n", step, scene.solver.rtol, scene.solver.atol);
     else if (r.method == Method::Static)
         std::printf(": equilibrium with the base frozen at t = 0, Newton rtol = %.3g, atol = %.3g\n", scene.solver.rtol,
                     scene.solver.atol);

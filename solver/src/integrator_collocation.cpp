@@ -585,6 +585,10 @@ private:
         msg << method_.name << ": the Newton iteration did not converge in step " << stats_.steps + 1
             << " from t = " << t0_ << " s with dt = " << h_ << " s, even with a new Jacobian and steps down to "
             << h << " s; a smaller solver.dt (or looser Newton tolerances solver.rtol, solver.atol) may help";
+        // gauss6 keeps the stiff modes' oscillation that radau5 damps (see predict()): on the WI
+        // deployment under gravity, exact, gauss6 at dt 20 ms fails at t = 27.1 s where radau5
+        // at the same dt runs through (CollocationFailureLong)
+        if (!method_.lStable) msg << ", or solver.method = \"radau5\", which damps the stiff modes gauss6 keeps";
         throw StepperFailure(msg.str(), t0_);
     }
 

@@ -304,6 +304,20 @@ TEST_F(Cli, ExplicitRunPrintsItsStabilityLimit) {
     EXPECT_NEAR(limit, 2.0 * std::sqrt(2.0) / omega, 1e-5 * limit);
 }
 
+// The method line gives the dt asked for, and the last step taken beside it where that differs:
+// a dt of 3 ms is rounded to 2.5 ms to divide the 10-ms output interval. (A failed gauss6 run's
+// last step, shortened where Newton failed, read as its dt before.)
+TEST_F(Cli, MethodLineGivesTheDtAskedForAndTheLastStepApart) {
+    const Process rounded = rfem("run " + scene("spinup.toml") +
+                                 " --set solver.method=newmark --set solver.dt=0.003 --set time.end=0.1");
+    ASSERT_EQ(rounded.status, 0) << rounded.err;
+    EXPECT_NE(rounded.out.find("method    newmark, dt = 0.003 s (last step 0.0025 s), "), std::string::npos)
+        << rounded.out;
+    const Process whole = rfem("run " + scene("spinup.toml") + " --set time.end=0.1");
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    EXPECT_NE(whole.out.find("method    gauss6, dt = 0.05 s, Newton"), std::string::npos) << whole.out;
+}
+
 // The spin-up's dt is one for gauss6; switching to newmark alone exceeds newmark's range, and
 // the error says what to give (file, key, range and a dt that suits newmark).
 TEST_F(Cli, MethodWithoutADtOfItsOwnNamesTheRemedy) {

@@ -29,7 +29,7 @@ rfem_test(split_complex_block_lu_test)
 rfem_test(integrators_test)
 # gauss6 and radau5 against RK4 at 0.1 ms over the whole spin-up (the other collocation tests
 # cover the code)
-rfem_test(integrator_collocation_test LONG "^CollocationSpinUp\\.")
+rfem_test(integrator_collocation_test LONG "^(CollocationSpinUp|CollocationFailureLong)\\.")
 rfem_test(real_complex_eigen_test)
 # model.coordinates = "planar": the condition, the reduced view, equality with the full model
 rfem_test(planar_coordinates_test)

@@ -156,7 +156,29 @@ TEST(CollocationFailure, NewtonFailureIsReportedWithMethodTimeAndStep) {
                                         std::string("from t = "), std::string("dt = 0.04 s"), std::string("steps down to 0.00125 s"),
                                         std::string("smaller solver.dt")})
             EXPECT_NE(r.message.find(part), std::string::npos) << r.message;
+        // gauss6, which damps nothing, names the L-stable radau5 as a remedy; radau5 does not
+        EXPECT_EQ(r.message.find("solver.method = \"radau5\"") != std::string::npos, std::string(method) == "gauss6")
+            << r.message;
     }
+}
+
+// The remedy gauss6's failure names, on a run where it fails: the WI deployment under gravity on
+// the exact variant (the tip turns by 3 rad at 8 s) at the scene's dt of 20 ms. gauss6 fails at
+// t = 27.1 s (Newton down to steps of 0.6 ms); radau5 at the same dt runs through.
+TEST(CollocationFailureLong, Radau5RunsTheViolentDeploymentWhereGauss6Fails) {
+    auto run = [](const char* method) {
+        const Scene scene = loadScene(test::scenePath("deployment.toml"),
+                                      {"model.gravity=[0,0,-9.81]", "model.variant=exact", std::string("solver.method=") + method});
+        EXPECT_DOUBLE_EQ(scene.solver.dt, 0.02);
+        const Model model(scene.model);
+        return integrate(model, scene.solver, scene.time);
+    };
+    const RunResult gauss = run("gauss6");
+    ASSERT_EQ(gauss.status, RunStatus::Failed) << "if gauss6 now runs through, the remedy's comment is out of date";
+    EXPECT_NE(gauss.message.find("radau5"), std::string::npos) << gauss.message;
+    const RunResult radau = run("radau5");
+    EXPECT_EQ(radau.status, RunStatus::Ok) << radau.message;
+    EXPECT_EQ(radau.samples.back().t, 30.0);
 }
 
 // The step of gauss6 and radau5 may span output intervals (they interpolate); the other
