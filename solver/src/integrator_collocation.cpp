@@ -43,6 +43,7 @@ constexpr double kRestartRate = 0.5;    // slower than this within a step: new J
 constexpr double kRefreshRate = 0.25;   // a step contracting slower refreshes J for the next
 constexpr double kTurnRate = 0.1;  // a step contracting slower turns J for the next
 constexpr int kMaxHalvings = 5;         // steps down to h/32 where Newton fails at h
+constexpr int kMaxHold = 256;           // the most steps a shortened step is held before it grows
 
 // A three-stage collocation method: its nodes c and matrix A, the transformation of A⁻¹ and the
 // predictor of the next stages.
@@ -199,6 +200,7 @@ public:
         origin_ = t1_ = t;
         ticks_ = 0;
         level_ = 0;
+        holdSteps_ = 0, holdLength_ = 1, grownNow_ = false;
         lastStep_ = h_;
         split(y, q1_, v1_);
         a1_ = acceleration(t, q1_, v1_);
@@ -444,8 +446,13 @@ private:
     }
 
     // One step from t1 on: of h when Newton converges there (with the frozen matrix, else with a
-    // new one), else of h/2, h/4, ... down to h/2^kMaxHalvings; after shorter steps the step grows
-    // back to h once it is on the grid of the longer one again.
+    // new one), else of h/2, h/4, ... down to h/2^kMaxHalvings; a shortened step grows back, a
+    // level at a time, once it is on the grid of the longer one again and has been held for
+    // holdLength_ steps (1, doubled at each failure right after growing back, halved at each
+    // growth that holds). Growing back at once, the WI deployment under gravity on the exact
+    // variant failed again at every other step (radau5: 10504 steps, 11150 rejected, 1.35 s;
+    // gauss6 failed at t = 27.1 s); held, radau5 takes 13880 steps, 966 rejected, 0.6 s, and
+    // gauss6 runs through.
     void step() {
         // the new step starts where the last one ended
         t0_ = t1_;
@@ -513,14 +520,23 @@ private:
                 break;
             }
             if (level_ == kMaxHalvings) fail(h);
-            ++level_;  // Newton fails even with a fresh matrix: a shorter step
+            // Newton fails even with a fresh matrix: a shorter step, held for holdLength_ steps;
+            // twice as long if this step had just grown back (a violent stretch: growing back at
+            // once failed again at every other step, each failure a few Newton runs)
+            if (grownNow_) holdLength_ = std::min(2 * holdLength_, kMaxHold);
+            holdSteps_ = holdLength_;
+            grownNow_ = false;
+            ++level_;
             ++stats_.rejectedSteps;
         }
 
         // time on the grid of the shortest steps, so that shorter steps add up to h exactly
         ticks_ += 1L << (kMaxHalvings - level_);
         t1_ = origin_ + static_cast<double>(ticks_) * std::ldexp(h_, -kMaxHalvings);
-        if (level_ > 0 && ticks_ % (1L << (kMaxHalvings - level_ + 1)) == 0) --level_;
+        if (grownNow_) holdLength_ = std::max(1, holdLength_ / 2);  // it grew back and held
+        grownNow_ = false;
+        if (holdSteps_ > 0) --holdSteps_;
+        if (level_ > 0 && holdSteps_ == 0 && ticks_ % (1L << (kMaxHalvings - level_ + 1)) == 0) --level_, grownNow_ = true;
         lastStep_ = h;
         // the collocation polynomial at the step's end (zq_ is the final Z's: solveStages)
         {
@@ -586,7 +602,7 @@ private:
             << " from t = " << t0_ << " s with dt = " << h_ << " s, even with a new Jacobian and steps down to "
             << h << " s; a smaller solver.dt (or looser Newton tolerances solver.rtol, solver.atol) may help";
         // gauss6 keeps the stiff modes' oscillation that radau5 damps (see predict()): on the WI
-        // deployment under gravity, exact, gauss6 at dt 20 ms fails at t = 27.1 s where radau5
+        // deployment under gravity, exact, gauss6 at dt 40 ms fails at t = 11.1 s where radau5
         // at the same dt runs through (CollocationFailureLong)
         if (!method_.lStable) msg << ", or solver.method = \"radau5\", which damps the stiff modes gauss6 keeps";
         throw StepperFailure(msg.str(), t0_);
@@ -604,6 +620,9 @@ private:
     double origin_ = 0.0;  // the step grid is origin + k h
     long ticks_ = 0;       // steps from the origin in units of h / 2^kMaxHalvings
     int level_ = 0;        // the current step is h / 2^level
+    int holdSteps_ = 0;    // steps before a shortened step may grow back (step())
+    int holdLength_ = 1;   // the hold after the next failure
+    bool grownNow_ = false;  // the current level was entered by growing back
     double lastStep_ = 0.0, factoredStep_ = 0.0;
     double t0_ = 0.0, t1_ = 0.0;
     Eigen::VectorXd q0_, v0_, a0_, q1_, v1_, a1_;  // q, q̇, q̈ at both ends of the last step

@@ -162,23 +162,38 @@ TEST(CollocationFailure, NewtonFailureIsReportedWithMethodTimeAndStep) {
     }
 }
 
-// The remedy gauss6's failure names, on a run where it fails: the WI deployment under gravity on
-// the exact variant (the tip turns by 3 rad at 8 s) at the scene's dt of 20 ms. gauss6 fails at
-// t = 27.1 s (Newton down to steps of 0.6 ms); radau5 at the same dt runs through.
+// The WI deployment under gravity on the exact variant (the tip turns by 3 rad at 8 s; the
+// scene's dt is 20 ms), run by both collocation methods.
+RunResult violentDeployment(const char* method, const char* dt) {
+    const Scene scene = loadScene(test::scenePath("deployment.toml"), {"model.gravity=[0,0,-9.81]", "model.variant=exact",
+                                                                       std::string("solver.method=") + method,
+                                                                       std::string("solver.dt=") + dt});
+    const Model model(scene.model);
+    return integrate(model, scene.solver, scene.time);
+}
+
+// The remedy gauss6's failure names, on a run where it fails: at dt 40 ms gauss6 fails at
+// t = 11.1 s (Newton down to steps of 1.25 ms); radau5 at the same dt runs through.
 TEST(CollocationFailureLong, Radau5RunsTheViolentDeploymentWhereGauss6Fails) {
-    auto run = [](const char* method) {
-        const Scene scene = loadScene(test::scenePath("deployment.toml"),
-                                      {"model.gravity=[0,0,-9.81]", "model.variant=exact", std::string("solver.method=") + method});
-        EXPECT_DOUBLE_EQ(scene.solver.dt, 0.02);
-        const Model model(scene.model);
-        return integrate(model, scene.solver, scene.time);
-    };
-    const RunResult gauss = run("gauss6");
-    ASSERT_EQ(gauss.status, RunStatus::Failed) << "if gauss6 now runs through, the remedy's comment is out of date";
+    const RunResult gauss = violentDeployment("gauss6", "0.04");
+    ASSERT_EQ(gauss.status, RunStatus::Failed) << "if gauss6 now runs through, the remedy's example is out of date";
     EXPECT_NE(gauss.message.find("radau5"), std::string::npos) << gauss.message;
-    const RunResult radau = run("radau5");
+    const RunResult radau = violentDeployment("radau5", "0.04");
     EXPECT_EQ(radau.status, RunStatus::Ok) << radau.message;
     EXPECT_EQ(radau.samples.back().t, 30.0);
+}
+
+// A shortened step is held before it grows back (CollocationStepper::step). Growing back as soon
+// as it was on the longer step's grid, this run failed again at every other step: radau5 took
+// 10504 steps with 11150 rejected, and gauss6 failed at t = 27.1 s. Held: 13880 steps, 966
+// rejected (radau5) and 19797, 892 (gauss6), both through the 30 s.
+TEST(CollocationFailureLong, ShortenedStepsAreHeldThroughTheViolentDeployment) {
+    for (const char* method : {"gauss6", "radau5"}) {
+        const RunResult r = violentDeployment(method, "0.02");
+        ASSERT_EQ(r.status, RunStatus::Ok) << method << ": " << r.message;
+        EXPECT_EQ(r.samples.back().t, 30.0) << method;
+        EXPECT_LT(r.stats.rejectedSteps, 0.1 * r.stats.steps) << method;
+    }
 }
 
 // The step of gauss6 and radau5 may span output intervals (they interpolate); the other

@@ -167,6 +167,9 @@ void checkPredictions(const Scene& scene, double endTime) {
     expectWithinFactorThree(a.given.variant, errorsOf(seriesDifference(nonlinear, exact), peaks), "variant");
     expectWithinFactorThree(a.given.total, errorsOf(seriesDifference(given, truth), peaks), "total as given");
     ASSERT_TRUE(a.meetsTolerance);
+    std::cout << "[ advice   ]";
+    for (const std::string& change : a.overrides) std::cout << " " << change;
+    std::cout << "\n";
     const TipSeries run = traces(s, a.overrides);
     const TraceErrors recommended = errorsOf(seriesDifference(run, truth), peaks);
     expectWithinFactorThree(a.recommended.total, recommended, "total recommended");
