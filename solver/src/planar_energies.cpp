@@ -4,11 +4,15 @@
 // (tests/solver/planar_coordinates_test.cpp).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <type_traits>
 
 #include "rfem/model.hpp"
 
 namespace rfem {
 namespace {
+
+inline double zeroLike(double) { return 0.0; }
+inline Eigen::Array2d zeroLike(const Eigen::Array2d&) { return Eigen::Array2d::Zero(); }
 
 // About normal axis k (0 or 1) of {r}, known at compile time, in one pass over the RFEs: the
 // in-plane translation a (x1 or x2) and x3, the rotation about the normal k. Column j of
@@ -39,33 +43,64 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
     // (η3, 0, −η1) for k = 1 and (0, −η3, η2) for k = 0: its entries along a and 2
     auto armA = [](const std::array<double, 3>& eta) { return k == 1 ? eta[2] : -eta[2]; };
     auto arm2 = [](const std::array<double, 3>& eta) { return k == 1 ? -eta[0] : eta[1]; };
-    for (int i = 1; i <= div.n; ++i) {
-        const RigidElement& el = div.elements[i];
-        const double* q = y + 12 * (i - 1);
-        const double* v = q + 6;
-        const double phi = q[3 + k], rate = v[3 + k];
-        // by components in scalars (an Eigen vector updated in one entry goes through memory,
-        // and its next packed read stalls)
-        const double along2 = el.x3c + q[2];
-        double u1[3], u2[3], u3[3];
+    // RFE i's kinetic and elastic terms (SDE i, between RFE i − 1 and RFE i), in scalars or two
+    // RFEs at a time in SSE packets (every output sample of a planar run does this): the same
+    // operations in the same order per RFE, the RFEs' sums in two lanes
+    auto terms = [&](auto& kinetic, auto& elastic, auto load, auto field, auto fieldL, auto phiL, auto qLa, auto qL2) {
+        using T = std::decay_t<decltype(kinetic)>;
+        const T phi = load(3 + k), rate = load(9 + k), qa = load(a), q2 = load(2);
+        const T along2 = field(&RigidElement::x3c) + q2;
+        T u1Squared = zeroLike(phi), u2Squared = u1Squared, u3Squared = u1Squared;
         for (int c = 0; c < 3; ++c) {
-            u1[c] = Wa[c] + phi * W2s[c];
-            u2[c] = W2[c] + phi * Was[c];
-            u3[c] = translation[c] + along2 * W2[c] + q[a] * Wa[c];
+            T u1 = Wa[c] + phi * W2s[c], u2 = W2[c] + phi * Was[c];
+            T u3 = translation[c] + along2 * W2[c] + qa * Wa[c];
+            if (c == 2) u1 = u1 + sign1 * rate, u3 = u3 + load(8);
+            if (c == a) u2 = u2 + sign2 * rate, u3 = u3 + load(6 + a);
+            u1Squared = u1Squared + u1 * u1, u2Squared = u2Squared + u2 * u2, u3Squared = u3Squared + u3 * u3;
         }
-        u1[2] += sign1 * rate, u2[a] += sign2 * rate;
-        u3[a] += v[a], u3[2] += v[2];
-        double u1Squared = 0.0, u2Squared = 0.0, u3Squared = 0.0;
-        for (int c = 0; c < 3; ++c) u1Squared += u1[c] * u1[c], u2Squared += u2[c] * u2[c], u3Squared += u3[c] * u3[c];
-        e.kinetic += 0.5 * (hOf(el, a) * u1Squared + el.h3 * u2Squared + hOf(el, k) * unturned + el.m * u3Squared);
+        // hOf(el, a) and hOf(el, k)
+        kinetic = kinetic + 0.5 * (field(a == 0 ? &RigidElement::h1 : &RigidElement::h2) * u1Squared +
+                                   field(&RigidElement::h3) * u2Squared +
+                                   field(k == 0 ? &RigidElement::h1 : &RigidElement::h2) * unturned +
+                                   field(&RigidElement::m) * u3Squared);
+        T da = qa + phi * fieldL(0), d2 = q2 + phi * fieldL(1), dphi = phi;
+        da = da - (qLa + phiL * fieldL(2)), d2 = d2 - (qL2 + phiL * fieldL(3)), dphi = dphi - phiL;
+        elastic = elastic + 0.5 * (fieldL(4) * da * da + fieldL(5) * d2 * d2 + fieldL(6) * dphi * dphi);
+    };
+    // SDE i's arms and stiffnesses: armA(η_P), arm2(η_P), armA(η_L), arm2(η_L), c_a, c_2, k_k
+    auto sdeField = [&](int i, int f) {
         const SpringDampingElement& s = div.springs[i - 1];
-        double da = q[a] + phi * armA(s.etaP), d2 = q[2] + phi * arm2(s.etaP), dphi = phi;
-        if (i > 1) {
-            const double* qL = q - 12;
-            const double phiL = qL[3 + k];
-            da -= qL[a] + phiL * armA(s.etaL), d2 -= qL[2] + phiL * arm2(s.etaL), dphi -= phiL;
+        switch (f) {
+            case 0: return armA(s.etaP);
+            case 1: return arm2(s.etaP);
+            case 2: return armA(s.etaL);
+            case 3: return arm2(s.etaL);
+            case 4: return s.c[a];
+            case 5: return s.c[2];
+            default: return s.k[k];
         }
-        e.elastic += 0.5 * (s.c[a] * da * da + s.c[2] * d2 * d2 + s.k[k] * dphi * dphi);
+    };
+    using Pair = Eigen::Array2d;
+    Pair kinetic = Pair::Zero(), elastic = Pair::Zero();
+    int i = 1;
+    for (; i + 1 <= div.n; i += 2) {  // RFEs i, i + 1 in lanes 0, 1
+        const double* q0 = y + 12 * (i - 1);
+        const double* q1 = q0 + 12;
+        const double* qL = i > 1 ? q0 - 12 : nullptr;  // RFE i − 1 (none before RFE 1: the clamp)
+        auto load = [&](int j) { return Pair(q0[j], q1[j]); };
+        auto field = [&](double RigidElement::*f) { return Pair(div.elements[i].*f, div.elements[i + 1].*f); };
+        auto fieldL = [&](int f) { return Pair(sdeField(i, f), sdeField(i + 1, f)); };
+        const Pair phiL(qL ? qL[3 + k] : 0.0, q0[3 + k]), qLa(qL ? qL[a] : 0.0, q0[a]), qL2(qL ? qL[2] : 0.0, q0[2]);
+        terms(kinetic, elastic, load, field, fieldL, phiL, qLa, qL2);
+    }
+    e.kinetic += kinetic[0] + kinetic[1], e.elastic += elastic[0] + elastic[1];
+    if (i == div.n) {  // an odd count's last RFE
+        const double* q = y + 12 * (i - 1);
+        const double* qL = i > 1 ? q - 12 : nullptr;
+        auto load = [&](int j) { return q[j]; };
+        auto field = [&](double RigidElement::*f) { return div.elements[i].*f; };
+        auto fieldL = [&](int f) { return sdeField(i, f); };
+        terms(e.kinetic, e.elastic, load, field, fieldL, qL ? qL[3 + k] : 0.0, qL ? qL[a] : 0.0, qL ? qL[2] : 0.0);
     }
     return e;
 }

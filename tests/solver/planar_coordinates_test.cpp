@@ -132,22 +132,25 @@ TEST(PlanarCoordinates, PlanarTracesEqualTheFullOnesAtSixtyRfes) {
 
 TEST(PlanarCoordinates, InPlaneEnergiesAreTheEnergiesOfAnInPlaneState) {
     // random states with the out-of-plane entries zero, for either plane, at several base poses
-    // of the spin-up: the in-plane formula against Model::energies on the same state
-    const Scene scene = uniformSpinUp();
-    const Model model(scene.model);
-    std::mt19937 rng(13);
-    std::uniform_real_distribution<double> u(-0.05, 0.05);
-    for (int normal = 0; normal <= 1; ++normal) {
-        const std::array<int, 3> kept = normal == 1 ? std::array<int, 3>{0, 2, 4} : std::array<int, 3>{1, 2, 3};
-        for (double t : {0.0, 3.7, 11.0, 20.0}) {
-            std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
-            for (int i = 0; i < model.rfeCount(); ++i)
-                for (int j : kept) y[static_cast<size_t>(12 * i + j)] = u(rng), y[static_cast<size_t>(12 * i + 6 + j)] = 10.0 * u(rng);
-            const Energies full = model.energies(t, y.data()), inPlane = model.inPlaneEnergies(t, y.data(), normal);
-            ASSERT_GT(full.kinetic, 0.0);
-            ASSERT_GT(full.elastic, 0.0);
-            EXPECT_NEAR(inPlane.kinetic, full.kinetic, 1e-13 * full.kinetic) << "normal " << normal << ", t " << t;
-            EXPECT_NEAR(inPlane.elastic, full.elastic, 1e-13 * full.elastic) << "normal " << normal << ", t " << t;
+    // of the spin-up: the in-plane formula against Model::energies on the same state; on the
+    // uniform beam (n = 7: RFE pairs and a last one alone) and on WII's link at n = 8, whose SDE
+    // points lie off the axis (the offset e)
+    for (const Scene& scene : {uniformSpinUp(), loadScene(test::scenePath("spinup.toml"), {"beam.n=8"})}) {
+        const Model model(scene.model);
+        std::mt19937 rng(13);
+        std::uniform_real_distribution<double> u(-0.05, 0.05);
+        for (int normal = 0; normal <= 1; ++normal) {
+            const std::array<int, 3> kept = normal == 1 ? std::array<int, 3>{0, 2, 4} : std::array<int, 3>{1, 2, 3};
+            for (double t : {0.0, 3.7, 11.0, 20.0}) {
+                std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
+                for (int i = 0; i < model.rfeCount(); ++i)
+                    for (int j : kept) y[static_cast<size_t>(12 * i + j)] = u(rng), y[static_cast<size_t>(12 * i + 6 + j)] = 10.0 * u(rng);
+                const Energies full = model.energies(t, y.data()), inPlane = model.inPlaneEnergies(t, y.data(), normal);
+                ASSERT_GT(full.kinetic, 0.0);
+                ASSERT_GT(full.elastic, 0.0);
+                EXPECT_NEAR(inPlane.kinetic, full.kinetic, 1e-13 * full.kinetic) << "normal " << normal << ", t " << t;
+                EXPECT_NEAR(inPlane.elastic, full.elastic, 1e-13 * full.elastic) << "normal " << normal << ", t " << t;
+            }
         }
     }
 }
