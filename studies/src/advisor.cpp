@@ -261,10 +261,20 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
     std::vector<const ModelProbe*> exactRuns;
     for (int m : ladder)
         if (const ModelProbe* mp = modelProbe(Variant::Exact, m)) exactRuns.push_back(mp);
-    if (exactRuns.size() < 2)
-        throw std::runtime_error("the exact variant's runs over n failed (" + std::to_string(exactRuns.size()) +
-                                 " of " + std::to_string(ladder.size()) +
-                                 " succeeded): no truth to measure against; try a larger --budget");
+    if (exactRuns.size() < 2) {
+        // why, in the first failed run's own words; a larger budget helps only runs it cut short
+        std::string why;
+        bool cutShort = false;
+        for (const ModelProbe& mp : models)
+            if (mp.variant == Variant::Exact && !mp.probe.ok()) {
+                cutShort = cutShort || mp.probe.outcome.record.status == BenchStatus::Timeout;
+                if (why.empty())
+                    why = "; " + modelLabel(Variant::Exact, mp.n) + ", " + probeSetting.label + ": " + mp.probe.outcome.record.message;
+            }
+        throw std::runtime_error("the exact variant's runs over n failed (" + std::to_string(exactRuns.size()) + " of " +
+                                 std::to_string(ladder.size()) + " succeeded): no truth to measure against" + why +
+                                 (cutShort ? "; try a larger --budget" : ""));
+    }
     TipSeries truth;
     char text[400];
     if (exactRuns.size() >= 3) {
