@@ -42,7 +42,7 @@ constexpr double kFirstRateLimit = 4.0; // the first correction, with a fresh ma
 constexpr double kRestartRate = 0.5;    // slower than this within a step: new J, step again
 constexpr double kRefreshRate = 0.25;   // a step contracting slower refreshes J for the next
 constexpr double kTurnRate = 0.1;  // a step contracting slower turns J for the next
-constexpr int kMaxHalvings = 5;         // steps down to h/32 where Newton fails at h
+constexpr int kMaxHalvings = 10;        // steps down to h/1024 where Newton fails at h
 constexpr int kMaxHold = 256;           // the most steps a shortened step is held before it grows
 
 // A three-stage collocation method: its nodes c and matrix A, the transformation of A⁻¹ and the
@@ -601,10 +601,6 @@ private:
         msg << method_.name << ": the Newton iteration did not converge in step " << stats_.steps + 1
             << " from t = " << t0_ << " s with dt = " << h_ << " s, even with a new Jacobian and steps down to "
             << h << " s; a smaller solver.dt (or looser Newton tolerances solver.rtol, solver.atol) may help";
-        // gauss6 keeps the stiff modes' oscillation that radau5 damps (see predict()): on the WI
-        // deployment under gravity, exact, gauss6 at dt 40 ms fails at t = 11.1 s where radau5
-        // at the same dt runs through (CollocationFailureLong)
-        if (!method_.lStable) msg << ", or solver.method = \"radau5\", which damps the stiff modes gauss6 keeps";
         throw StepperFailure(msg.str(), t0_);
     }
 

@@ -275,26 +275,33 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                                  std::to_string(ladder.size()) + " succeeded): no truth to measure against" + why +
                                  (cutShort ? "; try a larger --budget" : ""));
     }
+    // Richardson over n, 2n, 4n (the finest such runs that succeeded: the observed orders assume
+    // the doubling), else over the two finest runs with order 2 (a failed run between them:
+    // n and 4n, the factor 1/15 instead of 1/3)
+    const ModelProbe *coarse = nullptr, *mid = nullptr, *fine = nullptr;
+    for (int m : ladder)
+        if (modelProbe(Variant::Exact, m) && modelProbe(Variant::Exact, 2 * m) && modelProbe(Variant::Exact, 4 * m))
+            coarse = modelProbe(Variant::Exact, m), mid = modelProbe(Variant::Exact, 2 * m), fine = modelProbe(Variant::Exact, 4 * m);
+    if (!fine) coarse = exactRuns[exactRuns.size() - 2], mid = exactRuns.back();
     TipSeries truth;
     char text[400];
-    if (exactRuns.size() >= 3) {
-        const size_t k = exactRuns.size();
-        const Extrapolation x = extrapolateInN(exactRuns[k - 3]->probe.outcome.traces, exactRuns[k - 2]->probe.outcome.traces,
-                                               exactRuns[k - 1]->probe.outcome.traces);
+    if (fine) {
+        const Extrapolation x =
+            extrapolateInN(coarse->probe.outcome.traces, mid->probe.outcome.traces, fine->probe.outcome.traces);
         truth = x.limit;
         std::snprintf(text, sizeof text,
                       "truth: exact at n = %d, %d, %d (%s), Richardson with the observed orders U2 %.2f, U3 %.2f, "
                       "theta %.2f, U %.2f",
-                      exactRuns[k - 3]->n, exactRuns[k - 2]->n, exactRuns[k - 1]->n, probeSetting.label.c_str(),
-                      x.order[0], x.order[1], x.order[2], x.order[3]);
+                      coarse->n, mid->n, fine->n, probeSetting.label.c_str(), x.order[0], x.order[1], x.order[2], x.order[3]);
         advice.truthNote = text;
         if (!x.note.empty()) advice.truthNote += "; " + x.note;
     } else {
-        truth = seriesSum(exactRuns[1]->probe.outcome.traces,
-                          seriesDifference(exactRuns[1]->probe.outcome.traces, exactRuns[0]->probe.outcome.traces, 1.0 / 3.0));
+        const double ratio = static_cast<double>(mid->n) / coarse->n;
+        truth = seriesSum(mid->probe.outcome.traces, seriesDifference(mid->probe.outcome.traces, coarse->probe.outcome.traces,
+                                                                      1.0 / (ratio * ratio - 1.0)));
         std::snprintf(text, sizeof text,
-                      "truth: exact at n = %d, %d only (the finer ran out of budget), order 2 assumed: not checked",
-                      exactRuns[0]->n, exactRuns[1]->n);
+                      "truth: exact at n = %d, %d only (the others failed or ran out of budget), order 2 assumed: not checked",
+                      coarse->n, mid->n);
         advice.truthNote = text;
     }
     const std::array<double, 4> peaks = tracePeaks(truth);
@@ -544,7 +551,10 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
         advice.overrides.push_back(key + "=" + overrideValue);
         advice.edits.push_back({key, tomlValue, why});
     };
-    const ModelProbe* givenModel = modelProbe(scene->model.variant, n0);
+    // the element rotations are measured on small-angle runs only (exact runs keep no states):
+    // for an exact scene, on the nonlinear probe at its n
+    const bool givenExact = scene->model.variant == Variant::Exact;
+    const ModelProbe* givenModel = modelProbe(givenExact ? Variant::Nonlinear : scene->model.variant, n0);
     const double peakRotation = givenModel ? givenModel->probe.outcome.peakRotation : chosen.peakRotation;
     {  // the variant
         const TraceErrors& var = advice.given.variant;
@@ -562,6 +572,15 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                     line += " and cannot shorten (U)";
             }
             change("model.variant", to, "\"" + to + "\"", line);
+        } else if (chosen.variant == Variant::Exact) {
+            // the truth's own variant: how far the small-angle model is, where it runs
+            const ModelProbe *nl = modelProbe(Variant::Nonlinear, n0), *ex = modelProbe(Variant::Exact, n0);
+            if (nl && ex)
+                line = "exact kept: " + std::string(text) + " (nonlinear, n = " + std::to_string(n0) +
+                       "); the nonlinear model is off by " +
+                       worstText(errorsOf(seriesDifference(nl->probe.outcome.traces, ex->probe.outcome.traces), peaks), o.traces);
+            else
+                line = "exact kept: the small-angle models do not run here (unstable or failed)";
         } else {
             line = to + " kept: " + text + "; against exact " + worstText(chosen.row.variant, o.traces);
         }
@@ -584,7 +603,7 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
                     std::to_string(2 * chosen.n) + " moves " + worstText(moved, o.traces);
         } else {
             line += " needed: its discretisation error is " + worstText(chosen.row.discretisation, o.traces) +
-                    " (Richardson, observed order)";
+                    (fine ? " (Richardson, observed order)" : " (Richardson, order 2 assumed)");
         }
         if (chosen.n != n0) {
             line += "; at n = " + std::to_string(n0) + " it is " + worstText(advice.given.discretisation, o.traces);

@@ -153,12 +153,9 @@ TEST(CollocationFailure, NewtonFailureIsReportedWithMethodTimeAndStep) {
         ASSERT_EQ(r.status, RunStatus::Failed) << method;
         EXPECT_EQ(r.cause, FailureCause::SolverFailure);
         for (const std::string& part : {std::string(method) + ": the Newton iteration did not converge", std::string("in step "),
-                                        std::string("from t = "), std::string("dt = 0.04 s"), std::string("steps down to 0.00125 s"),
+                                        std::string("from t = "), std::string("dt = 0.04 s"), std::string("steps down to 3.90625e-05 s"),
                                         std::string("smaller solver.dt")})
             EXPECT_NE(r.message.find(part), std::string::npos) << r.message;
-        // gauss6, which damps nothing, names the L-stable radau5 as a remedy; radau5 does not
-        EXPECT_EQ(r.message.find("solver.method = \"radau5\"") != std::string::npos, std::string(method) == "gauss6")
-            << r.message;
     }
 }
 
@@ -172,21 +169,37 @@ RunResult violentDeployment(const char* method, const char* dt) {
     return integrate(model, scene.solver, scene.time);
 }
 
-// The remedy gauss6's failure names, on a run where it fails: at dt 40 ms gauss6 fails at
-// t = 11.1 s (Newton down to steps of 1.25 ms); radau5 at the same dt runs through.
-TEST(CollocationFailureLong, Radau5RunsTheViolentDeploymentWhereGauss6Fails) {
-    const RunResult gauss = violentDeployment("gauss6", "0.04");
-    ASSERT_EQ(gauss.status, RunStatus::Failed) << "if gauss6 now runs through, the remedy's example is out of date";
-    EXPECT_NE(gauss.message.find("radau5"), std::string::npos) << gauss.message;
-    const RunResult radau = violentDeployment("radau5", "0.04");
-    EXPECT_EQ(radau.status, RunStatus::Ok) << radau.message;
-    EXPECT_EQ(radau.samples.back().t, 30.0);
+// Steps halve down to dt/1024 where Newton fails: the roll-up's tip moment, applied at once,
+// turns the tip element by half a radian within a fraction of a millisecond (its bending mode,
+// overdamped by the scene's βK, at ~2e5 rad/s). At dt 20 ms gauss6 failed at t = 0 with steps down
+// to dt/32; it now runs through and agrees with the scene's cvode-bdf to 1e-5 of the peaks
+// (measured 1.0e-5 in U3, 2e-6 in U), in 0.08 s of CPU against 1.4 s.
+TEST(CollocationFailureLong, StepsHalveDeepEnoughForTheRollUp) {
+    const Scene scene = loadScene(test::scenePath("roll_up.toml"));
+    const Model model(scene.model);
+    const RunResult bdf = integrate(model, scene.solver, scene.time);
+    ASSERT_EQ(bdf.status, RunStatus::Ok) << bdf.message;
+    SolverOptions collocation = scene.solver;
+    collocation.method = Method::Gauss6, collocation.dt = 0.02;
+    const RunResult gauss = integrate(model, collocation, scene.time);
+    ASSERT_EQ(gauss.status, RunStatus::Ok) << gauss.message;
+    ASSERT_EQ(gauss.samples.size(), bdf.samples.size());
+    double u3 = 0.0, u = 0.0, peakU3 = 0.0, peakU = 0.0;
+    for (size_t k = 0; k < bdf.samples.size(); ++k) {
+        u3 = std::max(u3, std::abs(gauss.samples[k].tip.U3 - bdf.samples[k].tip.U3));
+        u = std::max(u, std::abs(gauss.samples[k].tip.U - bdf.samples[k].tip.U));
+        peakU3 = std::max(peakU3, std::abs(bdf.samples[k].tip.U3)), peakU = std::max(peakU, std::abs(bdf.samples[k].tip.U));
+    }
+    EXPECT_GT(peakU, 1.0);  // it curls up
+    EXPECT_LT(u3, 1e-4 * peakU3);
+    EXPECT_LT(u, 1e-4 * peakU);
 }
 
 // A shortened step is held before it grows back (CollocationStepper::step). Growing back as soon
 // as it was on the longer step's grid, this run failed again at every other step: radau5 took
 // 10504 steps with 11150 rejected, and gauss6 failed at t = 27.1 s. Held: 13880 steps, 966
-// rejected (radau5) and 19797, 892 (gauss6), both through the 30 s.
+// rejected (radau5) and 19797, 892 (gauss6), both through the 30 s (with steps down to dt/32;
+// now dt/1024, the same counts).
 TEST(CollocationFailureLong, ShortenedStepsAreHeldThroughTheViolentDeployment) {
     for (const char* method : {"gauss6", "radau5"}) {
         const RunResult r = violentDeployment(method, "0.02");
