@@ -451,7 +451,7 @@ private:
     // holdLength_ steps (1, doubled at each failure right after growing back, halved at each
     // growth that holds). Growing back at once, the WI deployment under gravity on the exact
     // variant failed again at every other step (radau5: 10504 steps, 11150 rejected, 1.35 s;
-    // gauss6 failed at t = 27.1 s); held, radau5 takes 13880 steps, 966 rejected, 0.6 s, and
+    // gauss6 failed at t = 27.1 s); held, radau5 takes 13623 steps, 978 rejected, 0.5 s, and
     // gauss6 runs through.
     void step() {
         // the new step starts where the last one ended
@@ -527,6 +527,10 @@ private:
             holdSteps_ = holdLength_;
             grownNow_ = false;
             ++level_;
+            // the exact variant's Jacobian is taken at a step's predicted middle stage, which the
+            // longer step's predictor may have missed by far (that is why it failed): a new one
+            // at the shorter step's (the other variants take theirs at the step's start)
+            if (turning_) refreshNeeded_ = true, turnWasSlow_ = true;
             ++stats_.rejectedSteps;
         }
 

@@ -50,12 +50,11 @@ TEST_F(AdviseCli, NoModelInReachExitsFiveAndSaysWhatDominates) {
 }
 
 // Without a truth (the exact runs over n failed) advise exits 3 and says why in the failed run's
-// own words: on the roll-up with ten times its tip moment, applied at once, Newton fails at the
-// probes' tolerances; only runs the budget cut short ask for a larger --budget (it used to ask in
-// every case).
+// own words: with a tip force of 10 GN on the roll-up's cantilever Newton fails at the first step;
+// only runs the budget cut short ask for a larger --budget (it used to ask in every case).
 TEST_F(AdviseCli, NoTruthExitsThreeSayingWhyTheExactRunsFailed) {
     const std::string rollUp = "advise " + scene("roll_up.toml") +
-                               " --tol 0.01 --set time.end=0.05 --set beam.n=2 --set 'loads[0].moment=[17801.457623, 0, 0]'";
+                               " --tol 0.01 --set time.end=0.05 --set beam.n=2 --set 'loads[0].force=[1e10, 0, 0]'";
     Process p = rfem(rollUp);
     EXPECT_EQ(p.status, 3) << p.out << p.err;
     EXPECT_NE(p.err.find("no truth to measure against; exact, n = "), std::string::npos) << p.err;

@@ -169,37 +169,41 @@ RunResult violentDeployment(const char* method, const char* dt) {
     return integrate(model, scene.solver, scene.time);
 }
 
-// Steps halve down to dt/1024 where Newton fails: the roll-up's tip moment, applied at once,
-// turns the tip element by half a radian within a fraction of a millisecond (its bending mode,
-// overdamped by the scene's βK, at ~2e5 rad/s). At dt 20 ms gauss6 failed at t = 0 with steps down
-// to dt/32; it now runs through and agrees with the scene's cvode-bdf to 1e-5 of the peaks
-// (measured 1.0e-5 in U3, 2e-6 in U), in 0.08 s of CPU against 1.4 s.
+// Steps halve down to dt/1024 where Newton fails, each shorter step of the exact variant with a
+// Jacobian at its own predicted middle stage: the roll-up's tip moment, applied at once, turns the
+// tip element by half a radian within a fraction of a millisecond (its bending mode, overdamped
+// by the scene's βK, at ~2e5 rad/s). At dt 20 ms both methods failed at t = 0 with steps down to
+// dt/32 (radau5, with the longer step's Jacobian kept, still at t = 0.02 s with dt/1024); they now
+// run through and agree with the scene's cvode-bdf to 5e-5 of the peaks (measured 4.3e-5 and
+// 4.5e-5 in U3), in 0.11 and 0.07 s of CPU against 1.4 s.
 TEST(CollocationFailureLong, StepsHalveDeepEnoughForTheRollUp) {
     const Scene scene = loadScene(test::scenePath("roll_up.toml"));
     const Model model(scene.model);
     const RunResult bdf = integrate(model, scene.solver, scene.time);
     ASSERT_EQ(bdf.status, RunStatus::Ok) << bdf.message;
-    SolverOptions collocation = scene.solver;
-    collocation.method = Method::Gauss6, collocation.dt = 0.02;
-    const RunResult gauss = integrate(model, collocation, scene.time);
-    ASSERT_EQ(gauss.status, RunStatus::Ok) << gauss.message;
-    ASSERT_EQ(gauss.samples.size(), bdf.samples.size());
-    double u3 = 0.0, u = 0.0, peakU3 = 0.0, peakU = 0.0;
-    for (size_t k = 0; k < bdf.samples.size(); ++k) {
-        u3 = std::max(u3, std::abs(gauss.samples[k].tip.U3 - bdf.samples[k].tip.U3));
-        u = std::max(u, std::abs(gauss.samples[k].tip.U - bdf.samples[k].tip.U));
-        peakU3 = std::max(peakU3, std::abs(bdf.samples[k].tip.U3)), peakU = std::max(peakU, std::abs(bdf.samples[k].tip.U));
+    for (Method method : {Method::Gauss6, Method::Radau5}) {
+        SolverOptions collocation = scene.solver;
+        collocation.method = method, collocation.dt = 0.02;
+        const RunResult r = integrate(model, collocation, scene.time);
+        ASSERT_EQ(r.status, RunStatus::Ok) << r.message;
+        ASSERT_EQ(r.samples.size(), bdf.samples.size());
+        double u3 = 0.0, u = 0.0, peakU3 = 0.0, peakU = 0.0;
+        for (size_t k = 0; k < bdf.samples.size(); ++k) {
+            u3 = std::max(u3, std::abs(r.samples[k].tip.U3 - bdf.samples[k].tip.U3));
+            u = std::max(u, std::abs(r.samples[k].tip.U - bdf.samples[k].tip.U));
+            peakU3 = std::max(peakU3, std::abs(bdf.samples[k].tip.U3)), peakU = std::max(peakU, std::abs(bdf.samples[k].tip.U));
+        }
+        EXPECT_GT(peakU, 1.0);  // it curls up
+        EXPECT_LT(u3, 1e-4 * peakU3) << methodName(method);
+        EXPECT_LT(u, 1e-4 * peakU) << methodName(method);
     }
-    EXPECT_GT(peakU, 1.0);  // it curls up
-    EXPECT_LT(u3, 1e-4 * peakU3);
-    EXPECT_LT(u, 1e-4 * peakU);
 }
 
 // A shortened step is held before it grows back (CollocationStepper::step). Growing back as soon
 // as it was on the longer step's grid, this run failed again at every other step: radau5 took
 // 10504 steps with 11150 rejected, and gauss6 failed at t = 27.1 s. Held: 13880 steps, 966
-// rejected (radau5) and 19797, 892 (gauss6), both through the 30 s (with steps down to dt/32;
-// now dt/1024, the same counts).
+// rejected (radau5) and 19797, 892 (gauss6), both through the 30 s; with a new Jacobian at each
+// shorter step's stage (StepsHalveDeepEnoughForTheRollUp) 13623, 978 and 17726, 868.
 TEST(CollocationFailureLong, ShortenedStepsAreHeldThroughTheViolentDeployment) {
     for (const char* method : {"gauss6", "radau5"}) {
         const RunResult r = violentDeployment(method, "0.02");
