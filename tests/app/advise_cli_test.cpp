@@ -49,19 +49,13 @@ TEST_F(AdviseCli, NoModelInReachExitsFiveAndSaysWhatDominates) {
     EXPECT_NE(p.out.find("dominates"), std::string::npos) << p.out;
 }
 
-// Without a truth (the exact runs over n failed) advise exits 3 and says why in the failed run's
-// own words: with a tip force of 10 GN on the roll-up's cantilever Newton fails at the first step;
-// only runs the budget cut short ask for a larger --budget (it used to ask in every case).
-TEST_F(AdviseCli, NoTruthExitsThreeSayingWhyTheExactRunsFailed) {
-    const std::string rollUp = "advise " + scene("roll_up.toml") +
-                               " --tol 0.01 --set time.end=0.05 --set beam.n=2 --set 'loads[0].force=[1e10, 0, 0]'";
-    Process p = rfem(rollUp);
+// Without a truth (the exact runs over n cut short by the budget) advise exits 3, says so in the
+// runs' own words and asks for a larger --budget (AdvisorNoTruth in advisor_test: the failed runs'
+// case, which does not ask for it).
+TEST_F(AdviseCli, NoTruthExitsThreeAskingForABudgetWhereItCutRunsShort) {
+    const Process p = rfem("advise " + scene("spinup.toml") + " --tol 0.01 --budget 0.002");
     EXPECT_EQ(p.status, 3) << p.out << p.err;
     EXPECT_NE(p.err.find("no truth to measure against; exact, n = "), std::string::npos) << p.err;
-    EXPECT_NE(p.err.find("the Newton iteration did not converge"), std::string::npos) << p.err;
-    EXPECT_EQ(p.err.find("--budget"), std::string::npos) << p.err;
-    p = rfem("advise " + scene("spinup.toml") + " --tol 0.01 --budget 0.002");
-    EXPECT_EQ(p.status, 3) << p.out << p.err;
     EXPECT_NE(p.err.find("cancelled at t = "), std::string::npos) << p.err;
     EXPECT_NE(p.err.find("try a larger --budget"), std::string::npos) << p.err;
 }

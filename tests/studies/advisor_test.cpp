@@ -222,6 +222,39 @@ private:
     double factor_;
 };
 
+// Every exact run failing (its outcome made so, its message the executor's): the advice has no
+// truth and says why in the first failed run's words, without asking for a larger budget, which
+// only helps runs the budget cut short (AdviseCli.NoTruthExitsThreeAskingForABudgetWhereItCutRunsShort).
+class FailingVariantExecutor final : public Executor {
+public:
+    explicit FailingVariantExecutor(const std::string& variant) : prefix_(variant + ", n = ") {}
+    std::vector<std::vector<RunOutcome>> run(const std::vector<BudgetedTask>& tasks) override {
+        std::vector<std::vector<RunOutcome>> done = threads_.run(tasks);
+        for (std::vector<RunOutcome>& runs : done)
+            for (RunOutcome& r : runs)
+                if (r.record.family.rfind(prefix_, 0) == 0)
+                    r.record.status = BenchStatus::Failed, r.record.message = "gauss6: the Newton iteration did not converge (test)";
+        return done;
+    }
+
+private:
+    ThreadExecutor threads_{2};
+    std::string prefix_;
+};
+
+TEST(AdvisorNoTruth, QuotesTheFailedExactRunAndAsksForNoBudget) {
+    FailingVariantExecutor failing("exact");
+    try {
+        adviseOn("spinup.toml", {"time.end=2"}, 0.01, {true, true, true, true}, &failing);
+        FAIL() << "advice without a truth";
+    } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("no truth to measure against; exact, n = 3"), std::string::npos) << what;
+        EXPECT_NE(what.find("the Newton iteration did not converge (test)"), std::string::npos) << what;
+        EXPECT_EQ(what.find("--budget"), std::string::npos) << what;
+    }
+}
+
 TEST(AdvisorLong, SpinUpAtOnePercentNeedsTheExactVariant) {
     const Advice a = adviseOn("spinup.toml", {}, 0.01, {true, true, true, true});
     EXPECT_TRUE(a.meetsTolerance);
