@@ -7,6 +7,7 @@
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
 #include "scratch_buffer.hpp"
+#include "time_memo.hpp"
 
 namespace rfem {
 namespace {
@@ -56,26 +57,17 @@ bool Model::movingBase() const {
 }
 
 BasePose Model::basePose(double t) const {
-    // the last few times' poses of one model, per thread: a collocation step evaluates the
-    // right-hand side at the same three stage times in every Newton iteration, and the DH chain
-    // with its derivatives cost a tenth of the in-plane right-hand side (2.5 % of a planar run)
-    struct Memo {
-        std::uint64_t model[4] = {};  // 0: empty (models count from 1)
-        double t[4] = {};
-        BasePose pose[4];
-        int next = 0;
-    };
-    thread_local Memo memo;
-    for (int k = 0; k < 4; ++k)
-        if (memo.model[k] == instance_ && memo.t[k] == t) return memo.pose[k];
-    BasePose pose = base_.evaluate(t);
-    if (!movingBase()) {
-        pose.A0dot.setZero();
-        pose.A0ddot.setZero();
-    }
-    memo.next = (memo.next + 1) % 4;
-    memo.model[memo.next] = instance_, memo.t[memo.next] = t, memo.pose[memo.next] = pose;
-    return pose;
+    // at the last few times (time_memo.hpp): the DH chain with its derivatives cost a tenth of
+    // the in-plane right-hand side (2.5 % of a planar run)
+    thread_local TimeMemo<BasePose> memo;
+    return memo.at(instance_, t, [this](double at) {
+        BasePose pose = base_.evaluate(at);
+        if (!movingBase()) {
+            pose.A0dot.setZero();
+            pose.A0ddot.setZero();
+        }
+        return pose;
+    });
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
 #include "scratch_buffer.hpp"
+#include "time_memo.hpp"
 #include "unit_quaternion.hpp"
 
 namespace rfem {
@@ -40,32 +41,9 @@ FrameMotion frameMotion(const BasePose& b) {
     return f;
 }
 
-// The last few times' base motions of one model, per thread: a collocation step evaluates the
-// right-hand side at the same three stage times in every Newton iteration (and its Jacobian at
-// one of them), and the base kinematics at t is a chain of DH transforms and their derivatives
-class BaseMotionMemo {
-public:
-    template <class Evaluate>
-    const FrameMotion& at(std::uint64_t model, double t, Evaluate evaluate) {
-        for (int k = 0; k < kSlots; ++k)
-            if (model_[k] == model && t_[k] == t) return motion_[k];
-        next_ = (next_ + 1) % kSlots;
-        model_[next_] = model;
-        t_[next_] = t;
-        motion_[next_] = evaluate(t);
-        return motion_[next_];
-    }
-
-private:
-    static constexpr int kSlots = 4;
-    std::uint64_t model_[kSlots] = {};  // 0: empty (models count from 1)
-    double t_[kSlots] = {};
-    FrameMotion motion_[kSlots];
-    int next_ = 0;
-};
-
-BaseMotionMemo& baseMotionMemo() {
-    thread_local BaseMotionMemo memo;
+// the frame's motion at the last few times (time_memo.hpp), from the base pose at them
+TimeMemo<FrameMotion>& baseMotionMemo() {
+    thread_local TimeMemo<FrameMotion> memo;
     return memo;
 }
 

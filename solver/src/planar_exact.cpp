@@ -23,6 +23,7 @@
 
 #include "planar_exact.hpp"
 #include "rotation_vector.hpp"
+#include "time_memo.hpp"
 
 namespace rfem {
 namespace {
@@ -205,17 +206,8 @@ InPlaneFrame inPlaneFrame(const BasePose& b, const Eigen::Vector3d& gravity, int
 // The last few times' frames of one model, per thread: a collocation step evaluates the
 // right-hand side at the same stage times in every Newton iteration
 const InPlaneFrame& memoisedFrame(std::uint64_t model, double t, const Model& m, int normal) {
-    constexpr int kSlots = 4;
-    thread_local std::uint64_t models[kSlots] = {};
-    thread_local double times[kSlots] = {};
-    thread_local InPlaneFrame frames[kSlots];
-    thread_local int next = 0;
-    for (int k = 0; k < kSlots; ++k)
-        if (models[k] == model && times[k] == t) return frames[k];
-    next = (next + 1) % kSlots;
-    models[next] = model, times[next] = t;
-    frames[next] = inPlaneFrame(m.basePose(t), m.definition().gravity, normal);
-    return frames[next];
+    thread_local TimeMemo<InPlaneFrame> memo;
+    return memo.at(model, t, [&](double at) { return inPlaneFrame(m.basePose(at), m.definition().gravity, normal); });
 }
 
 // the link of this view, per thread and model (built once, not per call)
