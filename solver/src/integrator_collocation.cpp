@@ -450,7 +450,7 @@ private:
     // level at a time, once it is on the grid of the longer one again and has been held for
     // holdLength_ steps (1, doubled at each failure right after growing back, halved at each
     // growth that holds). Growing back at once, the WI deployment under gravity on the exact
-    // variant failed again at every other step (radau5: 10504 steps, 11150 rejected, 1.35 s;
+    // variant failed again at every other step (radau5: 10504 steps, 11150 rejected, 1.34 s;
     // gauss6 failed at t = 27.1 s); held, radau5 takes 13623 steps, 978 rejected, 0.5 s, and
     // gauss6 runs through.
     void step() {
@@ -520,9 +520,7 @@ private:
                 break;
             }
             if (level_ == kMaxHalvings) fail(h);
-            // Newton fails even with a fresh matrix: a shorter step, held for holdLength_ steps;
-            // twice as long if this step had just grown back (a violent stretch: growing back at
-            // once failed again at every other step, each failure a few Newton runs)
+            // Newton fails even with a fresh matrix: a shorter step, held (see above)
             if (grownNow_) holdLength_ = std::min(2 * holdLength_, kMaxHold);
             holdSteps_ = holdLength_;
             grownNow_ = false;

@@ -32,11 +32,12 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
     const Eigen::Vector3d translation = R0.transpose() * base.A0dot.block<3, 1>(0, 3);
     const Eigen::Vector3d Wa = W.col(a), W2 = W.col(2), W2s = sign1 * W.col(2), Was = sign2 * W.col(a);
     const double unturned = R0dot.col(k).squaredNorm();  // column k's |.|², the same for every RFE
-    auto hOf = [](const RigidElement& el, int axis) { return axis == 0 ? el.h1 : el.h2; };
+    // h1 or h2 of an RFE, the second moment of its mass along axis 0 or 1
+    auto hOf = [](int axis) { return axis == 0 ? &RigidElement::h1 : &RigidElement::h2; };
     {  // the clamp, RFE 0
         const RigidElement& el = div.elements[0];
         const Eigen::Vector3d u3 = translation + el.x3c * W2;
-        e.kinetic += 0.5 * (hOf(el, a) * Wa.squaredNorm() + el.h3 * W2.squaredNorm() + hOf(el, k) * unturned +
+        e.kinetic += 0.5 * (el.*hOf(a) * Wa.squaredNorm() + el.h3 * W2.squaredNorm() + el.*hOf(k) * unturned +
                             el.m * u3.squaredNorm());
     }
     // the SDEs: Δx + φ_P (e_k × η_P) − φ_L (e_k × η_L) (34), and the turn Δφ about e_k; e_k × η is
@@ -58,10 +59,8 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
             if (c == a) u2 = u2 + sign2 * rate, u3 = u3 + load(6 + a);
             u1Squared = u1Squared + u1 * u1, u2Squared = u2Squared + u2 * u2, u3Squared = u3Squared + u3 * u3;
         }
-        // hOf(el, a) and hOf(el, k)
-        kinetic = kinetic + 0.5 * (field(a == 0 ? &RigidElement::h1 : &RigidElement::h2) * u1Squared +
-                                   field(&RigidElement::h3) * u2Squared +
-                                   field(k == 0 ? &RigidElement::h1 : &RigidElement::h2) * unturned +
+        kinetic = kinetic + 0.5 * (field(hOf(a)) * u1Squared + field(&RigidElement::h3) * u2Squared +
+                                   field(hOf(k)) * unturned +
                                    field(&RigidElement::m) * u3Squared);
         T da = qa + phi * fieldL(0), d2 = q2 + phi * fieldL(1), dphi = phi;
         da = da - (qLa + phiL * fieldL(2)), d2 = d2 - (qL2 + phiL * fieldL(3)), dphi = dphi - phiL;
