@@ -554,8 +554,8 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
     // the element rotations are measured on small-angle runs only (exact runs keep no states):
     // for an exact scene, on the nonlinear probe at its n
     const bool givenExact = scene->model.variant == Variant::Exact;
-    const ModelProbe* givenModel = modelProbe(givenExact ? Variant::Nonlinear : scene->model.variant, n0);
-    const double peakRotation = givenModel ? givenModel->probe.outcome.peakRotation : chosen.peakRotation;
+    const ModelProbe* rotationsOf = modelProbe(givenExact ? Variant::Nonlinear : scene->model.variant, n0);
+    const double peakRotation = rotationsOf ? rotationsOf->probe.outcome.peakRotation : chosen.peakRotation;
     {  // the variant
         const TraceErrors& var = advice.given.variant;
         const std::string from = variantName(scene->model.variant), to = variantName(chosen.variant);
@@ -574,11 +574,11 @@ Advice advise(const Scene& sceneIn, const AdviseOptions& o, Executor& executor) 
             change("model.variant", to, "\"" + to + "\"", line);
         } else if (chosen.variant == Variant::Exact) {
             // the truth's own variant: how far the small-angle model is, where it runs
-            const ModelProbe *nl = modelProbe(Variant::Nonlinear, n0), *ex = modelProbe(Variant::Exact, n0);
-            if (nl && ex)
+            BudgetRow nonlinear;
+            modelCauses(Variant::Nonlinear, n0, nonlinear);
+            if (modelProbe(Variant::Nonlinear, n0) && modelProbe(Variant::Exact, n0))
                 line = "exact kept: " + std::string(text) + " (nonlinear, n = " + std::to_string(n0) +
-                       "); the nonlinear model is off by " +
-                       worstText(errorsOf(seriesDifference(nl->probe.outcome.traces, ex->probe.outcome.traces), peaks), o.traces);
+                       "); the nonlinear model is off by " + worstText(nonlinear.variant, o.traces);
             else
                 line = "exact kept: the small-angle models do not run here (unstable or failed)";
         } else {

@@ -255,6 +255,17 @@ TEST(AdvisorNoTruth, QuotesTheFailedExactRunAndAsksForNoBudget) {
     }
 }
 
+// An exact scene keeps exact: the reasoning gives the element rotations of the nonlinear run at
+// the scene's n (exact runs do not measure them; it printed 0.00 rad) and how far that run is.
+TEST(AdvisorExactScene, KeepsExactWithTheNonlinearRunsRotationsAndError) {
+    const Advice a = adviseOn("spinup.toml", {"time.end=4", "model.variant=exact"}, 0.01, {true, true, true, true});
+    ASSERT_FALSE(a.reasoning.empty());
+    const std::string& line = a.reasoning.front();
+    EXPECT_EQ(line.rfind("exact kept: peak element rotation ", 0), 0u) << line;
+    EXPECT_EQ(line.find("peak element rotation 0.00 rad"), std::string::npos) << line;
+    EXPECT_NE(line.find("(nonlinear, n = 6); the nonlinear model is off by "), std::string::npos) << line;
+}
+
 TEST(AdvisorLong, SpinUpAtOnePercentNeedsTheExactVariant) {
     const Advice a = adviseOn("spinup.toml", {}, 0.01, {true, true, true, true});
     EXPECT_TRUE(a.meetsTolerance);
