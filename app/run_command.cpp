@@ -43,7 +43,7 @@ struct TraceSummary {
         th.update(s.tip.theta, s.t);
         u.update(s.tip.U, s.t);
         simulated = s.t;
-        if (!s.y.empty()) peakRotation = std::max(peakRotation, peakElementRotation(s.y));
+        peakRotation = std::max(peakRotation, s.elementRotation);
         if (keep) traces.t.push_back(s.t), traces.tip.push_back(s.tip);
     }
 };
@@ -161,8 +161,6 @@ int runCommand(const RunCommandOptions& options) {
     request.csvCommentBytes = csvComments.size();
     if (modal && !options.quiet) request.bytesPerKeptSample = sizeof(double) + sizeof(TipDisplacement);
     PreflightReport preflightReport = preflight(scene.model, scene.solver, scene.time, request);
-    // the samples then carry their states for the rotation check: the latest and the one being made
-    if (warningsNeedRotations(scene)) preflightReport.estimate.workspaceBytes += 2.0 * 12.0 * 8.0 * scene.model.n;
     if (options.dryRun) std::fputs(describeEstimate(preflightReport.estimate, scene.solver, "estimate  ").c_str(), stdout);
     for (const PreflightFinding& w : preflightReport.warnings) std::cerr << "rfem run: warning: " << w.key << ": " << w.message << "\n";
     for (const PreflightFinding& r : preflightReport.refusals)
@@ -184,7 +182,7 @@ int runCommand(const RunCommandOptions& options) {
         std::atomic<bool> stop{false};  // the disk is full: no point in going on
         RunControl control;
         control.keepSamples = false;
-        control.keepStates = warningsNeedRotations(scene);  // only onSample sees them
+        control.elementRotations = warningsNeedRotations(scene);
         control.energies = csv != nullptr;  // the CSV's columns; the summary reads none
         control.cancel = &stop;
         control.onSample = [&](const Sample& s) {

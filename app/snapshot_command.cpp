@@ -168,10 +168,11 @@ std::vector<Sample> solveOrRead(const SnapshotCommandOptions& o, const Scene& sc
     grid.end = lastTime;
     grid.outputInterval = std::min(grid.outputInterval, lastTime);
     RunControl control;
-    control.keepStates = !o.plot || warningsNeedRotations(scene);
+    control.keepStates = !o.plot;  // the picture draws the link's shape
+    control.elementRotations = warningsNeedRotations(scene);
     RunResult result = integrate(model, scene.solver, grid, control);
     double peakRotation = 0.0;
-    for (const Sample& s : result.samples) peakRotation = std::max(peakRotation, peakElementRotation(s.y));
+    for (const Sample& s : result.samples) peakRotation = std::max(peakRotation, s.elementRotation);
     printAdequacyWarnings("snapshot", scene, model, peakRotation, result.omegaMax);
     if (result.status != RunStatus::Ok)
         throw std::runtime_error("the integration stopped before t = " + formatSeconds(lastTime) + ": " +

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <sstream>
 
+#include "rfem/adequacy.hpp"
 #include "rfem/analysis.hpp"
 #include "rfem/simulation.hpp"
 #include "rfem/validation.hpp"
@@ -22,7 +23,7 @@ double threadCpuSeconds() {
 }
 
 // planeNormal ≥ 0: y's coordinates out of the plane normal to that axis are zero (a planar run)
-Sample makeSample(const Model& model, double t, const std::vector<double>& y, bool keepState, bool energies,
+Sample makeSample(const Model& model, double t, const std::vector<double>& y, const RunControl& control,
                   int planeNormal = -1) {
     Sample s;
     s.t = t;
@@ -30,9 +31,10 @@ Sample makeSample(const Model& model, double t, const std::vector<double>& y, bo
     for (int i = 0; i < model.rfeCount(); ++i)
         for (int j = 0; j < 6; ++j) q[6 * i + j] = y[12 * i + j];
     s.tip = model.tipDisplacement(q.data());
-    if (energies)
+    if (control.energies)
         s.energy = planeNormal >= 0 ? model.inPlaneEnergies(t, y.data(), planeNormal) : model.energies(t, y.data());
-    if (keepState) s.y = y;
+    if (control.elementRotations) s.elementRotation = peakElementRotation(y);
+    if (control.keepStates) s.y = y;
     return s;
 }
 
@@ -132,7 +134,6 @@ std::string causeName(FailureCause c) {
 
 RunResult integrate(const Model& model, const SolverOptions& options, const TimeGrid& grid,
                     const RunControl& control) {
-    const bool keepStates = control.keepStates;
     const SampleCallback& onSample = control.onSample;
     const std::atomic<bool>* cancel = control.cancel;
     RunResult result;
@@ -166,7 +167,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             std::vector<double> y(static_cast<size_t>(model.stateSize()), 0.0);
             for (int i = 0; i < model.rfeCount(); ++i)
                 for (int j = 0; j < 6; ++j) y[static_cast<size_t>(12 * i + j)] = e.q[static_cast<size_t>(6 * i + j)];
-            Sample s = makeSample(model, 0.0, y, keepStates, control.energies);
+            Sample s = makeSample(model, 0.0, y, control);
             if (control.onSample) control.onSample(s);
             if (control.keepSamples) result.samples.push_back(std::move(s));
         } else {
@@ -214,7 +215,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
     const long outputs = std::lround(std::ceil(grid.end / grid.outputInterval - 1e-9));
     // the last accepted sample: the back of result.samples, or `latest` when they are not kept
     const bool keep = control.keepSamples;
-    Sample latest = makeSample(model, 0.0, y, keepStates, control.energies, planeNormal);
+    Sample latest = makeSample(model, 0.0, y, control, planeNormal);
     if (keep) {
         result.samples.reserve(static_cast<size_t>(outputs) + 1);
         result.samples.push_back(std::move(latest));
@@ -253,7 +254,7 @@ RunResult integrate(const Model& model, const SolverOptions& options, const Time
             }
         }
         const bool finite = finiteState(y);
-        Sample s = makeSample(model, tout, y, keepStates, control.energies, planeNormal);
+        Sample s = makeSample(model, tout, y, control, planeNormal);
         const double tipDisplacement = std::hypot(s.tip.U2, s.tip.U3, s.tip.U);
         if (!finite || !(tipDisplacement <= limit)) {
             result.status = RunStatus::Diverged;

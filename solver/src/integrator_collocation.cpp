@@ -55,6 +55,10 @@ struct CollocationMethod {
     Eigen::Matrix3d lambda;                       // Λ = T⁻¹A⁻¹T
     Eigen::Vector3d end;                          // y1 = y0 + Σ end_j Z_j (the polynomial at s = 1)
     Eigen::Vector3d slope;                        // ẏ1 ≈ Σ slope_j Z_j / h (its derivative at s = 1)
+    // the end of the positions' polynomial from Z alone: q1 = q0 + Σ_j end_j (Q_j − q0)
+    // = q0 + h (Σ_k endA_k Z_k + endC v0), endA = endᵀA and endC = end · c
+    Eigen::Vector3d endA;
+    double endC = 0.0;
     Eigen::Matrix3d predictor;                    // next step's Z_i ≈ Σ_j predictor_ij Z_j (same step)
     Eigen::Matrix3d stagePredictor;               // the stage predictor's (stagePredictorMatrix)
     // the exact variant: a turned matrix slower than this is replaced by a full Jacobian for the
@@ -123,6 +127,8 @@ struct CollocationMethod {
             return sum;
         };
         for (int j = 0; j < 3; ++j) end[j] = lagrange(j, 1.0), slope[j] = lagrangeSlope(j, 1.0);
+        endA = A.transpose() * end;
+        for (int j = 0; j < 3; ++j) endC += end[j] * c[j];
         predictor = predictorFor(1.0);
         stagePredictor = stagePredictorMatrix();
     }
@@ -242,7 +248,7 @@ private:
     // the state at the predicted middle stage (after the predictor has set Z), into state_
     double interleavePredictedStage(double h) {
         stagePositions(h);
-        q1_ = q0_ + zq_.col(1);  // scratch, as in solveStages
+        q1_ = q0_ + zq_.col(1);  // scratch: the step's end is written after its Newton iteration
         v1_ = v0_ + zv_.col(1);
         interleave(q1_, v1_);
         return t0_ + method_.c[1] * h;
@@ -314,22 +320,27 @@ private:
         p.cReal = Pair::Constant(h / m.gamma), p.cr = Pair::Constant(cComplex.real()), p.ci = Pair::Constant(cComplex.imag());
     }
 
-    // zq_ (Q_i − q0, as stagePositions) and the stage states (q0 + zq_i, v0 + Z_i) at
-    // coordinates d, d + 1 (state index s) from Z there
+    // the stage states (q0 + Q_i − q0, v0 + Z_i; Q_i − q0 as stagePositions) at coordinates d, d + 1
+    // (state index s) from Z there
     void writeStages(const Packets& p, int d, int s, const Pair& Z0, const Pair& Z1, const Pair& Z2) {
         const Pair V0 = load(v0_.data() + d), Q0 = load(q0_.data() + d);
         const Pair* Z[3] = {&Z0, &Z1, &Z2};
         for (int i = 0; i < 3; ++i) {
-            const Pair zq = p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0);
-            store(zq_.col(i).data() + d, zq);
-            store(stageStates_[i].data() + s, Q0 + zq);
+            store(stageStates_[i].data() + s, Q0 + p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0));
             store(stageStates_[i].data() + s + 6, V0 + *Z[i]);
+        }
+    }
+    // the stage states moved by ΔQ_i, ΔZ_i at coordinates d, d + 1 (state index s)
+    void moveStages(int s, const Pair (&dq)[3], const Pair (&dz)[3]) {
+        for (int i = 0; i < 3; ++i) {
+            double* state = stageStates_[i].data() + s;
+            store(state, load(state) + dq[i]);
+            store(state + 6, load(state + 6) + dz[i]);
         }
     }
 
     // Simplified Newton on the stage equations from the predicted Z; false if it diverges or
-    // stalls. `slowest` is the slowest contraction seen. On success zq_ holds the stage
-    // positions of the final Z.
+    // stalls. `slowest` is the slowest contraction seen.
     bool solveStages(double h, double& slowest) {
         const CollocationMethod& m = method_;
         Packets p;
@@ -372,7 +383,7 @@ private:
             solveReducedTogether(realSystem_, dw[0], complexSystem_, dw[1], dw[2]);
             // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; ΔQ = h (A ⊗ I) ΔZ. The norm of both corrections in
             // units of the tolerances (`probe` turns NaN where a correction is not finite), and
-            // the next iteration's stages
+            // the next iteration's stages, moved by the corrections (not formed again from Z)
             const auto &T = p.T, &hA = p.hA;
             Pair largest = Pair::Zero(), probe = Pair::Zero();
             for (int b = 0; b < blocks; ++b)
@@ -385,8 +396,9 @@ private:
                     const Pair dz0 = T[0][0] * D0 + T[0][1] * D1 + T[0][2] * D2;
                     const Pair dz1 = T[1][0] * D0 + T[1][1] * D1 + T[1][2] * D2;
                     const Pair dz2 = T[2][0] * D0 + T[2][1] * D1 + T[2][2] * D2;
-                    const Pair Z0 = load(zv[0] + d) + dz0, Z1 = load(zv[1] + d) + dz1, Z2 = load(zv[2] + d) + dz2;
-                    store(zv[0] + d, Z0), store(zv[1] + d, Z1), store(zv[2] + d, Z2);
+                    store(zv[0] + d, load(zv[0] + d) + dz0);
+                    store(zv[1] + d, load(zv[1] + d) + dz1);
+                    store(zv[2] + d, load(zv[2] + d) + dz2);
                     const Pair sv = load(scaleV_.data() + d), sq = load(scaleQ_.data() + d);
                     largest = largest.max(dz0.abs() * sv).max(dz1.abs() * sv).max(dz2.abs() * sv);
                     probe += (dz0 + dz1 + dz2) * 0.0;
@@ -394,7 +406,7 @@ private:
                     const Pair dq1 = hA[1][0] * dz0 + hA[1][1] * dz1 + hA[1][2] * dz2;
                     const Pair dq2 = hA[2][0] * dz0 + hA[2][1] * dz1 + hA[2][2] * dz2;
                     largest = largest.max(dq0.abs() * sq).max(dq1.abs() * sq).max(dq2.abs() * sq);
-                    writeStages(p, d, s, Z0, Z1, Z2);
+                    moveStages(s, {dq0, dq1, dq2}, {dz0, dz1, dz2});
                 }
             const double norm = largest.maxCoeff() + probe.sum();
             if (!std::isfinite(norm)) return false;
@@ -540,18 +552,19 @@ private:
         if (holdSteps_ > 0) --holdSteps_;
         if (level_ > 0 && holdSteps_ == 0 && ticks_ % (1L << (kMaxHalvings - level_ + 1)) == 0) --level_, grownNow_ = true;
         lastStep_ = h;
-        // the collocation polynomial at the step's end (zq_ is the final Z's: solveStages)
+        // the collocation polynomial at the step's end
         {
             const Eigen::Vector3d& e = method_.end;
-            const Eigen::Vector3d slope = method_.slope / h;
+            const Eigen::Vector3d slope = method_.slope / h, endA = h * method_.endA;
             const Pair e0 = Pair::Constant(e[0]), e1 = Pair::Constant(e[1]), e2 = Pair::Constant(e[2]);
             const Pair s0 = Pair::Constant(slope[0]), s1 = Pair::Constant(slope[1]), s2 = Pair::Constant(slope[2]);
-            const double *zq0 = zq_.col(0).data(), *zq1 = zq_.col(1).data(), *zq2 = zq_.col(2).data();
+            const Pair a0 = Pair::Constant(endA[0]), a1 = Pair::Constant(endA[1]), a2 = Pair::Constant(endA[2]);
+            const Pair c = Pair::Constant(h * method_.endC);
             const double *zv0 = zv_.col(0).data(), *zv1 = zv_.col(1).data(), *zv2 = zv_.col(2).data();
             for (int d = 0; d < dofs_; d += 2) {
-                const Pair Z0 = load(zv0 + d), Z1 = load(zv1 + d), Z2 = load(zv2 + d);
-                store(q1_.data() + d, load(q0_.data() + d) + (load(zq0 + d) * e0 + load(zq1 + d) * e1 + load(zq2 + d) * e2));
-                store(v1_.data() + d, load(v0_.data() + d) + (Z0 * e0 + Z1 * e1 + Z2 * e2));
+                const Pair Z0 = load(zv0 + d), Z1 = load(zv1 + d), Z2 = load(zv2 + d), V0 = load(v0_.data() + d);
+                store(q1_.data() + d, load(q0_.data() + d) + (a0 * Z0 + a1 * Z1 + a2 * Z2 + c * V0));
+                store(v1_.data() + d, V0 + (Z0 * e0 + Z1 * e1 + Z2 * e2));
                 store(a1_.data() + d, Z0 * s0 + Z1 * s1 + Z2 * s2);
             }
         }

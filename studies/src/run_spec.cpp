@@ -51,11 +51,11 @@ RunOutcome runSpec(const RunSpec& spec, RunBudget& budget) {
     RunControl control;
     control.cancel = budget.start(spec.budgeted);
     control.keepSamples = false;  // the traces are gathered here
-    control.keepStates = warningsNeedRotations(runScene);  // for the adequacy warnings
+    control.elementRotations = warningsNeedRotations(runScene);  // for the adequacy warnings
     control.onSample = [&](const Sample& s) {
         out.traces.t.push_back(s.t);
         out.traces.tip.push_back(s.tip);
-        if (!s.y.empty()) out.peakRotation = std::max(out.peakRotation, peakElementRotation(s.y));
+        out.peakRotation = std::max(out.peakRotation, s.elementRotation);
     };
     const RunResult result = integrate(model, runScene.solver, runScene.time, control);
     budget.finish();

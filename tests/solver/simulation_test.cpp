@@ -55,6 +55,31 @@ TEST(Simulation, SamplesWithoutEnergiesAreTheSameRun) {
     }
 }
 
+// RunControl::elementRotations gives each sample the largest |φ| component of any RFE (the
+// adequacy warnings' peak) without keeping its state; off, it is left zero.
+TEST(Simulation, SamplesCarryTheirLargestElementRotation) {
+    const Scene s = loadScene(test::scenePath("spinup.toml"), {"time.end=2", "beam.n=4"});
+    const Model model(s.model);
+    RunControl states, rotations;
+    states.keepStates = true;
+    rotations.elementRotations = true;
+    const RunResult a = integrate(model, s.solver, s.time, states), b = integrate(model, s.solver, s.time, rotations);
+    ASSERT_EQ(a.status, RunStatus::Ok) << a.message;
+    ASSERT_EQ(b.samples.size(), a.samples.size());
+    double peak = 0.0;
+    for (size_t k = 0; k < a.samples.size(); ++k) {
+        const std::vector<double>& y = a.samples[k].y;
+        double largest = 0.0;
+        for (int rfe = 0; rfe < s.model.n; ++rfe)
+            for (int j = 3; j < 6; ++j) largest = std::max(largest, std::abs(y[12 * rfe + j]));
+        EXPECT_EQ(b.samples[k].elementRotation, largest) << "at t = " << a.samples[k].t;
+        EXPECT_TRUE(b.samples[k].y.empty());
+        EXPECT_EQ(a.samples[k].elementRotation, 0.0);
+        peak = std::max(peak, largest);
+    }
+    EXPECT_GT(peak, 1e-3);  // the link does turn
+}
+
 TEST(Simulation, StartsFromAGivenTimeAndState) {
     const Scene s = loadScene(test::scenePath("spinup.toml"), {"time.end=1", "beam.n=3", "solver.method=rk4", "solver.dt=1e-4"});
     const Model model(s.model);

@@ -64,6 +64,7 @@ struct Sample {
     TipDisplacement tip;      ///< U2, U3, θ, U.
     Energies energy;          ///< Kinetic (in {0}) and elastic energy [J].
     std::vector<double> y;    ///< Full state [q_1, q̇_1, …] (12n); empty unless requested.
+    double elementRotation = 0.0;  ///< Largest |φ| of any RFE [rad] (RunControl::elementRotations).
 };
 
 enum class RunStatus {
@@ -106,6 +107,8 @@ using SampleCallback = std::function<void(const Sample&)>;
 /// What a caller controls about one run besides the method.
 struct RunControl {
     bool keepStates = false;                 ///< Store the full state in every sample (12n doubles each).
+    bool elementRotations = false;           ///< Compute Sample::elementRotation (the adequacy
+                                             ///< warnings' peak, without keeping the states).
     bool keepSamples = true;                 ///< Store the samples in RunResult::samples; false:
                                              ///< only onSample sees them (a caller that streams
                                              ///< them saves the memory, and its page faults).
