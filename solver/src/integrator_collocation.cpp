@@ -320,20 +320,36 @@ private:
         p.cReal = Pair::Constant(h / m.gamma), p.cr = Pair::Constant(cComplex.real()), p.ci = Pair::Constant(cComplex.imag());
     }
 
+    // The vectors one Newton solve reads and writes, as plain pointers taken once: stores through
+    // them cannot move the pointers, which the members' would have to be loaded again after each
+    struct Streams {
+        double *zv[3], *w[3], *dw[3], *stage[3];
+        const double *f[3], *q0, *v0, *scaleQ, *scaleV;
+    };
+    Streams streams() {
+        Streams at;
+        for (int i = 0; i < 3; ++i) {
+            at.zv[i] = zv_.col(i).data(), at.w[i] = w_.col(i).data(), at.dw[i] = dw_.col(i).data();
+            at.stage[i] = stageStates_[i].data(), at.f[i] = stageRates_[i].data() + 6;
+        }
+        at.q0 = q0_.data(), at.v0 = v0_.data(), at.scaleQ = scaleQ_.data(), at.scaleV = scaleV_.data();
+        return at;
+    }
     // the stage states (q0 + Q_i − q0, v0 + Z_i; Q_i − q0 as stagePositions) at coordinates d, d + 1
     // (state index s) from Z there
-    void writeStages(const Packets& p, int d, int s, const Pair& Z0, const Pair& Z1, const Pair& Z2) {
-        const Pair V0 = load(v0_.data() + d), Q0 = load(q0_.data() + d);
+    static void writeStages(const Packets& p, const Streams& at, int d, int s, const Pair& Z0, const Pair& Z1,
+                            const Pair& Z2) {
+        const Pair V0 = load(at.v0 + d), Q0 = load(at.q0 + d);
         const Pair* Z[3] = {&Z0, &Z1, &Z2};
         for (int i = 0; i < 3; ++i) {
-            store(stageStates_[i].data() + s, Q0 + p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0));
-            store(stageStates_[i].data() + s + 6, V0 + *Z[i]);
+            store(at.stage[i] + s, Q0 + p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0));
+            store(at.stage[i] + s + 6, V0 + *Z[i]);
         }
     }
     // the stage states moved by ΔQ_i, ΔZ_i at coordinates d, d + 1 (state index s)
-    void moveStages(int s, const Pair (&dq)[3], const Pair (&dz)[3]) {
+    static void moveStages(const Streams& at, int s, const Pair (&dq)[3], const Pair (&dz)[3]) {
         for (int i = 0; i < 3; ++i) {
-            double* state = stageStates_[i].data() + s;
+            double* state = at.stage[i] + s;
             store(state, load(state) + dq[i]);
             store(state + 6, load(state + 6) + dz[i]);
         }
@@ -346,17 +362,18 @@ private:
         Packets p;
         broadcast(h, p);
         const int blocks = dofs_ / 6;
-        double* zv[3] = {zv_.col(0).data(), zv_.col(1).data(), zv_.col(2).data()};
-        double* w[3] = {w_.col(0).data(), w_.col(1).data(), w_.col(2).data()};
-        double* dw[3] = {dw_.col(0).data(), dw_.col(1).data(), dw_.col(2).data()};
-        const double* f[3] = {stageRates_[0].data() + 6, stageRates_[1].data() + 6, stageRates_[2].data() + 6};
+        const Streams at = streams();
+        double* const* zv = at.zv;
+        double* const* w = at.w;
+        double* const* dw = at.dw;
+        const double* const* f = at.f;
         // stages are the columns of 6n × 3 matrices: W = (T⁻¹ ⊗ I) Z is Z T⁻ᵀ; and the first stages
         for (int b = 0; b < blocks; ++b)
             for (int j = 0; j < 6; j += 2) {
                 const int d = 6 * b + j, s = 12 * b + j;
                 const Pair Z0 = load(zv[0] + d), Z1 = load(zv[1] + d), Z2 = load(zv[2] + d);
                 for (int k = 0; k < 3; ++k) store(w[k] + d, p.Tinv[k][0] * Z0 + p.Tinv[k][1] * Z1 + p.Tinv[k][2] * Z2);
-                writeStages(p, d, s, Z0, Z1, Z2);
+                writeStages(p, at, d, s, Z0, Z1, Z2);
             }
         double previous = 0.0;
         slowest = 0.0;
@@ -399,14 +416,14 @@ private:
                     store(zv[0] + d, load(zv[0] + d) + dz0);
                     store(zv[1] + d, load(zv[1] + d) + dz1);
                     store(zv[2] + d, load(zv[2] + d) + dz2);
-                    const Pair sv = load(scaleV_.data() + d), sq = load(scaleQ_.data() + d);
+                    const Pair sv = load(at.scaleV + d), sq = load(at.scaleQ + d);
                     largest = largest.max(dz0.abs() * sv).max(dz1.abs() * sv).max(dz2.abs() * sv);
                     probe += (dz0 + dz1 + dz2) * 0.0;
                     const Pair dq0 = hA[0][0] * dz0 + hA[0][1] * dz1 + hA[0][2] * dz2;
                     const Pair dq1 = hA[1][0] * dz0 + hA[1][1] * dz1 + hA[1][2] * dz2;
                     const Pair dq2 = hA[2][0] * dz0 + hA[2][1] * dz1 + hA[2][2] * dz2;
                     largest = largest.max(dq0.abs() * sq).max(dq1.abs() * sq).max(dq2.abs() * sq);
-                    moveStages(s, {dq0, dq1, dq2}, {dz0, dz1, dz2});
+                    moveStages(at, s, {dq0, dq1, dq2}, {dz0, dz1, dz2});
                 }
             const double norm = largest.maxCoeff() + probe.sum();
             if (!std::isfinite(norm)) return false;

@@ -6,13 +6,14 @@
 #include <Eigen/Geometry>
 #include <type_traits>
 
+#include "packet_pair.hpp"
 #include "rfem/model.hpp"
 
 namespace rfem {
 namespace {
 
 inline double zeroLike(double) { return 0.0; }
-inline Eigen::Array2d zeroLike(const Eigen::Array2d&) { return Eigen::Array2d::Zero(); }
+inline Pair zeroLike(const Pair&) { return Pair::Zero(); }
 
 // About normal axis k (0 or 1) of {r}, known at compile time, in one pass over the RFEs: the
 // in-plane translation a (x1 or x2) and x3, the rotation about the normal k. Column j of
@@ -79,17 +80,33 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
             default: return s.k[k];
         }
     };
-    using Pair = Eigen::Array2d;
+    // the same as the address of the value and its sign (±1: exact), for packets from memory
+    constexpr double armSign = k == 1 ? 1.0 : -1.0;
+    constexpr double sdeSign[7] = {armSign, -armSign, armSign, -armSign, 1.0, 1.0, 1.0};
+    auto sdeAddress = [&](int i, int f) -> const double* {
+        const SpringDampingElement& s = div.springs[i - 1];
+        switch (f) {
+            case 0: return &s.etaP[2];
+            case 1: return &s.etaP[k == 1 ? 0 : 1];
+            case 2: return &s.etaL[2];
+            case 3: return &s.etaL[k == 1 ? 0 : 1];
+            case 4: return &s.c[a];
+            case 5: return &s.c[2];
+            default: return &s.k[k];
+        }
+    };
+    static const double zero = 0.0;
     Pair kinetic = Pair::Zero(), elastic = Pair::Zero();
     int i = 1;
     for (; i + 1 <= div.n; i += 2) {  // RFEs i, i + 1 in lanes 0, 1
         const double* q0 = y + 12 * (i - 1);
         const double* q1 = q0 + 12;
         const double* qL = i > 1 ? q0 - 12 : nullptr;  // RFE i − 1 (none before RFE 1: the clamp)
-        auto load = [&](int j) { return Pair(q0[j], q1[j]); };
-        auto field = [&](double RigidElement::*f) { return Pair(div.elements[i].*f, div.elements[i + 1].*f); };
-        auto fieldL = [&](int f) { return Pair(sdeField(i, f), sdeField(i + 1, f)); };
-        const Pair phiL(qL ? qL[3 + k] : 0.0, q0[3 + k]), qLa(qL ? qL[a] : 0.0, q0[a]), qL2(qL ? qL[2] : 0.0, q0[2]);
+        auto load = [&](int j) { return gatherPair(q0 + j, q1 + j); };
+        auto field = [&](double RigidElement::*f) { return gatherPair(&(div.elements[i].*f), &(div.elements[i + 1].*f)); };
+        auto fieldL = [&](int f) -> Pair { return sdeSign[f] * gatherPair(sdeAddress(i, f), sdeAddress(i + 1, f)); };
+        auto before = [&](int j) { return gatherPair(qL ? qL + j : &zero, q0 + j); };
+        const Pair phiL = before(3 + k), qLa = before(a), qL2 = before(2);
         terms(kinetic, elastic, load, field, fieldL, phiL, qLa, qL2);
     }
     e.kinetic += kinetic[0] + kinetic[1], e.elastic += elastic[0] + elastic[1];

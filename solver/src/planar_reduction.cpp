@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "rfem/model.hpp"
+#include "packet_pair.hpp"
 #include "scratch_buffer.hpp"
 
 namespace rfem {
@@ -206,10 +207,9 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
     // the clamp, and RFE i; inPlaneSdeForce): Δx1 = x1P + φP zP − x1L − φL zL, Δx3 = x3P − x3L,
     // s = (c1 Δx1, c3 Δx3), and the moment k2 Δφ; it pushes RFE i by
     // −(s1, s3, k2 Δφ + zP s1 − Ω φP zP s3) and RFE i − 1 by (s1, s3, k2 Δφ + zL s1 − Ω φL zL s3).
-    using Pair = Eigen::Array2d;
     const int blocks = p.blocks;
     const auto& field = p.packed;
-    auto packet = [](const std::vector<double>& values, int b) { return Pair(values[2 * b], values[2 * b + 1]); };
+    auto packet = [](const std::vector<double>& values, int b) { return loadPair(values.data() + 2 * b); };
     std::vector<double>& work = scratchBuffer(ScratchSlot::PlanarSdeForces, 4 * (2 * static_cast<size_t>(blocks) + 1));
     double* sdeS1 = work.data();
     double* sdeS3 = sdeS1 + 2 * blocks + 1;
@@ -220,8 +220,8 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
     for (int b = 0; b < blocks; ++b) {
         const double* rfeP = y + 12 * b;                          // RFEs 2b, 2b + 1
         const double* rfeL = b > 0 ? y + 12 * b - 9 : clamp;       // RFE 2b − 1 (its lane 1 is RFE 2b)
-        const Pair x1P(rfeP[0], rfeP[3]), x3P(rfeP[1], rfeP[4]), phiP(rfeP[2], rfeP[5]);
-        const Pair x1L(rfeL[0], rfeP[0]), x3L(rfeL[1], rfeP[1]), phiL(rfeL[2], rfeP[2]);
+        const Pair x1P = gatherPair(rfeP, rfeP + 3), x3P = gatherPair(rfeP + 1, rfeP + 4), phiP = gatherPair(rfeP + 2, rfeP + 5);
+        const Pair x1L = gatherPair(rfeL, rfeP), x3L = gatherPair(rfeL + 1, rfeP + 1), phiL = gatherPair(rfeL + 2, rfeP + 2);
         const Pair zl = packet(field[PlanarPacking::Zl], b), zp = packet(field[PlanarPacking::Zp], b);
         const Pair dx1 = (x1P + phiP * zp) - (x1L + phiL * zl), dx3 = x3P - x3L;
         Pair s1 = packet(field[PlanarPacking::C1], b) * dx1, s3 = packet(field[PlanarPacking::C3], b) * dx3;
@@ -229,16 +229,16 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
         Pair onP = sf + zp * s1 - omegaFactor * phiP * zp * s3, onL = sf + zl * s1 - omegaFactor * phiL * zl * s3;
         if (damped) {
             const double* vP = rfeP + 6;
-            const Pair v1P(vP[0], vP[3]), v3P(vP[1], vP[4]), wP(vP[2], vP[5]);
-            const Pair v1L(rfeL[6], vP[0]), v3L(rfeL[7], vP[1]), wL(rfeL[8], vP[2]);
+            const Pair v1P = gatherPair(vP, vP + 3), v3P = gatherPair(vP + 1, vP + 4), wP = gatherPair(vP + 2, vP + 5);
+            const Pair v1L = gatherPair(rfeL + 6, vP), v3L = gatherPair(rfeL + 7, vP + 1), wL = gatherPair(rfeL + 8, vP + 2);
             const Pair d1 = packet(field[PlanarPacking::Dc1], b) * ((v1P + wP * zp) - (v1L + wL * zl));
             const Pair d3 = packet(field[PlanarPacking::Dc3], b) * (v3P - v3L);
             const Pair df = packet(field[PlanarPacking::Dk2], b) * (wP - wL);
             s1 += d1, s3 += d3;
             onP += df + zp * d1, onL += df + zl * d1;
         }
-        Eigen::Map<Pair>(sdeS1 + 2 * b) = s1, Eigen::Map<Pair>(sdeS3 + 2 * b) = s3;
-        Eigen::Map<Pair>(sdeOnP + 2 * b) = onP, Eigen::Map<Pair>(sdeOnL + 2 * b) = onL;
+        storePair(sdeS1 + 2 * b, s1), storePair(sdeS3 + 2 * b, s3);
+        storePair(sdeOnP + 2 * b, onP), storePair(sdeOnL + 2 * b, onL);
     }
     // no SDE beyond the last RFE (nor between it and an odd n's phantom): −0 adds nothing
     for (double* forces : {sdeS1, sdeS3, sdeOnL}) forces[n] = -0.0;
@@ -251,17 +251,18 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
     const Pair rv0 = Pair::Constant(rv[0]), rv1 = Pair::Constant(rv[1]), rq0 = Pair::Constant(rq[0]);
     const Pair rq1 = Pair::Constant(rq[1]), rf0 = Pair::Constant(rf[0]), rf1 = Pair::Constant(rf[1]);
     const Pair alphas = Pair::Constant(alpha);
-    auto next = [](const double* forces, int b) { return Pair(forces[2 * b + 1], forces[2 * b + 2]); };
+    auto next = [](const double* forces, int b) { return loadPair(forces + 2 * b + 1); };
     for (int b = 0; b < blocks; ++b) {
         const double* q = y + 12 * b;
         const double* v = q + 6;
-        const Pair q0(q[0], q[3]), q1(q[1], q[4]), q2(q[2], q[5]), v0(v[0], v[3]), v1(v[1], v[4]), v2(v[2], v[5]);
+        const Pair q0 = gatherPair(q, q + 3), q1 = gatherPair(q + 1, q + 4), q2 = gatherPair(q + 2, q + 5);
+        const Pair v0 = gatherPair(v, v + 3), v1 = gatherPair(v + 1, v + 4), v2 = gatherPair(v + 2, v + 5);
         const Pair m = packet(field[PlanarPacking::M], b), x3c = packet(field[PlanarPacking::X3c], b);
         const Pair h1 = packet(field[PlanarPacking::H1], b), h3 = packet(field[PlanarPacking::H3], b);
         Pair force[3] = {
-            m * (f0s - (bv00 * v0 + bv01 * v1 + cq00 * q0 + cq01 * q1 + x3c * fx0)) - Eigen::Map<const Pair>(sdeS1 + 2 * b),
-            m * (f1s - (bv10 * v0 + bv11 * v1 + cq10 * q0 + cq11 * q1 + x3c * fx1)) - Eigen::Map<const Pair>(sdeS3 + 2 * b),
-            -((h3 * rv0 + h1 * rv1) * v2 + (h3 * rq0 + h1 * rq1) * q2 + h3 * rf0 + h1 * rf1) - Eigen::Map<const Pair>(sdeOnP + 2 * b)};
+            m * (f0s - (bv00 * v0 + bv01 * v1 + cq00 * q0 + cq01 * q1 + x3c * fx0)) - loadPair(sdeS1 + 2 * b),
+            m * (f1s - (bv10 * v0 + bv11 * v1 + cq10 * q0 + cq11 * q1 + x3c * fx1)) - loadPair(sdeS3 + 2 * b),
+            -((h3 * rv0 + h1 * rv1) * v2 + (h3 * rq0 + h1 * rq1) * q2 + h3 * rf0 + h1 * rf1) - loadPair(sdeOnP + 2 * b)};
         if (loads)
             for (int j = 0; j < 3; ++j) force[j] += Pair(loads[6 * b + j], 2 * b + 1 < n ? loads[6 * b + 3 + j] : 0.0);
         force[0] += next(sdeS1, b), force[1] += next(sdeS3, b), force[2] += next(sdeOnL, b);
@@ -271,7 +272,7 @@ void Model::planarSmallAngleDerivative(double t, const double* y, double* ydot) 
         for (int j = 0; j < 6; ++j) out[j] = v[j];
         for (int j = 0; j < 3; ++j) {
             const Pair a = (alpha != 0.0 ? force[j] - alphas * mass[j] * rates[j] : force[j]) / mass[j];
-            out[6 + j] = a[0], out[9 + j] = a[1];
+            scatterPair(out + 6 + j, out + 9 + j, a);
         }
     }
     if (n % 2 == 1) {  // the phantom at rest

@@ -1,0 +1,48 @@
+// Two doubles as one SSE packet, for the loops that work on two RFEs or two coordinates at a
+// time (the same operations in the same order as one by one, so the same results to the bit).
+//
+// A packet made of two scalars, Pair(a, b), is built by GCC through the stack where registers
+// run short: two 8-byte stores read back by one 16-byte load, which the processor cannot forward
+// (a stall of ~15 cycles each). Measured with perf on a planar run at n = 60: such loads held a
+// quarter of the right-hand side's samples and a third of the energies'. So packets are loaded
+// from memory only: contiguous (loadPair) or from two addresses into the two halves (gatherPair).
+#pragma once
+
+#include <Eigen/Core>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace rfem {
+
+using Pair = Eigen::Array2d;
+
+inline Pair loadPair(const double* p) { return Eigen::Map<const Pair>(p); }
+inline void storePair(double* p, const Pair& x) {
+    Eigen::Map<Pair> to(p);
+    to = x;
+}
+
+// (*low, *high) with loads straight into the packet's halves
+inline Pair gatherPair(const double* low, const double* high) {
+#if defined(__SSE2__)
+    Pair p;
+    _mm_store_pd(p.data(), _mm_loadh_pd(_mm_load_sd(low), high));
+    return p;
+#else
+    return Pair(*low, *high);
+#endif
+}
+
+// the packet's halves to two addresses
+inline void scatterPair(double* low, double* high, const Pair& x) {
+#if defined(__SSE2__)
+    const __m128d v = _mm_load_pd(x.data());
+    _mm_store_sd(low, v);
+    _mm_storeh_pd(high, v);
+#else
+    *low = x[0], *high = x[1];
+#endif
+}
+
+}  // namespace rfem
