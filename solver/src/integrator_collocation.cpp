@@ -30,6 +30,7 @@
 
 #include "exact_spring_tangent.hpp"
 #include "newton_system.hpp"
+#include "packet_pair.hpp"
 #include "real_complex_eigen.hpp"
 #include "stepper.hpp"
 
@@ -169,11 +170,7 @@ void combine(const Stages& X, const Eigen::Matrix3d& M, Stages& out) {
 // The Newton iteration's per-coordinate work runs in a few fused passes over pairs of
 // coordinates (one SSE packet: the same operations in the same order as column by column, so the
 // same results to the bit), reading and writing the stage states in the model's interleaved
-// order: coordinate d = 6b + j sits at 12b + j (q) and 12b + 6 + j (q̇) of a state.
-using Pair = Eigen::Array2d;
-inline Pair load(const double* p) { return Eigen::Map<const Pair>(p); }
-inline void store(double* p, const Pair& x) { Eigen::Map<Pair> to(p); to = x; }
-
+// order: coordinate d = 6b + j sits at 12b + j (q) and 12b + 6 + j (q̇) of a state (packet_pair.hpp).
 class CollocationStepper final : public Stepper {
 public:
     CollocationStepper(const CollocationMethod& method, const Model& model, const SolverOptions& options,
@@ -339,19 +336,19 @@ private:
     // (state index s) from Z there
     static void writeStages(const Packets& p, const Streams& at, int d, int s, const Pair& Z0, const Pair& Z1,
                             const Pair& Z2) {
-        const Pair V0 = load(at.v0 + d), Q0 = load(at.q0 + d);
+        const Pair V0 = loadPair(at.v0 + d), Q0 = loadPair(at.q0 + d);
         const Pair* Z[3] = {&Z0, &Z1, &Z2};
         for (int i = 0; i < 3; ++i) {
-            store(at.stage[i] + s, Q0 + p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0));
-            store(at.stage[i] + s + 6, V0 + *Z[i]);
+            storePair(at.stage[i] + s, Q0 + p.h * (p.A[i][0] * Z0 + p.A[i][1] * Z1 + p.A[i][2] * Z2 + p.c[i] * V0));
+            storePair(at.stage[i] + s + 6, V0 + *Z[i]);
         }
     }
     // the stage states moved by ΔQ_i, ΔZ_i at coordinates d, d + 1 (state index s)
     static void moveStages(const Streams& at, int s, const Pair (&dq)[3], const Pair (&dz)[3]) {
         for (int i = 0; i < 3; ++i) {
             double* state = at.stage[i] + s;
-            store(state, load(state) + dq[i]);
-            store(state + 6, load(state + 6) + dz[i]);
+            storePair(state, loadPair(state) + dq[i]);
+            storePair(state + 6, loadPair(state + 6) + dz[i]);
         }
     }
 
@@ -371,8 +368,8 @@ private:
         for (int b = 0; b < blocks; ++b)
             for (int j = 0; j < 6; j += 2) {
                 const int d = 6 * b + j, s = 12 * b + j;
-                const Pair Z0 = load(zv[0] + d), Z1 = load(zv[1] + d), Z2 = load(zv[2] + d);
-                for (int k = 0; k < 3; ++k) store(w[k] + d, p.Tinv[k][0] * Z0 + p.Tinv[k][1] * Z1 + p.Tinv[k][2] * Z2);
+                const Pair Z0 = loadPair(zv[0] + d), Z1 = loadPair(zv[1] + d), Z2 = loadPair(zv[2] + d);
+                for (int k = 0; k < 3; ++k) storePair(w[k] + d, p.Tinv[k][0] * Z0 + p.Tinv[k][1] * Z1 + p.Tinv[k][2] * Z2);
                 writeStages(p, at, d, s, Z0, Z1, Z2);
             }
         double previous = 0.0;
@@ -388,14 +385,14 @@ private:
             for (int b = 0; b < blocks; ++b)
                 for (int j = 0; j < 6; j += 2) {
                     const int d = 6 * b + j, s = 12 * b + j;
-                    const Pair F0 = load(f[0] + s), F1 = load(f[1] + s), F2 = load(f[2] + s);
-                    const Pair W0 = load(w[0] + d), W1 = load(w[1] + d), W2 = load(w[2] + d);
+                    const Pair F0 = loadPair(f[0] + s), F1 = loadPair(f[1] + s), F2 = loadPair(f[2] + s);
+                    const Pair W0 = loadPair(w[0] + d), W1 = loadPair(w[1] + d), W2 = loadPair(w[2] + d);
                     const Pair r0 = Ti[0][0] * F0 + Ti[0][1] * F1 + Ti[0][2] * F2 - p.lambda00 * W0;
                     const Pair r1 = Ti[1][0] * F0 + Ti[1][1] * F1 + Ti[1][2] * F2 - (p.lambda11 * W1 + p.lambda12 * W2);
                     const Pair r2 = Ti[2][0] * F0 + Ti[2][1] * F1 + Ti[2][2] * F2 - (p.lambda21 * W1 + p.lambda22 * W2);
-                    store(dw[0] + d, p.cReal * r0);
-                    store(dw[1] + d, p.cr * r1 - p.ci * r2);
-                    store(dw[2] + d, p.cr * r2 + p.ci * r1);
+                    storePair(dw[0] + d, p.cReal * r0);
+                    storePair(dw[1] + d, p.cr * r1 - p.ci * r2);
+                    storePair(dw[2] + d, p.cr * r2 + p.ci * r1);
                 }
             solveReducedTogether(realSystem_, dw[0], complexSystem_, dw[1], dw[2]);
             // W += ΔW, Z += ΔZ = (T ⊗ I) ΔW; ΔQ = h (A ⊗ I) ΔZ. The norm of both corrections in
@@ -406,17 +403,17 @@ private:
             for (int b = 0; b < blocks; ++b)
                 for (int j = 0; j < 6; j += 2) {
                     const int d = 6 * b + j, s = 12 * b + j;
-                    const Pair D0 = load(dw[0] + d), D1 = load(dw[1] + d), D2 = load(dw[2] + d);
-                    store(w[0] + d, load(w[0] + d) + D0);
-                    store(w[1] + d, load(w[1] + d) + D1);
-                    store(w[2] + d, load(w[2] + d) + D2);
+                    const Pair D0 = loadPair(dw[0] + d), D1 = loadPair(dw[1] + d), D2 = loadPair(dw[2] + d);
+                    storePair(w[0] + d, loadPair(w[0] + d) + D0);
+                    storePair(w[1] + d, loadPair(w[1] + d) + D1);
+                    storePair(w[2] + d, loadPair(w[2] + d) + D2);
                     const Pair dz0 = T[0][0] * D0 + T[0][1] * D1 + T[0][2] * D2;
                     const Pair dz1 = T[1][0] * D0 + T[1][1] * D1 + T[1][2] * D2;
                     const Pair dz2 = T[2][0] * D0 + T[2][1] * D1 + T[2][2] * D2;
-                    store(zv[0] + d, load(zv[0] + d) + dz0);
-                    store(zv[1] + d, load(zv[1] + d) + dz1);
-                    store(zv[2] + d, load(zv[2] + d) + dz2);
-                    const Pair sv = load(at.scaleV + d), sq = load(at.scaleQ + d);
+                    storePair(zv[0] + d, loadPair(zv[0] + d) + dz0);
+                    storePair(zv[1] + d, loadPair(zv[1] + d) + dz1);
+                    storePair(zv[2] + d, loadPair(zv[2] + d) + dz2);
+                    const Pair sv = loadPair(at.scaleV + d), sq = loadPair(at.scaleQ + d);
                     largest = largest.max(dz0.abs() * sv).max(dz1.abs() * sv).max(dz2.abs() * sv);
                     probe += (dz0 + dz1 + dz2) * 0.0;
                     const Pair dq0 = hA[0][0] * dz0 + hA[0][1] * dz1 + hA[0][2] * dz2;
@@ -495,8 +492,8 @@ private:
                 const Pair atol = Pair::Constant(options_.atol), rtol = Pair::Constant(options_.rtol);
                 const Pair rtolH = Pair::Constant(options_.rtol * h), hh = Pair::Constant(h), one = Pair::Ones();
                 for (int d = 0; d < dofs_; d += 2) {
-                    store(scaleQ_.data() + d, one / (atol + rtol * load(q0_.data() + d).abs()));
-                    store(scaleV_.data() + d, hh / (atol + rtolH * load(v0_.data() + d).abs()));
+                    storePair(scaleQ_.data() + d, one / (atol + rtol * loadPair(q0_.data() + d).abs()));
+                    storePair(scaleV_.data() + d, hh / (atol + rtolH * loadPair(v0_.data() + d).abs()));
                 }
             }
             predict(h);
@@ -579,10 +576,10 @@ private:
             const Pair c = Pair::Constant(h * method_.endC);
             const double *zv0 = zv_.col(0).data(), *zv1 = zv_.col(1).data(), *zv2 = zv_.col(2).data();
             for (int d = 0; d < dofs_; d += 2) {
-                const Pair Z0 = load(zv0 + d), Z1 = load(zv1 + d), Z2 = load(zv2 + d), V0 = load(v0_.data() + d);
-                store(q1_.data() + d, load(q0_.data() + d) + (a0 * Z0 + a1 * Z1 + a2 * Z2 + c * V0));
-                store(v1_.data() + d, V0 + (Z0 * e0 + Z1 * e1 + Z2 * e2));
-                store(a1_.data() + d, Z0 * s0 + Z1 * s1 + Z2 * s2);
+                const Pair Z0 = loadPair(zv0 + d), Z1 = loadPair(zv1 + d), Z2 = loadPair(zv2 + d), V0 = loadPair(v0_.data() + d);
+                storePair(q1_.data() + d, loadPair(q0_.data() + d) + (a0 * Z0 + a1 * Z1 + a2 * Z2 + c * V0));
+                storePair(v1_.data() + d, V0 + (Z0 * e0 + Z1 * e1 + Z2 * e2));
+                storePair(a1_.data() + d, Z0 * s0 + Z1 * s1 + Z2 * s2);
             }
         }
         zvLast_.swap(zv_);
@@ -621,10 +618,10 @@ private:
         for (int b = 0; b < dofs_ / 6; ++b)
             for (int j = 0; j < 6; j += 2) {
                 const int at = 6 * b + j;
-                const Pair Q0 = load(q0_.data() + at), V0 = load(v0_.data() + at), A0 = load(a0_.data() + at);
-                const Pair Q1 = load(q1_.data() + at), V1 = load(v1_.data() + at), A1 = load(a1_.data() + at);
-                store(y + 12 * b + j, pq0 * Q0 + pv0 * V0 + pa0 * A0 + pq1 * Q1 + pv1 * V1 + pa1 * A1);
-                store(y + 12 * b + 6 + j, dq0 * Q0 + dv0 * V0 + da0 * A0 + dq1 * Q1 + dv1 * V1 + da1 * A1);
+                const Pair Q0 = loadPair(q0_.data() + at), V0 = loadPair(v0_.data() + at), A0 = loadPair(a0_.data() + at);
+                const Pair Q1 = loadPair(q1_.data() + at), V1 = loadPair(v1_.data() + at), A1 = loadPair(a1_.data() + at);
+                storePair(y + 12 * b + j, pq0 * Q0 + pv0 * V0 + pa0 * A0 + pq1 * Q1 + pv1 * V1 + pa1 * A1);
+                storePair(y + 12 * b + 6 + j, dq0 * Q0 + dv0 * V0 + da0 * A0 + dq1 * Q1 + dv1 * V1 + da1 * A1);
             }
     }
 
