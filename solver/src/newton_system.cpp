@@ -12,40 +12,35 @@ using Vec6 = NewtonSystem::Vec6;
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
 // (The complex matrices are factored on split parts: split_complex_block_lu.hpp.)
-// Row by row on contiguous rows, whole rows at a time (fixed trip counts vectorise).
+// Row by row on contiguous rows, whole rows at a time as vectors (plain loops on double[6][6]
+// stayed scalar: more instructions, the same values).
 // In place (6 columns, not [A | I]'s 12): after step c, column c holds the column of the inverse
 // that [A | I] turns from a unit vector then, by the same operations on the same numbers (its
 // unit and zeros written first), so the values are the augmented form's; the row swaps are
 // undone on the columns at the end.
 Block6 inverse6(const Block6& A) {
-    double m[6][6];
-    for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) m[r][c] = A(r, c);
+    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> m = A;
     int swappedWith[6];
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         for (int r = c + 1; r < 6; ++r)
-            if (std::abs(m[r][c]) > std::abs(m[pivot][c])) pivot = r;
+            if (std::abs(m(r, c)) > std::abs(m(pivot, c))) pivot = r;
         swappedWith[c] = pivot;
-        if (pivot != c)
-            for (int j = 0; j < 6; ++j) std::swap(m[c][j], m[pivot][j]);
-        const double scale = 1.0 / m[c][c];
-        m[c][c] = 1.0;
-        for (int j = 0; j < 6; ++j) m[c][j] *= scale;
+        if (pivot != c) m.row(c).swap(m.row(pivot));
+        const double scale = 1.0 / m(c, c);
+        m(c, c) = 1.0;
+        m.row(c) *= scale;
+        const Eigen::Matrix<double, 1, 6> pivotRow = m.row(c);
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
-            const double f = m[r][c];
-            m[r][c] = 0.0;
-            for (int j = 0; j < 6; ++j) m[r][j] -= f * m[c][j];
+            const double f = m(r, c);
+            m(r, c) = 0.0;
+            m.row(r) -= f * pivotRow;
         }
     }
     for (int c = 5; c >= 0; --c)
-        if (swappedWith[c] != c)
-            for (int r = 0; r < 6; ++r) std::swap(m[r][c], m[r][swappedWith[c]]);
-    Block6 X;
-    for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) X(r, c) = m[r][c];
-    return X;
+        if (swappedWith[c] != c) m.col(c).swap(m.col(swappedWith[c]));
+    return m;
 }
 
 // Block LU of S = I − c1 D − c2 A in the scalar type of c1, c2: the blocks S_{i,i+1}, the

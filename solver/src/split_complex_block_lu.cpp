@@ -30,48 +30,40 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
     // column of the inverse that [M | I] would have turned from a unit vector then, with the
     // same operations on the same numbers (its unit and zeros are written first), so the values
     // are those of the augmented form; the row swaps are undone on the columns at the end.
-    // Real and imaginary parts apart, rows contiguous for the row operations.
-    double re[6][6], im[6][6];
-    for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) re[r][c] = M.re(r, c), im[r][c] = M.im(r, c);
+    // Real and imaginary parts apart, in row-major blocks whose rows are updated as vectors
+    // (plain loops on double[6][6] stayed scalar: twice the instructions, the same values).
+    using Rows = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+    using Row = Eigen::Matrix<double, 1, 6>;
+    Rows re = M.re, im = M.im;
     int swappedWith[6];
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
-        double best = std::abs(re[c][c]) + std::abs(im[c][c]);
+        double best = std::abs(re(c, c)) + std::abs(im(c, c));
         for (int r = c + 1; r < 6; ++r) {
-            const double size = std::abs(re[r][c]) + std::abs(im[r][c]);
+            const double size = std::abs(re(r, c)) + std::abs(im(r, c));
             if (size > best) best = size, pivot = r;
         }
         swappedWith[c] = pivot;
-        if (pivot != c)
-            for (int j = 0; j < 6; ++j) std::swap(re[c][j], re[pivot][j]), std::swap(im[c][j], im[pivot][j]);
+        if (pivot != c) re.row(c).swap(re.row(pivot)), im.row(c).swap(im.row(pivot));
         // row c /= its pivot p: times conj(p)/|p|²; its column c becomes the inverse's unit 1/p
-        const double pr = re[c][c], pi = im[c][c], norm2 = pr * pr + pi * pi;
+        const double pr = re(c, c), pi = im(c, c), norm2 = pr * pr + pi * pi;
         const double sr = pr / norm2, si = -pi / norm2;
-        re[c][c] = 1.0, im[c][c] = 0.0;
-        for (int j = 0; j < 6; ++j) {
-            const double a = re[c][j], b = im[c][j];
-            re[c][j] = a * sr - b * si;
-            im[c][j] = a * si + b * sr;
-        }
+        re(c, c) = 1.0, im(c, c) = 0.0;
+        const Row a = re.row(c), b = im.row(c);
+        re.row(c) = a * sr - b * si;
+        im.row(c) = a * si + b * sr;
+        const Row pivotRe = re.row(c), pivotIm = im.row(c);
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
-            const double fr = re[r][c], fi = im[r][c];
-            re[r][c] = 0.0, im[r][c] = 0.0;  // the unit vector's zero there
-            for (int j = 0; j < 6; ++j) {
-                const double a = re[c][j], b = im[c][j];
-                re[r][j] -= fr * a - fi * b;
-                im[r][j] -= fr * b + fi * a;
-            }
+            const double fr = re(r, c), fi = im(r, c);
+            re(r, c) = 0.0, im(r, c) = 0.0;  // the unit vector's zero there
+            re.row(r) -= fr * pivotRe - fi * pivotIm;
+            im.row(r) -= fr * pivotIm + fi * pivotRe;
         }
     }
     for (int c = 5; c >= 0; --c)
-        if (swappedWith[c] != c)
-            for (int r = 0; r < 6; ++r) std::swap(re[r][c], re[r][swappedWith[c]]), std::swap(im[r][c], im[r][swappedWith[c]]);
-    SplitComplexBlock X;
-    for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) X.re(r, c) = re[r][c], X.im(r, c) = im[r][c];
-    return X;
+        if (swappedWith[c] != c) re.col(c).swap(re.col(swappedWith[c])), im.col(c).swap(im.col(swappedWith[c]));
+    return {re, im};
 }
 
 void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2) {
