@@ -86,11 +86,15 @@ void NewtonSystem::factor(const BlockJacobian& J, double c1, double c2) {
     if (inPlane_) return inPlaneSystem_.factor(J, c1, c2);
     n_ = static_cast<int>(J.diag.size());
     c1_ = c1;
-    copyStiffness(J, aLower_, aDiag_, aUpper_);
     BlockLu<double> lu;
     lu.factor(J, c1, c2);
     sUpper_.swap(lu.sUpper), eliminator_.swap(lu.eliminator), pivotInverses_.swap(lu.pivotInverses);
     work_.resize(n_);
+}
+
+void NewtonSystem::factorFirstOrder(const BlockJacobian& J, double gamma) {
+    factor(J, gamma, gamma * gamma);
+    if (!inPlane_) copyStiffness(J, aLower_, aDiag_, aUpper_);
 }
 
 void NewtonSystem::solveBlocks(std::vector<Vec6>& x) const {
@@ -130,13 +134,17 @@ void ComplexNewtonSystem::factor(const BlockJacobian& J, std::complex<double> c1
     if (inPlane_) return inPlaneSystem_.factor(J, c1, c2);
     n_ = static_cast<int>(J.diag.size());
     gamma_ = c1;
-    copyStiffness(J, aLower_, aDiag_, aUpper_);
     // split_complex_block_lu.hpp: the complex LU on real and imaginary parts apart
     SplitComplexBlockLu lu;
     lu.sUpper.swap(sUpper_), lu.eliminator.swap(eliminator_), lu.pivotInverses.swap(pivotInverses_);  // reuse storage
     lu.factor(J, c1, c2);
     sUpper_.swap(lu.sUpper), eliminator_.swap(lu.eliminator), pivotInverses_.swap(lu.pivotInverses);
     workRe_.resize(n_), workIm_.resize(n_);
+}
+
+void ComplexNewtonSystem::factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma) {
+    factor(J, gamma, gamma * gamma);
+    if (!inPlane_) copyStiffness(J, aLower_, aDiag_, aUpper_);
 }
 
 void ComplexNewtonSystem::solveBlocks(std::vector<Vec6>& xr, std::vector<Vec6>& xi) const {

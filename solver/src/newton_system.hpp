@@ -32,8 +32,9 @@ public:
 
     /// Factors S = I − c1 D − c2 A for the Jacobian blocks `J` of Model::stateJacobian.
     void factor(const BlockJacobian& J, double c1, double c2);
-    /// Factors I − γJ (first-order form): S with c1 = γ, c2 = γ².
-    void factorFirstOrder(const BlockJacobian& J, double gamma) { factor(J, gamma, gamma * gamma); }
+    /// Factors I − γJ (first-order form): S with c1 = γ, c2 = γ², and keeps A for solveFirstOrder
+    /// (factor alone does not: the reduced solves, all the collocation methods use, need only S).
+    void factorFirstOrder(const BlockJacobian& J, double gamma);
     /// Solves (I − γJ) x = b in place (b: 12n, interleaved state order), after factorFirstOrder.
     void solveFirstOrder(double* b) const;
     /// Solves S x = r in place (r: 6n, q̈ order).
@@ -62,7 +63,8 @@ public:
 
     /// Factors S = I − c1 D − c2 A.
     void factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2);
-    void factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma) { factor(J, gamma, gamma * gamma); }
+    /// As NewtonSystem::factorFirstOrder.
+    void factorFirstOrder(const BlockJacobian& J, std::complex<double> gamma);
     /// Solves (I − γJ)(x + iy) = b + ic in place: `re` holds b, then x; `im` holds c, then y
     /// (12n each, interleaved state order), after factorFirstOrder.
     void solveFirstOrder(double* re, double* im) const;
