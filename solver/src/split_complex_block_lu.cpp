@@ -7,20 +7,35 @@ namespace {
 
 using Block6 = Eigen::Matrix<double, 6, 6>;
 
+// out (op)= a b for 6×6 blocks, column by column: each b(k, j) broadcast once for the three
+// packets of a's column k (Eigen's lazy product broadcasts it for each packet: ~15 % more
+// instructions); the same sums in the same order, so the same numbers
+enum class Into { assign, add, subtract };
+template <Into op>
+void product(const Block6& a, const Block6& b, Block6& out) {
+    for (int j = 0; j < 6; ++j) {
+        Eigen::Matrix<double, 6, 1> sum = a.col(0) * b(0, j);
+        for (int k = 1; k < 6; ++k) sum += a.col(k) * b(k, j);
+        if constexpr (op == Into::assign) out.col(j) = sum;
+        if constexpr (op == Into::add) out.col(j) += sum;
+        if constexpr (op == Into::subtract) out.col(j) -= sum;
+    }
+}
+
 // (a + ib)(c + id) into out (out must not alias the factors)
 void multiply(const SplitComplexBlock& x, const SplitComplexBlock& y, SplitComplexBlock& out) {
-    out.re.noalias() = x.re * y.re;
-    out.re.noalias() -= x.im * y.im;
-    out.im.noalias() = x.re * y.im;
-    out.im.noalias() += x.im * y.re;
+    product<Into::assign>(x.re, y.re, out.re);
+    product<Into::subtract>(x.im, y.im, out.re);
+    product<Into::assign>(x.re, y.im, out.im);
+    product<Into::add>(x.im, y.re, out.im);
 }
 
 // x −= y z
 void subtractProduct(SplitComplexBlock& x, const SplitComplexBlock& y, const SplitComplexBlock& z) {
-    x.re.noalias() -= y.re * z.re;
-    x.re.noalias() += y.im * z.im;
-    x.im.noalias() -= y.re * z.im;
-    x.im.noalias() -= y.im * z.re;
+    product<Into::subtract>(y.re, z.re, x.re);
+    product<Into::add>(y.im, z.im, x.re);
+    product<Into::subtract>(y.re, z.im, x.im);
+    product<Into::subtract>(y.im, z.re, x.im);
 }
 
 }  // namespace
