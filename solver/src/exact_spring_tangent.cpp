@@ -13,6 +13,25 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Mat6x12 = Eigen::Matrix<double, 6, 12>;
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+// Bᵀ diag(w) Bq, by columns as vectors (Eigen's lazy product took a dot product per coefficient:
+// ~2k instructions an SDE), in the dot products' order (t0 + (t2 + t4)) + (t1 + (t3 + t5)),
+// t_k = (B_ki w_k) Bq_kj, so the values are the same to the bit. The columns of translations
+// (δx_l, δx_p) have no θ rows in Bq: t3..t5 are zeros there, and drop out.
+Mat12 weightedGram(const Mat6x12& B, const Eigen::Matrix<double, 6, 1>& w, const Mat6x12& Bq) {
+    const Eigen::Matrix<double, 12, 6> W = B.transpose() * w.asDiagonal();
+    Mat12 K;
+    for (int j = 0; j < 12; ++j) {
+        auto t = [&](int k) { return W.col(k) * Bq(k, j); };
+        const bool rotation = (j / 3) % 2 == 1;  // columns 3..5 (δ_l) and 9..11 (δ_p)
+        if (rotation)
+            K.col(j) = (t(0) + (t(2) + t(4))) + (t(1) + (t(3) + t(5)));
+        else
+            K.col(j) = (t(0) + t(2)) + t(1);
+    }
+    return K;
+}
 
 }  // namespace
 
@@ -82,9 +101,9 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
                 }
             }
         };
-        scatter((B.transpose() * stiffness.asDiagonal()).lazyProduct(Bq), 0);
+        scatter(weightedGram(B, stiffness, Bq), 0);
         // an SDE without dampers (the usual case) adds no velocity tangent
-        if (!damping.isZero(0.0)) scatter((B.transpose() * damping.asDiagonal()).lazyProduct(Bq), 6);
+        if (!damping.isZero(0.0)) scatter(weightedGram(B, damping, Bq), 6);
     }
 }
 
