@@ -269,10 +269,14 @@ private:
         factor(h);
     }
 
-    // the kept J − T with T at this step's predicted middle stage
+    // the kept J − T with T at this step's predicted middle stage. T lies in the q̈ rows (the
+    // bottom half of every block), so only those are copied: the kinematic rows of jacobian_ are
+    // soft_'s already (a whole copy moved 200 kB per turn at n = 60: 3 % of WII's exact run)
     void turnJacobian(double h) {
         interleavePredictedStage(h);
-        jacobian_ = soft_;
+        for (auto part : {&BlockJacobian::lower, &BlockJacobian::diag, &BlockJacobian::upper})
+            for (size_t k = 0; k < (soft_.*part).size(); ++k)
+                (jacobian_.*part)[k].bottomRows<6>() = (soft_.*part)[k].bottomRows<6>();
         addExactSpringTangent(model_, state_.data(), 1.0, jacobian_);
         factor(h);
         turnedNow_ = true;
