@@ -362,10 +362,10 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
 }
 
 Energies Model::exactEnergies(double t, const double* y) const {
-    // per RFE its pose and angular velocity only: an output sample needs no J⁻¹, J̇; the RFEs one
-    // after the other, each SDE between the last and this one; of the base's motion Ω and the
-    // origin's velocity alone (frameMotion's expressions). With the rotation-vector measure the
-    // rotations as unit quaternions (unit_quaternion.hpp: no 3 × 3 matrix formed or multiplied)
+    // per RFE its rotation as a unit quaternion and its angular velocity only (unit_quaternion.hpp:
+    // one sincos of |φ|/2, no 3 × 3 matrix; an output sample needs no J⁻¹, J̇); the RFEs one after
+    // the other, each SDE between the last and this one; of the base's motion Ω and the origin's
+    // velocity alone (frameMotion's expressions)
     const BasePose b = basePose(t);
     const Mat3 R0 = b.A0.topLeftCorner<3, 3>(), Rd = b.A0dot.topLeftCorner<3, 3>();
     const Vec3 omega = vee(R0.transpose() * Rd);
@@ -379,35 +379,17 @@ Energies Model::exactEnergies(double t, const double* y) const {
         e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
     };
     kinetic(div_.elements[0], Vec3::Zero(), Vec3::Zero(), omega, Vec3::Zero());  // RFE 0 is the clamp
-    if (def_.sdeRotation == SdeRotation::RotationVector) {
-        UnitQuaternion last;  // the last RFE's rotation and place
-        Vec3 lastU = Vec3::Zero();
-        for (int i = 1; i <= div_.n; ++i) {
-            const double* q = y + 12 * (i - 1);
-            const QuaternionAndRate now = quaternionAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
-            const Vec3 u(q[0], q[1], q[2]);
-            kinetic(div_.elements[i], u, Vec3(q[6], q[7], q[8]), rotateBack(now.q, omega), now.omega);
-            // θ = log(R_lᵀR_p), d = R_lᵀ(u_p − u_l + (R_p − I)η_p − (R_l − I)η_l), as exact_sde.cpp has them
-            const SpringDampingElement& sde = div_.springs[i - 1];
-            const Vec3 theta = vectorOfQuaternion(relativeQuaternion(last, now.q));
-            const Vec3 d = rotateBack(last, u - lastU + turnTimes(now.q, Vec3(sde.etaP[0], sde.etaP[1], sde.etaP[2])) -
-                                                turnTimes(last, Vec3(sde.etaL[0], sde.etaL[1], sde.etaL[2])));
-            for (int j = 0; j < 3; ++j) e.elastic += 0.5 * (sde.k[j] * theta[j] * theta[j] + sde.c[j] * d[j] * d[j]);
-            last = now.q;
-            lastU = u;
-        }
-        return e;
-    }
-    ElementPose pose[2];  // the last RFE's and this one's; RFE 0 is the clamp
+    UnitQuaternion last;  // the last RFE's rotation and place
+    Vec3 lastU = Vec3::Zero();
     for (int i = 1; i <= div_.n; ++i) {
         const double* q = y + 12 * (i - 1);
-        const TurnAndRate tr = turnAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
-        ElementPose& now = pose[i % 2];
-        now.turn = tr.turn;
-        now.R = Mat3::Identity() + tr.turn;
-        now.u = Vec3(q[0], q[1], q[2]);
-        kinetic(div_.elements[i], now.u, Vec3(q[6], q[7], q[8]), now.R.transpose() * omega, tr.omega);
-        e.elastic += exactSdeEnergy(div_.springs[i - 1], pose[(i - 1) % 2], now, def_.sdeRotation);
+        const QuaternionAndRate now = quaternionAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
+        const Vec3 u(q[0], q[1], q[2]);
+        kinetic(div_.elements[i], u, Vec3(q[6], q[7], q[8]), rotateBack(now.q, omega), now.omega);
+        const SpringDampingElement& sde = div_.springs[i - 1];
+        e.elastic += exactSdeEnergy(sde, exactSdeDeformation(sde, last, lastU, now.q, u, def_.sdeRotation));
+        last = now.q;
+        lastU = u;
     }
     return e;
 }

@@ -56,10 +56,7 @@ ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const E
 }
 
 double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p, SdeRotation measure) {
-    const Kinematics k = kinematics(sde, l, p, measure);
-    double e = 0.0;
-    for (int j = 0; j < 3; ++j) e += 0.5 * (sde.k[j] * k.theta[j] * k.theta[j] + sde.c[j] * k.d[j] * k.d[j]);
-    return e;
+    return exactSdeEnergy(sde, exactSdeDeformation(sde, l, p, measure));
 }
 
 ExactSdeWrenches exactSdeWrenches(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,

@@ -16,6 +16,8 @@
 
 #include "rfem/link.hpp"
 #include "rfem/model.hpp"
+#include "rotation_vector.hpp"
+#include "unit_quaternion.hpp"
 
 namespace rfem {
 
@@ -48,7 +50,30 @@ struct ExactSdeDeformation {
 ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
                                         SdeRotation measure);
 
-/// Strain energy ½ Σ k_j θ_j² + ½ Σ c_j d_j² [J].
+/// θ and d of one SDE from its RFEs' rotations as unit quaternions and their centre
+/// displacements u_l, u_p: exactSdeDeformation within rounding, for the output samples'
+/// energies (no 3 × 3 matrix but the Euler angles' Q). Inline: once per SDE and sample.
+inline ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const UnitQuaternion& l,
+                                               const Eigen::Vector3d& ul, const UnitQuaternion& p,
+                                               const Eigen::Vector3d& up, SdeRotation measure) {
+    const UnitQuaternion Q = relativeQuaternion(l, p);
+    const Eigen::Vector3d etaP = vec(sde.etaP), du = up - ul;
+    ExactSdeDeformation k;
+    k.theta = measure == SdeRotation::EulerXyz ? eulerXyzAngles(rotationOf(Q)) : vectorOfQuaternion(Q);
+    // d = R_lᵀ(Δu + (R_p − I)η_p − (R_l − I)η_l) = Δu + (R_lᵀ − I)(Δu + η_l − η_p) + (Q − I)η_p
+    // (R_lᵀR_p = Q): two rotations of a vector, not three; all three terms small with the turns
+    k.d = du + turnBackTimes(l, du + vec(sde.etaL) - etaP) + turnTimes(Q, etaP);
+    return k;
+}
+
+/// Strain energy ½ Σ k_j θ_j² + ½ Σ c_j d_j² [J] of deformation `def`.
+inline double exactSdeEnergy(const SpringDampingElement& sde, const ExactSdeDeformation& def) {
+    double e = 0.0;
+    for (int j = 0; j < 3; ++j) e += 0.5 * (sde.k[j] * def.theta[j] * def.theta[j] + sde.c[j] * def.d[j] * def.d[j]);
+    return e;
+}
+
+/// The same of the SDE between poses l and p.
 double exactSdeEnergy(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p, SdeRotation measure);
 
 /// What an SDE exerts on one RFE: force in {r} axes [N], torque in the RFE's own axes [N m]

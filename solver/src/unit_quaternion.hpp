@@ -34,11 +34,25 @@ inline Eigen::Vector3d turnTimes(const UnitQuaternion& q, const Eigen::Vector3d&
     return 2.0 * (q.w * c + q.v.cross(c));
 }
 
-/// Rᵀ x of R = R(q).
-inline Eigen::Vector3d rotateBack(const UnitQuaternion& q, const Eigen::Vector3d& x) {
+/// (Rᵀ − I) x of R = R(q), without the identity.
+inline Eigen::Vector3d turnBackTimes(const UnitQuaternion& q, const Eigen::Vector3d& x) {
     // Rᵀ = R(conj q)
     const Eigen::Vector3d c = q.v.cross(x);
-    return x + 2.0 * (q.v.cross(c) - q.w * c);
+    return 2.0 * (q.v.cross(c) - q.w * c);
+}
+
+/// Rᵀ x of R = R(q).
+inline Eigen::Vector3d rotateBack(const UnitQuaternion& q, const Eigen::Vector3d& x) { return x + turnBackTimes(q, x); }
+
+/// R(q) as a matrix, I + 2w[v]× + 2[v]×²: its small off-diagonal entries keep their digits.
+inline Eigen::Matrix3d rotationOf(const UnitQuaternion& q) {
+    const Eigen::Vector3d& v = q.v;
+    const Eigen::Vector3d wv = q.w * v;
+    Eigen::Matrix3d R;
+    R << 1.0 - 2.0 * (v[1] * v[1] + v[2] * v[2]), 2.0 * (v[0] * v[1] - wv[2]), 2.0 * (v[0] * v[2] + wv[1]),
+        2.0 * (v[0] * v[1] + wv[2]), 1.0 - 2.0 * (v[0] * v[0] + v[2] * v[2]), 2.0 * (v[1] * v[2] - wv[0]),
+        2.0 * (v[0] * v[2] - wv[1]), 2.0 * (v[1] * v[2] + wv[0]), 1.0 - 2.0 * (v[0] * v[0] + v[1] * v[1]);
+    return R;
 }
 
 /// The rotation vector θ of q, |θ| ≤ π (q and −q are the same rotation); below |θ| ≈ 0.1 by the
