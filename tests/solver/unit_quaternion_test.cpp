@@ -1,8 +1,10 @@
 // The unit quaternions of the exact variant's output energies against Eigen's angle-axis
 // rotations and difference quotients of the exponential map, and the exact energies they give
-// against the same energies from rotation matrices (angle-axis, the SDE's matrix measure).
+// against the same energies from rotation matrices (angle-axis, each SDE measure's own formula).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -69,11 +71,26 @@ TEST(UnitQuaternion, VectorOfQuaternionInvertsItKeepingTheDigitsOfSmallRotations
     }
 }
 
-TEST(UnitQuaternion, ExactEnergiesAreThoseOfTheRotationMatricesOnTheMovingBase) {
-    // a random large state of WII's exact model while the base spins up: the kinetic energy of
-    // each RFE from angle-axis matrices and ω by difference quotients, the strain energy from the
-    // SDEs' matrix measure (exact_sde.hpp)
+// θ of the relative rotation Q = R_lᵀR_p by each measure, from the matrix alone: the angle-axis
+// of Eigen, or X-Y-Z angles from Q's entries (Q = Rx(θ1)Ry(θ2)Rz(θ3): Q02 = sin θ2, row 0's
+// others cos θ2 (cos θ3, −sin θ3), −Q12/Q22 = tan θ1, −Q01/Q00 = tan θ3 within |θ2| < π/2)
+Eigen::Vector3d sdeRotationOfMatrix(const Eigen::Matrix3d& Q, SdeRotation measure) {
+    if (measure == SdeRotation::EulerXyz)
+        return {std::atan2(-Q(1, 2), Q(2, 2)), std::atan2(Q(0, 2), std::hypot(Q(0, 0), Q(0, 1))),
+                std::atan2(-Q(0, 1), Q(0, 0))};
+    const Eigen::AngleAxisd aa(Q);
+    return aa.angle() * aa.axis();
+}
+
+class ExactEnergiesOfMatrices : public ::testing::TestWithParam<SdeRotation> {};
+
+TEST_P(ExactEnergiesOfMatrices, AreThoseOfTheSamplesOnTheMovingBase) {
+    // a random large state of WII's exact model while the base spins up (relative rotations of
+    // neighbours up to ~1.5 rad): the kinetic energy of each RFE from angle-axis matrices and ω
+    // by difference quotients, the strain energy from Q = R_lᵀR_p and the SDE points' places
+    // x + Rη by the measure's own formula (neither unit quaternions nor exact_sde.hpp)
     Scene scene = loadScene(test::scenePath("spinup.toml"), {"model.variant=\"exact\""});
+    scene.model.sdeRotation = GetParam();
     const Model model(scene.model);
     const LinkDivision& div = model.division();
     const int n = model.rfeCount();
@@ -81,7 +98,7 @@ TEST(UnitQuaternion, ExactEnergiesAreThoseOfTheRotationMatricesOnTheMovingBase) 
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     Eigen::VectorXd y(model.stateSize());
     for (int i = 0; i < n; ++i)
-        for (int j = 0; j < 12; ++j) y[12 * i + j] = u(rng) * (j < 3 ? 0.01 : j < 6 ? 0.5 : 1.0);
+        for (int j = 0; j < 12; ++j) y[12 * i + j] = u(rng) * (j < 3 ? 0.01 : j < 6 ? 1.5 : 1.0);
     const double t = 7.0;
     const BasePose base = model.basePose(t);
     const Eigen::Matrix3d R0 = base.A0.topLeftCorner<3, 3>();
@@ -89,8 +106,9 @@ TEST(UnitQuaternion, ExactEnergiesAreThoseOfTheRotationMatricesOnTheMovingBase) 
     const Eigen::Vector3d Omega(W0(2, 1), W0(0, 2), W0(1, 0));
     const Eigen::Vector3d vO = R0.transpose() * base.A0dot.topRightCorner<3, 1>();
     ASSERT_GT(Omega.norm(), 0.1);
-    double kinetic = 0.0, elastic = 0.0;
-    ElementPose last;
+    double kinetic = 0.0, elastic = 0.0, largest = 0.0;
+    Eigen::Matrix3d lastR = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d lastX(0.0, 0.0, div.elements[0].x3c);
     for (int i = 0; i <= n; ++i) {
         const RigidElement& el = div.elements[i];
         const Eigen::Vector3d inertia(el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2);
@@ -105,17 +123,26 @@ TEST(UnitQuaternion, ExactEnergiesAreThoseOfTheRotationMatricesOnTheMovingBase) 
             w = Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0));
             x += Eigen::Vector3d(q[0], q[1], q[2]);
             v = Eigen::Vector3d(q[6], q[7], q[8]);
-            const ElementPose now = elementPose(R, Eigen::Vector3d(q[0], q[1], q[2]));
-            elastic += exactSdeEnergy(div.springs[i - 1], last, now, SdeRotation::RotationVector);
-            last = now;
+            const SpringDampingElement& sde = div.springs[i - 1];
+            const Eigen::Vector3d theta = sdeRotationOfMatrix(lastR.transpose() * R, GetParam());
+            const Eigen::Vector3d etaL(sde.etaL[0], sde.etaL[1], sde.etaL[2]), etaP(sde.etaP[0], sde.etaP[1], sde.etaP[2]);
+            const Eigen::Vector3d d = lastR.transpose() * ((x + R * etaP) - (lastX + lastR * etaL));
+            for (int j = 0; j < 3; ++j) elastic += 0.5 * (sde.k[j] * theta[j] * theta[j] + sde.c[j] * d[j] * d[j]);
+            largest = std::max(largest, theta.norm());
         }
         const Eigen::Vector3d a = R.transpose() * Omega + w;
         kinetic += 0.5 * el.m * (vO + Omega.cross(x) + v).squaredNorm() + 0.5 * a.dot(inertia.cwiseProduct(a));
+        lastR = R;
+        lastX = x;
     }
+    ASSERT_GT(largest, 1.0);  // relative rotations far from the small-angle range
     const Energies e = model.energies(t, y.data());
     EXPECT_NEAR(e.kinetic, kinetic, 1e-9 * kinetic);
     EXPECT_NEAR(e.elastic, elastic, 1e-10 * elastic);
 }
+
+INSTANTIATE_TEST_SUITE_P(Measures, ExactEnergiesOfMatrices,
+                         ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz), test::measureName);
 
 }  // namespace
 }  // namespace rfem
