@@ -361,35 +361,121 @@ TipDisplacement Model::exactTipDisplacement(const double* q) const {
     return tip;
 }
 
+namespace {
+
+// What the kinetic energy needs of one RFE (or two in lanes): m, x3c and the principal inertia
+template <class T>
+struct ElementMassOf {
+    T m, x3c;
+    Vec3Of<T> inertia;
+};
+ElementMassOf<double> elementMass(const RigidElement& el) { return {el.m, el.x3c, principalInertia(el)}; }
+ElementMassOf<Eigen::Array2d> elementMass(const RigidElement& a, const RigidElement& b) {
+    Lanes3 inertia;
+    inertia.row(0) = principalInertia(a).transpose();
+    inertia.row(1) = principalInertia(b).transpose();
+    return {{a.m, b.m}, {a.x3c, b.x3c}, inertia};
+}
+
+// The base's motion in {r} axes, in every lane: Ω, the origin's velocity and e3 (x = u + x3c e3)
+template <class T>
+struct SampleFrameOf {
+    Vec3Of<T> omega, velocity, axis3;
+};
+Vec3 lanesOf(const Vec3& v, double) { return v; }
+Lanes3 lanesOf(const Vec3& v, const Eigen::Array2d&) { return v.transpose().replicate<2, 1>(); }
+template <class T>
+inline SampleFrameOf<T> sampleFrame(const Vec3& omega, const Vec3& velocity) {
+    return {lanesOf(omega, T()), lanesOf(velocity, T()), lanesOf(Vec3::UnitZ(), T())};
+}
+
+// RFE i's kinetic energy ½ m |v_abs|² + ½ aᵀ I a (a = RᵀΩ + w) and SDE i's strain energy, RFE
+// i − 1 at rotation `last` and place `lastU`: of one RFE or of two side by side (lanes)
+template <class T>
+inline void rfeEnergies(const SampleFrameOf<T>& frame, const ElementMassOf<T>& el, const SdeConstantsOf<T>& sde,
+                        SdeRotation measure, const QuaternionAndRateOf<T>& now, const Vec3Of<T>& u, const Vec3Of<T>& v,
+                        const UnitQuaternionOf<T>& last, const Vec3Of<T>& lastU, T& kinetic, T& elastic) {
+    const Vec3Of<T> x = u + scaled(el.x3c, frame.axis3);
+    const Vec3Of<T> vAbs = frame.velocity + cross(frame.omega, x) + v;  // in {0}, {r} axes
+    const Vec3Of<T> a = rotateBack(now.q, frame.omega) + now.omega;
+    T spin = filled<T>(0.0);
+    for (int j = 0; j < 3; ++j) spin += component(el.inertia, j) * component(a, j) * component(a, j);
+    kinetic += 0.5 * el.m * dot(vAbs, vAbs) + 0.5 * spin;
+    elastic += exactSdeEnergy(sde, exactSdeDeformation(sde, last, lastU, now.q, u, measure));
+}
+
+// RFEs i, i + 1's masses and SDEs i, i + 1's constants in lanes, for i = 1, 3, 5, …: per model
+// and thread, formed when the model changes (packing them per sample cost a tenth of it)
+struct PairConstants {
+    ElementMassOf<Eigen::Array2d> mass;
+    SdeConstantsOf<Eigen::Array2d> sde;
+};
+
+const std::vector<PairConstants>& pairConstants(std::uint64_t model, const LinkDivision& div) {
+    thread_local std::uint64_t of = 0;  // 0: none yet (models count from 1)
+    thread_local std::vector<PairConstants> pairs;
+    if (of != model || pairs.size() != static_cast<size_t>(div.n / 2)) {
+        pairs.clear();
+        for (int i = 1; i + 1 <= div.n; i += 2)
+            pairs.push_back({elementMass(div.elements[i], div.elements[i + 1]), sdeConstants(div.springs[i - 1], div.springs[i])});
+        of = model;
+    }
+    return pairs;
+}
+
+// two RFEs' entries j, j + 1, j + 2 of state (12 per RFE) q in lanes
+Lanes3 lanesAt(const double* q, int j) {
+    Lanes3 out;
+    out << q[j], q[j + 1], q[j + 2], q[12 + j], q[13 + j], q[14 + j];
+    return out;
+}
+
+}  // namespace
+
 Energies Model::exactEnergies(double t, const double* y) const {
     // per RFE its rotation as a unit quaternion and its angular velocity only (unit_quaternion.hpp:
-    // one sincos of |φ|/2, no 3 × 3 matrix; an output sample needs no J⁻¹, J̇); the RFEs one after
-    // the other, each SDE between the last and this one; of the base's motion Ω and the origin's
-    // velocity alone (frameMotion's expressions)
+    // one sincos of |φ|/2, no 3 × 3 matrix; an output sample needs no J⁻¹, J̇); each SDE between
+    // the last RFE and this one; of the base's motion Ω and the origin's velocity alone
+    // (frameMotion's expressions). The RFEs two at a time in SSE lanes, an odd count's last alone.
     const BasePose b = basePose(t);
     const Mat3 R0 = b.A0.topLeftCorner<3, 3>(), Rd = b.A0dot.topLeftCorner<3, 3>();
     const Vec3 omega = vee(R0.transpose() * Rd);
     const Vec3 velocity = R0.transpose() * b.A0dot.topRightCorner<3, 1>();
+    const SdeRotation measure = def_.sdeRotation;
     Energies e;
-    // ½ m |v_abs|² + ½ aᵀ I a with a = Rᵀ Ω + w, given RᵀΩ
-    auto kinetic = [&](const RigidElement& el, const Vec3& u, const Vec3& v, const Vec3& omegaBody, const Vec3& w) {
-        const Vec3 x = u + Vec3(0.0, 0.0, el.x3c);
-        const Vec3 vAbs = velocity + omega.cross(x) + v;  // in {0}, {r} axes
-        const Vec3 a = omegaBody + w;
-        e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * a.dot(principalInertia(el).cwiseProduct(a));
-    };
-    kinetic(div_.elements[0], Vec3::Zero(), Vec3::Zero(), omega, Vec3::Zero());  // RFE 0 is the clamp
+    {  // RFE 0, the clamp: at rest in {r}
+        const RigidElement& el = div_.elements[0];
+        const Vec3 vAbs = velocity + omega.cross(Vec3(0.0, 0.0, el.x3c));
+        e.kinetic += 0.5 * el.m * vAbs.squaredNorm() + 0.5 * omega.dot(principalInertia(el).cwiseProduct(omega));
+    }
+    const SampleFrameOf<Eigen::Array2d> lanes = sampleFrame<Eigen::Array2d>(omega, velocity);
+    Eigen::Array2d kinetic = Eigen::Array2d::Zero(), elastic = Eigen::Array2d::Zero();
     UnitQuaternion last;  // the last RFE's rotation and place
     Vec3 lastU = Vec3::Zero();
-    for (int i = 1; i <= div_.n; ++i) {
+    const std::vector<PairConstants>& pairs = pairConstants(instance_, div_);
+    int i = 1;
+    for (; i + 1 <= div_.n; i += 2) {  // RFEs i, i + 1 in lanes 0, 1
+        const double* q = y + 12 * (i - 1);
+        const QuaternionAndRateOf<Eigen::Array2d> now = quaternionAndRate(lanesAt(q, 3), lanesAt(q, 9));
+        const Lanes3 u = lanesAt(q, 0);
+        // lane 1's last RFE is lane 0's
+        UnitQuaternionLanes lasts;
+        lasts.w << last.w, now.q.w[0];
+        lasts.v << last.v.transpose(), now.q.v.row(0);
+        Lanes3 lastUs;
+        lastUs << lastU.transpose(), u.row(0);
+        const PairConstants& pair = pairs[i / 2];
+        rfeEnergies(lanes, pair.mass, pair.sde, measure, now, u, lanesAt(q, 6), lasts, lastUs, kinetic, elastic);
+        last = lane(now.q, 1);
+        lastU = u.row(1).transpose();
+    }
+    e.kinetic += kinetic.sum();
+    e.elastic += elastic.sum();
+    if (i == div_.n) {  // an odd count's last RFE
         const double* q = y + 12 * (i - 1);
         const QuaternionAndRate now = quaternionAndRate(Vec3(q[3], q[4], q[5]), Vec3(q[9], q[10], q[11]));
-        const Vec3 u(q[0], q[1], q[2]);
-        kinetic(div_.elements[i], u, Vec3(q[6], q[7], q[8]), rotateBack(now.q, omega), now.omega);
-        const SpringDampingElement& sde = div_.springs[i - 1];
-        e.elastic += exactSdeEnergy(sde, exactSdeDeformation(sde, last, lastU, now.q, u, def_.sdeRotation));
-        last = now.q;
-        lastU = u;
+        rfeEnergies(sampleFrame<double>(omega, velocity), elementMass(div_.elements[i]), sdeConstants(div_.springs[i - 1]),
+                    measure, now, Vec3(q[0], q[1], q[2]), Vec3(q[6], q[7], q[8]), last, lastU, e.kinetic, e.elastic);
     }
     return e;
 }

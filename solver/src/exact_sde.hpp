@@ -42,35 +42,73 @@ struct ElementVelocity {
     Eigen::Vector3d w = Eigen::Vector3d::Zero();
 };
 
-/// θ [rad] and d [m] of one SDE.
-struct ExactSdeDeformation {
-    Eigen::Vector3d theta = Eigen::Vector3d::Zero();
-    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+/// θ [rad] and d [m] of one SDE (or of two, in lanes: unit_quaternion.hpp).
+template <class T>
+struct ExactSdeDeformationOf {
+    Vec3Of<T> theta = Vec3Of<T>::Zero();
+    Vec3Of<T> d = Vec3Of<T>::Zero();
 };
+using ExactSdeDeformation = ExactSdeDeformationOf<double>;
 ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const ElementPose& l, const ElementPose& p,
                                         SdeRotation measure);
 
-/// θ and d of one SDE from its RFEs' rotations as unit quaternions and their centre
+/// An SDE's arms η_l, η_p and stiffnesses k, c as vectors: of one SDE, or of two in lanes.
+template <class T>
+struct SdeConstantsOf {
+    Vec3Of<T> etaL, etaP, k, c;
+};
+inline SdeConstantsOf<double> sdeConstants(const SpringDampingElement& s) {
+    return {vec(s.etaL), vec(s.etaP), vec(s.k), vec(s.c)};
+}
+inline SdeConstantsOf<Eigen::Array2d> sdeConstants(const SpringDampingElement& a, const SpringDampingElement& b) {
+    auto lanes = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+        Lanes3 out;
+        out << x[0], x[1], x[2], y[0], y[1], y[2];
+        return out;
+    };
+    return {lanes(a.etaL, b.etaL), lanes(a.etaP, b.etaP), lanes(a.k, b.k), lanes(a.c, b.c)};
+}
+
+/// θ of relative rotation Q by the measure (the Euler angles lane by lane, from Q's matrix).
+inline Eigen::Vector3d sdeRotationOf(const UnitQuaternion& Q, SdeRotation measure) {
+    return measure == SdeRotation::EulerXyz ? eulerXyzAngles(rotationOf(Q)) : vectorOfQuaternion(Q);
+}
+inline Lanes3 sdeRotationOf(const UnitQuaternionLanes& Q, SdeRotation measure) {
+    if (measure != SdeRotation::EulerXyz) return vectorOfQuaternion(Q);
+    Lanes3 theta;
+    for (int j = 0; j < 2; ++j) theta.row(j) = sdeRotationOf(lane(Q, j), measure).transpose();
+    return theta;
+}
+
+/// θ and d of one SDE (or two) from its RFEs' rotations as unit quaternions and their centre
 /// displacements u_l, u_p: exactSdeDeformation within rounding, for the output samples'
 /// energies (no 3 × 3 matrix but the Euler angles' Q). Inline: once per SDE and sample.
-inline ExactSdeDeformation exactSdeDeformation(const SpringDampingElement& sde, const UnitQuaternion& l,
-                                               const Eigen::Vector3d& ul, const UnitQuaternion& p,
-                                               const Eigen::Vector3d& up, SdeRotation measure) {
-    const UnitQuaternion Q = relativeQuaternion(l, p);
-    const Eigen::Vector3d etaP = vec(sde.etaP), du = up - ul;
-    ExactSdeDeformation k;
-    k.theta = measure == SdeRotation::EulerXyz ? eulerXyzAngles(rotationOf(Q)) : vectorOfQuaternion(Q);
+template <class T>
+inline ExactSdeDeformationOf<T> exactSdeDeformation(const SdeConstantsOf<T>& sde, const UnitQuaternionOf<T>& l,
+                                             const Vec3Of<T>& ul, const UnitQuaternionOf<T>& p, const Vec3Of<T>& up,
+                                             SdeRotation measure) {
+    const UnitQuaternionOf<T> Q = relativeQuaternion(l, p);
+    const Vec3Of<T> du = up - ul;
+    ExactSdeDeformationOf<T> k;
+    k.theta = sdeRotationOf(Q, measure);
     // d = R_lᵀ(Δu + (R_p − I)η_p − (R_l − I)η_l) = Δu + (R_lᵀ − I)(Δu + η_l − η_p) + (Q − I)η_p
     // (R_lᵀR_p = Q): two rotations of a vector, not three; all three terms small with the turns
-    k.d = du + turnBackTimes(l, du + vec(sde.etaL) - etaP) + turnTimes(Q, etaP);
+    k.d = du + turnBackTimes(l, du + sde.etaL - sde.etaP) + turnTimes(Q, sde.etaP);
     return k;
 }
 
-/// Strain energy ½ Σ k_j θ_j² + ½ Σ c_j d_j² [J] of deformation `def`.
-inline double exactSdeEnergy(const SpringDampingElement& sde, const ExactSdeDeformation& def) {
-    double e = 0.0;
-    for (int j = 0; j < 3; ++j) e += 0.5 * (sde.k[j] * def.theta[j] * def.theta[j] + sde.c[j] * def.d[j] * def.d[j]);
+/// Strain energy ½ Σ k_j θ_j² + ½ Σ c_j d_j² [J] of deformation `def` (of one SDE or two).
+template <class T>
+inline T exactSdeEnergy(const SdeConstantsOf<T>& sde, const ExactSdeDeformationOf<T>& def) {
+    T e = filled<T>(0.0);
+    for (int j = 0; j < 3; ++j) {
+        const T theta = component(def.theta, j), d = component(def.d, j);
+        e += 0.5 * (component(sde.k, j) * theta * theta + component(sde.c, j) * d * d);
+    }
     return e;
+}
+inline double exactSdeEnergy(const SpringDampingElement& sde, const ExactSdeDeformation& def) {
+    return exactSdeEnergy(sdeConstants(sde), def);
 }
 
 /// The same of the SDE between poses l and p.
