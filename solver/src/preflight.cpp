@@ -13,16 +13,17 @@ constexpr double kProcessBytes = 2.6e6;
 
 // Peak resident bytes per RFE of a run: the model, the state and the driver's copies, and the
 // method's work vectors, Jacobian and factorisations. Measured (GNU time's maximum resident set,
-// n = 20 000 and 40 000 against n = 10, linear to 0.1 %); Cli.PreflightMemoryMatchesThePeakResidentSet
+// n = 20 000 and 40 000 against n = 10, linear to 0.1 %; the Newton systems' 864 B per RFE of
+// kept A blocks taken off newmark, twice off the collocation methods, since factor() keeps none); Cli.PreflightMemoryMatchesThePeakResidentSet
 // (tests/app/cli_test.cpp) measures them again at another n.
 double bytesPerRfe(const ModelDefinition& model, const SolverOptions& solver) {
     double bytes = 0.0;
     switch (solver.method) {
         case Method::Rk4: bytes = 1117; break;      // five stage vectors of 12n
         case Method::Dopri5: bytes = 2076; break;   // seven stages and the dense output
-        case Method::Newmark: bytes = 6447; break;  // block-tridiagonal Jacobian and its LU (6 × 6 blocks)
+        case Method::Newmark: bytes = 5583; break;  // block-tridiagonal Jacobian and its LU (6 × 6 blocks)
         case Method::Gauss6:
-        case Method::Radau5: bytes = 10431; break;  // Jacobian, real S and the split complex S with their LU, stages
+        case Method::Radau5: bytes = 8703; break;   // Jacobian, real S and the split complex S with their LU, stages
         case Method::CvodeBdf: bytes = 1506; break; // banded matrix of the structured solver
         case Method::ArkodeDirk: bytes = 2663; break;
         case Method::Modal: bytes = 1117; break;    // plus the dense eigen-decomposition, below
