@@ -149,16 +149,16 @@ private:
     double disk_, memory_;
 };
 
-// n = 10⁶ with gauss6: ~10.4 GB (10.43 kB per RFE), refused on an 8 GB machine, naming beam.n.
+// n = 10⁶ with gauss6: ~8.7 GB (8.70 kB per RFE), refused on an 8 GB machine, naming beam.n.
 TEST(PreflightLimits, MillionRfesNeedMoreMemoryThanASmallMachine) {
     const Scene s = loadScene(test::scenePath("spinup.toml"), {"beam.n=1000000"});
     const PreflightReport big = preflight(s.model, s.solver, s.time, {}, FakeMachine(1e12, 64e9));
-    EXPECT_NEAR(big.estimate.memoryBytes(), 10.4e9, 0.1e9);
+    EXPECT_NEAR(big.estimate.memoryBytes(), 8.7e9, 0.1e9);
     EXPECT_TRUE(big.refusals.empty());
     const PreflightReport small = preflight(s.model, s.solver, s.time, {}, FakeMachine(1e12, 8e9));
     ASSERT_EQ(small.refusals.size(), 1u);
     EXPECT_EQ(small.refusals[0].key, "beam.n");
-    EXPECT_NE(small.refusals[0].message.find("10.4 GB"), std::string::npos) << small.refusals[0].message;
+    EXPECT_NE(small.refusals[0].message.find("8.71 GB"), std::string::npos) << small.refusals[0].message;
     EXPECT_NE(small.refusals[0].message.find("8 GB"), std::string::npos) << small.refusals[0].message;
 }
 
