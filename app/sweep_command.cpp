@@ -192,6 +192,8 @@ int sweepCommand(const SweepCommandOptions& options) {
         sweep::SweepChartOptions chart;
         chart.metric = options.plot;
         chart.title = options.scenePath + ": " + options.plot + " over " + std::to_string(study.size()) + " points";
+        const bool empty = sweep::pointsWithValues(plan, table, options.plot) == 0;
+        if (empty) chart.title += ", none of which has a value (see the warning)";
         // a duration varied alone: whole periods of the link's first mode, where the residual
         // vibration of a rest-to-rest maneuver is least
         const std::string& key = plan.axes[0].key;
@@ -212,6 +214,15 @@ int sweepCommand(const SweepCommandOptions& options) {
             return fail(4, std::string("cannot draw ") + pngPath + ": " + e.what());
         }
         if (!options.quiet) std::printf("wrote     %s\n", pngPath.c_str());
+        if (empty) {
+            // the residuals are taken after the joints come to rest: a run that ends before has none
+            const bool residual = options.plot.rfind("residual_", 0) == 0;
+            std::fflush(stdout);  // after the lines above, also where both go to one pipe
+            std::fprintf(stderr, "rfem sweep: warning: the chart is empty: no point has a value of %s%s; --plot "
+                                 "another metric\n", options.plot.c_str(),
+                         residual ? " (the residuals are taken after the joints come to rest, t_rest_s, and "
+                                    "these runs end before it: a longer time.end gives them)" : "");
+        }
     } else if (!options.quiet) {
         std::printf("chart     none: a chart shows one key, --zip keys or two keys\n");
     }

@@ -1,5 +1,6 @@
 #include "sweep/sweep_charts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -56,6 +57,11 @@ std::vector<double> axisNumbers(const studies::SweepAxis& axis, bool& indices) {
 }
 
 }  // namespace
+
+size_t pointsWithValues(const studies::SweepPlan& plan, const studies::CsvTable& rows, const std::string& metric) {
+    const PointValues v = pointValues(plan, rows, metric);
+    return static_cast<size_t>(std::count_if(v.value.begin(), v.value.end(), [](double x) { return std::isfinite(x); }));
+}
 
 bool hasSweepChart(const studies::SweepPlan& plan) {
     return plan.axes.size() == 1 || plan.zip || plan.axes.size() == 2;

@@ -22,6 +22,10 @@ struct SweepChartOptions {
 /// Whether the plan has a chart: one axis, zipped axes, or two axes spanning a product.
 bool hasSweepChart(const studies::SweepPlan& plan);
 
+/// How many points of the plan have a value of `metric` in the rows (a chart without any is
+/// empty axes, which the command then explains).
+size_t pointsWithValues(const studies::SweepPlan& plan, const studies::CsvTable& rows, const std::string& metric);
+
 /// Throws std::runtime_error if it cannot be rendered.
 render::RgbaImage sweepChart(const studies::SweepPlan& plan, const studies::CsvTable& rows,
                              const SweepChartOptions& options);

@@ -133,6 +133,21 @@ TEST_F(SweepCli, RowsOfATwoKeyGridEqualSingleRuns) {
     EXPECT_NE(png.find("rfem:scene-sha256"), std::string::npos);
 }
 
+// Runs that end before the joints come to rest have no residuals: the default chart of them is
+// empty axes, and the command says so and why; a metric every point has draws without a word.
+TEST_F(SweepCli, AnEmptyChartSaysWhy) {
+    const std::string args = "sweep " + spinup() + " --vary beam.n=[3,4] --set time.end=2 --set time.output_dt=0.02";
+    const Process empty = rfem(args + " -o " + quoted((dir_ / "empty").string()));
+    ASSERT_EQ(empty.status, 0) << empty.err;
+    EXPECT_TRUE(fs::exists(dir_ / "empty" / "sweep.png"));
+    for (const auto& row : readCsv(dir_ / "empty" / "sweep.csv")) EXPECT_EQ(row.at("residual_U2_m"), "");
+    EXPECT_NE(empty.err.find("the chart is empty: no point has a value of residual_U2_m"), std::string::npos) << empty.err;
+    EXPECT_NE(empty.err.find("a longer time.end gives them"), std::string::npos) << empty.err;
+    const Process drawn = rfem(args + " --plot peak_U2_m -o " + quoted((dir_ / "drawn").string()));
+    ASSERT_EQ(drawn.status, 0) << drawn.err;
+    EXPECT_EQ(drawn.err.find("the chart is empty"), std::string::npos) << drawn.err;
+}
+
 TEST_F(SweepCli, BadSpecsExit2NamingTheVary) {
     for (const std::string& vary : std::vector<std::string>{kDuration + "=2:4:0",  // empty range
                                    "beam.nn=[3,6]",           // unknown key
