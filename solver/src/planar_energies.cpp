@@ -42,9 +42,7 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
                             el.m * u3.squaredNorm());
     }
     // the SDEs: Δx + φ_P (e_k × η_P) − φ_L (e_k × η_L) (34), and the turn Δφ about e_k; e_k × η is
-    // (η3, 0, −η1) for k = 1 and (0, −η3, η2) for k = 0: its entries along a and 2
-    auto armA = [](const std::array<double, 3>& eta) { return k == 1 ? eta[2] : -eta[2]; };
-    auto arm2 = [](const std::array<double, 3>& eta) { return k == 1 ? -eta[0] : eta[1]; };
+    // (η3, 0, −η1) for k = 1 and (0, −η3, η2) for k = 0: its entries along a and 2 (sdeAddress)
     // RFE i's kinetic and elastic terms (SDE i, between RFE i − 1 and RFE i), in scalars or two
     // RFEs at a time in SSE packets (every output sample of a planar run does this): the same
     // operations in the same order per RFE, the RFEs' sums in two lanes
@@ -67,20 +65,9 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
         da = da - (qLa + phiL * fieldL(2)), d2 = d2 - (qL2 + phiL * fieldL(3)), dphi = dphi - phiL;
         elastic = elastic + 0.5 * (fieldL(4) * da * da + fieldL(5) * d2 * d2 + fieldL(6) * dphi * dphi);
     };
-    // SDE i's arms and stiffnesses: armA(η_P), arm2(η_P), armA(η_L), arm2(η_L), c_a, c_2, k_k
-    auto sdeField = [&](int i, int f) {
-        const SpringDampingElement& s = div.springs[i - 1];
-        switch (f) {
-            case 0: return armA(s.etaP);
-            case 1: return arm2(s.etaP);
-            case 2: return armA(s.etaL);
-            case 3: return arm2(s.etaL);
-            case 4: return s.c[a];
-            case 5: return s.c[2];
-            default: return s.k[k];
-        }
-    };
-    // the same as the address of the value and its sign (±1: exact), for packets from memory
+    // SDE i's arms and stiffnesses: (e_k × η_P)_a, (e_k × η_P)_2, the same of η_L, c_a, c_2, k_k,
+    // each as the address of an entry and its sign (±1: exact), so that two SDEs' make a packet
+    // loaded from memory
     constexpr double armSign = k == 1 ? 1.0 : -1.0;
     constexpr double sdeSign[7] = {armSign, -armSign, armSign, -armSign, 1.0, 1.0, 1.0};
     auto sdeAddress = [&](int i, int f) -> const double* {
@@ -115,7 +102,7 @@ Energies energiesAbout(const LinkDivision& div, const BasePose& base, const doub
         const double* qL = i > 1 ? q - 12 : nullptr;
         auto load = [&](int j) { return q[j]; };
         auto field = [&](double RigidElement::*f) { return div.elements[i].*f; };
-        auto fieldL = [&](int f) { return sdeField(i, f); };
+        auto fieldL = [&](int f) { return sdeSign[f] * *sdeAddress(i, f); };
         terms(e.kinetic, e.elastic, load, field, fieldL, qL ? qL[3 + k] : 0.0, qL ? qL[a] : 0.0, qL ? qL[2] : 0.0);
     }
     return e;
