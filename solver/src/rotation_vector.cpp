@@ -161,25 +161,6 @@ RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi) {
     return m;
 }
 
-TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {
-    // sinc, a and b of mapCoefficients only (the same expressions)
-    const double t2 = phi.squaredNorm();
-    double sinc, a, b;
-    if (t2 < kSeriesBelow2) {
-        sinc = series(t2, 1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0);
-        a = series(t2, 0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0);
-        b = series(t2, 1.0 / 6.0, -1.0 / 120.0, 1.0 / 5040.0, -1.0 / 362880.0);
-    } else {
-        const double theta = std::sqrt(t2), sh = std::sin(0.5 * theta), ch = std::cos(0.5 * theta), s = 2.0 * sh * ch;
-        const double inv = 1.0 / theta, inv2 = inv * inv;
-        sinc = s * inv;
-        a = 2.0 * sh * sh * inv2;
-        b = (theta - s) * inv2 * inv;
-    }
-    const Eigen::Vector3d c = phi.cross(phidot);
-    return {combination(0.0, sinc, phi, a, t2), phidot - a * c + b * phi.cross(c)};
-}
-
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {
     // R = Rx(θ1)Ry(θ2)Rz(θ3): R02 = sin θ2, R12 = −sin θ1 cos θ2, R22 = cos θ1 cos θ2,
     // R01 = −cos θ2 sin θ3, R00 = cos θ2 cos θ3

@@ -70,14 +70,6 @@ private:
 /// J̇ φ̇ = d/dt[J(φ(t))] φ̇, the velocity-product term of ω̇ = J φ̈ + J̇ φ̇.
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
 
-/// The turn R − I of φ and the body angular velocity ω = J(φ)φ̇ alone (no J⁻¹, no J̇; ω
-/// without forming J): what an element's energies need, within rounding of the maps below.
-struct TurnAndRate {
-    Eigen::Matrix3d turn;
-    Eigen::Vector3d omega;
-};
-TurnAndRate turnAndRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot);
-
 /// What the exact variant's equations need of one rotation vector at once: the turn R − I,
 /// J(φ), J(φ)⁻¹ and the coefficients of J̇, with the trigonometry of |φ| and |φ|/2 evaluated once
 /// (the separate functions above, called one by one, repeat it). Bit for bit their values.

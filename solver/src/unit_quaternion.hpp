@@ -58,7 +58,7 @@ using UnitQuaternionLanes = UnitQuaternionOf<Eigen::Array2d>;
 /// Lane j of two quaternions.
 inline UnitQuaternion lane(const UnitQuaternionLanes& q, int j) { return {q.w[j], q.v.row(j).transpose()}; }
 
-/// q of φ and the body angular velocity ω = J(φ)φ̇ [rad/s] (turnAndRate's ω, within rounding).
+/// q of φ and the body angular velocity ω = J(φ)φ̇ [rad/s] (RotationVectorMaps' J φ̇, within rounding).
 template <class T>
 struct QuaternionAndRateOf {
     UnitQuaternionOf<T> q;

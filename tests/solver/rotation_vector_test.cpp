@@ -120,21 +120,6 @@ TEST(RotationVector, MapsAtOnceAreTheSeparateFunctionsBitForBit) {
     }
 }
 
-TEST(RotationVector, TurnAndRateAreTheMapsTurnAndJTimesTheRate) {
-    // the energies' shortcut against the maps (each checked against its definition above), to
-    // rounding, on both sides of the series switch
-    std::mt19937 rng(41);
-    for (double angle : {0.0, 1e-9, 0.01, 0.0499, 0.0501, 0.3, 1.0, 3.0, 5.5}) {
-        for (int k = 0; k < 5; ++k) {
-            const Eigen::Vector3d phi = angle * randomUnit(rng), phidot = 2.0 * randomUnit(rng);
-            const RotationVectorMaps m = rotationVectorMaps(phi);
-            const TurnAndRate tr = turnAndRate(phi, phidot);
-            EXPECT_LT((tr.turn - m.turn).norm(), 1e-15) << angle;
-            EXPECT_LT((tr.omega - m.J * phidot).norm(), 1e-14) << angle;
-        }
-    }
-}
-
 TEST(RotationVector, TurnsActionsAreTheMapsMatricesApplied) {
     // the right-hand side's RotationVectorTurn against the maps (each checked against its
     // definition above): the same turn bit for bit, J v, J⁻¹ v and J̇ φ̇ to rounding, on both
