@@ -156,8 +156,12 @@ BENCHMARK_CAPTURE(runSpinup, radau5_exact_euler_xyz, {"model.variant=exact", "mo
 BENCHMARK_CAPTURE(runSpinup, radau5_exact, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.025", "solver.rtol=1e-7", "solver.atol=1e-9"})
     ->Unit(benchmark::kMillisecond);
 // the fastest exact setting within 1e-5 m of a tight exact run (issue 14's target, README: dt
-// 90 ms, U2 within 8.3e-6 m), one with half the criterion to spare (dt 80 ms, 5.3e-6 m), the
-// previous round's (dt 50 ms), and gauss6 at the scene's own settings
+// 90 ms with Newton stopped at rtol 2e-3, U2 within 4.9e-6 m; at the scene's rtol 1e-5, 8.3e-6 m),
+// one with half the criterion to spare (dt 80 ms, 5.3e-6 m), the previous round's (dt 50 ms), and
+// gauss6 at the scene's own settings
+BENCHMARK_CAPTURE(runSpinup, radau5_exact_dt0.09_newton2e-3,
+                  {"model.variant=exact", "solver.method=radau5", "solver.dt=0.09", "solver.rtol=2e-3", "solver.atol=2e-5"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, radau5_exact_dt0.09, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.09"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(runSpinup, radau5_exact_dt0.08, {"model.variant=exact", "solver.method=radau5", "solver.dt=0.08"})

@@ -92,7 +92,8 @@ TEST(LongExactConvergence, BothMeasuresHaveTheSameLimitEulerAnglesAtFirstOrder) 
 
 // The step of the README's speed table (issue 14) and of spinup.toml's comment: exact radau5 at
 // dt 90 ms, the scene's tolerances, keeps U2, U3 and U within 1e-5 m of a tight exact run over
-// the whole 30 s (measured 8.3e-6 m in U2), where dt 100 ms does not (1.35e-5 m); the scene's
+// the whole 30 s (measured 8.3e-6 m in U2), where dt 100 ms does not (1.35e-5 m), and so do
+// looser Newton tolerances at that step; the scene's
 // gauss6 at dt 50 ms stays within 2e-6 m.
 TEST(LongExactStep, Radau5At90MsStaysWithinTenMicronsOfATightRun) {
     const auto run = [](const std::vector<std::string>& settings) {
@@ -117,6 +118,12 @@ TEST(LongExactStep, Radau5At90MsStaysWithinTenMicronsOfATightRun) {
     std::printf("exact radau5: max tip error %.3e m at dt 90 ms, %.3e m at dt 100 ms\n", at90, at100);
     EXPECT_LT(at90, 1e-5);
     EXPECT_GT(at100, 1e-5);
+    // the README's fastest exact run of WII within 1e-5 m: the same step with Newton stopped at
+    // rtol 2e-3, atol 2e-5 (at 90 ms the step's truncation error, not the iteration's, is what is
+    // left; measured 4.9e-6 m)
+    const double loose = tipError(run({"solver.dt=0.09", "solver.rtol=2e-3", "solver.atol=2e-5"}));
+    std::printf("exact radau5 at dt 90 ms, Newton rtol 2e-3, atol 2e-5: max tip error %.3e m\n", loose);
+    EXPECT_LT(loose, 1e-5);
     // and the scene's own gauss6 at dt 50 ms, whose stage predictor lets Newton stop at its
     // tolerance (README: 6.5e-7 m in U2 and 1.9e-5 rad in θ, from 1.8e-7 m and 6.9e-6 rad)
     const RunResult gauss6 = run({"solver.method=\"gauss6\"", "solver.dt=0.05"});
