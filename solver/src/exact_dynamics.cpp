@@ -207,8 +207,16 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
         const Vec3 x = pose.u + Vec3(0.0, 0.0, el.x3c);
         Vec3 force = s.load[i].force + el.m * gravity;
         if (def_.rayleigh.alpha != 0.0) force -= def_.rayleigh.alpha * el.m * vel.v;
-        // translation in {r}: m(a_O + Ω̇×x + Ω×(Ω×x) + 2Ω×ẋ + ẍ) = f
-        const Vec3 xdd = force * inverses.mass[i] - base.acceleration - frameTerms * x - 2.0 * base.omega.cross(vel.v);
+        // translation in {r}: m(a_O + Ω̇×x + Ω×(Ω×x) + 2Ω×ẋ + ẍ) = f. Component by component in
+        // scalars: as one vector expression its cross product reached the packets through the
+        // stack, a stalled load per RFE
+        const Vec3 frame = frameTerms * x;
+        const Vec3& w = base.omega;
+        const Vec3& v = vel.v;
+        const double coriolis[3] = {w[1] * v[2] - w[2] * v[1], w[2] * v[0] - w[0] * v[2], w[0] * v[1] - w[1] * v[0]};
+        Vec3 xdd;
+        for (int j = 0; j < 3; ++j)
+            xdd[j] = force[j] * inverses.mass[i] - base.acceleration[j] - frame[j] - 2.0 * coriolis[j];
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
         const Vec3 phidd = rotationalAcceleration(el, inverses.inertia[i], s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,

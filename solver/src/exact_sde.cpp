@@ -32,8 +32,12 @@ Kinematics kinematics(const SpringDampingElement& sde, const ElementPose& l, con
         k.theta = eulerXyzAngles(k.Q);
     } else {
         // Q − I from the turns, so that small relative rotations keep their digits; Q from it
-        // (one 3 × 3 product, not two)
-        const Eigen::Matrix3d turn = l.turn.transpose() * p.R + p.turn;
+        // (one 3 × 3 product, not two). Entry by entry in scalars, in the order of Eigen's
+        // product: its packets were filled through the stack, a stall on each load
+        Eigen::Matrix3d turn;
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 3; ++i)
+                turn(i, j) = l.turn(0, i) * p.R(0, j) + l.turn(1, i) * p.R(1, j) + l.turn(2, i) * p.R(2, j) + p.turn(i, j);
         k.theta = vectorOfTurn(turn);
         k.Q = turn + Eigen::Matrix3d::Identity();
     }

@@ -115,13 +115,9 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi) {
     return combination(1.0, 0.5, phi, c, t2);
 }
 
-RightJacobianInverseAction::RightJacobianInverseAction(const Eigen::Vector3d& phi) : phi_(phi), t2_(phi.squaredNorm()) {
-    if (t2_ < kSeriesBelow2) {  // an SDE's relative rotation mostly: no square root
-        c_ = inverseSeries(t2_);
-    } else {
-        const double theta = std::sqrt(t2_);
-        c_ = inverseClosed(theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
-    }
+double RightJacobianInverseAction::inverseCoefficientClosed(double t2) {
+    const double theta = std::sqrt(t2);
+    return inverseClosed(theta, std::sin(0.5 * theta), std::cos(0.5 * theta));
 }
 
 Eigen::Vector3d rightJacobianRate(const Eigen::Vector3d& phi, const Eigen::Vector3d& phidot) {

@@ -55,7 +55,14 @@ Eigen::Matrix3d rightJacobianInverse(const Eigen::Vector3d& phi);
 /// rounding of rightJacobianInverse(φ) v (an SDE's E⁻¹ acts on two or three vectors per call).
 class RightJacobianInverseAction {
 public:
-    explicit RightJacobianInverseAction(const Eigen::Vector3d& phi);
+    // inline with the series of a small rotation (an SDE's relative one, as a rule): called once
+    // per SDE and evaluation, its Horner chain then overlaps the caller's work (out of line, the
+    // call took 3× its share of instructions in time at n = 60)
+    explicit RightJacobianInverseAction(const Eigen::Vector3d& phi) : phi_(phi), t2_(phi.squaredNorm()) {
+        const double x = t2_;  // rotation_vector.cpp's inverseSeries, the same terms in the same order
+        c_ = x < 0.05 * 0.05 ? 1.0 / 12.0 + x * (1.0 / 720.0 + x * (1.0 / 30240.0 + x * (1.0 / 1209600.0)))
+                             : inverseCoefficientClosed(x);
+    }
     // inline: a call per SDE and evaluation, a few products each
     Eigen::Vector3d times(const Eigen::Vector3d& v) const { return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v); }
     Eigen::Vector3d transposeTimes(const Eigen::Vector3d& v) const {
@@ -63,6 +70,7 @@ public:
     }
 
 private:
+    static double inverseCoefficientClosed(double t2);  // J⁻¹'s c by its closed form
     Eigen::Vector3d phi_;
     double t2_ = 0.0, c_ = 0.0;
 };
