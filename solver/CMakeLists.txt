@@ -48,6 +48,7 @@ add_library(rfem_solver STATIC
   src/exact_dynamics.cpp
   src/exact_sde_jacobian.cpp
   src/exact_spring_tangent.cpp
+  src/exact_spring_pair.cpp
   src/integrator_rk4.cpp
   src/integrator_dopri5.cpp
   src/integrator_newmark.cpp

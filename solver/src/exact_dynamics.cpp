@@ -11,6 +11,7 @@
 
 #include "exact_sde.hpp"
 #include "exact_sde_jacobian.hpp"
+#include "exact_spring_pair.hpp"
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
 #include "scratch_buffer.hpp"
@@ -127,17 +128,30 @@ void readChain(const LinkDivision& div, const double* y, bool withVelocities, Ch
     }
 }
 
-// Σ of the SDE wrenches on every RFE into s.load
+// Σ of the SDE wrenches on every RFE into s.load. Springs without dampers on the rotation-vector
+// measure two at a time where they can (exact_spring_pair.hpp: the same values, fewer
+// instructions); the sums in the same order either way
 void sdeLoads(const LinkDivision& div, bool withDampers, SdeRotation measure, ChainState& s) {
     std::fill(s.load.begin(), s.load.end(), Wrench{});
-    for (int i = 1; i <= div.n; ++i) {
-        const ExactSdeWrenches w =
-            exactSdeWrenches(div.springs[i - 1], s.pose[i - 1], s.pose[i], s.velocity[i - 1], s.velocity[i], withDampers,
-                             measure);
+    auto add = [&](int i, const ExactSdeWrenches& w) {  // SDE i: RFEs i − 1 and i
         s.load[i - 1].force += w.onL.force;
         s.load[i - 1].torque += w.onL.torque;
         s.load[i].force += w.onP.force;
         s.load[i].torque += w.onP.torque;
+    };
+    const bool pairs = !withDampers && measure == SdeRotation::RotationVector;
+    for (int i = 1; i <= div.n;) {
+        ExactSdeWrenches a, b;
+        if (pairs && i + 1 <= div.n &&
+            exactSpringWrenchPair(div.springs[i - 1], s.pose[i - 1], s.pose[i], div.springs[i], s.pose[i], s.pose[i + 1], a, b)) {
+            add(i, a);
+            add(i + 1, b);
+            i += 2;
+            continue;
+        }
+        add(i, exactSdeWrenches(div.springs[i - 1], s.pose[i - 1], s.pose[i], s.velocity[i - 1], s.velocity[i], withDampers,
+                                measure));
+        ++i;
     }
 }
 

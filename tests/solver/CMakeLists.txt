@@ -14,6 +14,7 @@ rfem_test(exact_dynamics_test
 # the exact variant's order in n on WII: a few seconds, label "long" (`ctest -LE long` leaves it out)
 rfem_test(exact_convergence_test LABELS long)
 rfem_test(exact_spring_tangent_test)
+rfem_test(exact_spring_pair_test)
 rfem_test(exact_jacobian_test)
 rfem_test(equations_of_motion_test)
 rfem_test(statics_test)
