@@ -35,9 +35,11 @@ Mat12 weightedGram(const Mat6x12& B, const Eigen::Matrix<double, 6, 1>& w, const
 
 }  // namespace
 
-void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
-    // a planar view's state and blocks are the in-plane ones, not the 12n this reads
-    if (model.isPlanarView()) return addPlanarExactSpringTangent(model, y, sign, J);
+namespace {
+
+// addExactSpringTangent into J, or with `base`, into J's q̈ rows taken from base's as each block is
+// first reached (the copy and the sum in one pass over the blocks)
+void springTangent(const Model& model, const double* y, double sign, const BlockJacobian* base, BlockJacobian& J) {
     const LinkDivision& div = model.division();
     const SdeRotation measure = model.definition().sdeRotation;
     const int n = div.n;
@@ -83,6 +85,15 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
         Eigen::Matrix<double, 6, 1> stiffness, damping;
         stiffness << vec(sde.c), vec(sde.k);
         damping << vec(sde.dc), vec(sde.dk);
+        // with a base, the blocks SDE s reaches first (every one but diag[l − 1], which SDE s − 1
+        // reached as its p's) start from base's q̈ rows
+        if (base) {
+            auto start = [&](std::vector<Eigen::Matrix<double, 12, 12>> BlockJacobian::*part, int k) {
+                (J.*part)[k].bottomRows<6>() = ((*base).*part)[k].bottomRows<6>();
+            };
+            if (l > 0) start(&BlockJacobian::upper, l - 1), start(&BlockJacobian::lower, p - 1);
+            start(&BlockJacobian::diag, p - 1);
+        }
         // the generalised forces on (δx, δ) are −K δq; their rows to q̈ of RFE r, into the
         // columns of q (column0 = 0: the springs' K) or of q̇ (6: the dampers')
         auto scatter = [&](const Eigen::Matrix<double, 12, 12>& K, int column0) {
@@ -105,6 +116,23 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
         // an SDE without dampers (the usual case) adds no velocity tangent
         if (!damping.isZero(0.0)) scatter(weightedGram(B, damping, Bq), 6);
     }
+}
+
+}  // namespace
+
+void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
+    // a planar view's state and blocks are the in-plane ones, not the 12n this reads
+    if (model.isPlanarView()) return addPlanarExactSpringTangent(model, y, sign, J);
+    springTangent(model, y, sign, nullptr, J);
+}
+
+void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, BlockJacobian& J) {
+    if (model.isPlanarView()) {
+        for (auto part : {&BlockJacobian::lower, &BlockJacobian::diag, &BlockJacobian::upper})
+            for (size_t k = 0; k < (base.*part).size(); ++k) (J.*part)[k].bottomRows<6>() = (base.*part)[k].bottomRows<6>();
+        return addPlanarExactSpringTangent(model, y, sign, J);
+    }
+    springTangent(model, y, sign, &base, J);
 }
 
 }  // namespace rfem

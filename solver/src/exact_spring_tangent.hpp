@@ -20,4 +20,9 @@ namespace rfem {
 /// (∂q̈/∂q and ∂q̈/∂q̇, in the model's interleaved state order). Exact variant only.
 void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J);
 
+/// J's q̈ rows = base's + `sign` × the same tangent, in one pass (J's kinematic rows, and its blocks
+/// no SDE reaches, upper[n − 1] and lower[0], are left as they are: the collocation methods'
+/// turn, whose J and base agree there).
+void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, BlockJacobian& J);
+
 }  // namespace rfem

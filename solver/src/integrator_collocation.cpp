@@ -270,14 +270,13 @@ private:
     }
 
     // the kept J − T with T at this step's predicted middle stage. T lies in the q̈ rows (the
-    // bottom half of every block), so only those are copied: the kinematic rows of jacobian_ are
-    // soft_'s already (a whole copy moved 200 kB per turn at n = 60: 3 % of WII's exact run)
+    // bottom half of every block), so only those are taken from soft_, block by block as the
+    // tangent reaches them: the kinematic rows of jacobian_ are soft_'s already (a whole copy
+    // moved 200 kB per turn at n = 60: 3 % of WII's exact run; a separate copy of the q̈ rows
+    // still cost 2.5 % of its CPU)
     void turnJacobian(double h) {
         interleavePredictedStage(h);
-        for (auto part : {&BlockJacobian::lower, &BlockJacobian::diag, &BlockJacobian::upper})
-            for (size_t k = 0; k < (soft_.*part).size(); ++k)
-                (jacobian_.*part)[k].bottomRows<6>() = (soft_.*part)[k].bottomRows<6>();
-        addExactSpringTangent(model_, state_.data(), 1.0, jacobian_);
+        setExactSpringTangent(model_, state_.data(), 1.0, soft_, jacobian_);
         factor(h);
         turnedNow_ = true;
     }

@@ -108,6 +108,33 @@ TEST_P(SpringTangent, CarriesTheDampersVelocityColumnsExactly) {
     EXPECT_EQ((test::denseJacobian(tu) * rateColumns).norm(), 0.0);
 }
 
+// The turn's one-pass form: J's q̈ rows from base's plus the tangent, the same bits as a copy of
+// them and addExactSpringTangent, with dampers (q̇ columns) and without; J's kinematic rows kept
+TEST_P(SpringTangent, SetIsTheCopyAndTheSumInOnePass) {
+    for (double retardation : {0.0, 2e-3}) {
+        ModelDefinition def = exactLink(GetParam()).definition();
+        for (auto& segment : def.segments) segment.retardation = retardation;
+        const Model model(def);
+        const int n = model.rfeCount();
+        std::mt19937 rng(13);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        std::vector<Eigen::Vector3d> phi(n);
+        for (int i = 0; i < n; ++i) phi[i] = 0.5 * (i + 1) / n * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        const Eigen::VectorXd y = consistentState(model, phi, 1e-6, rng);
+        BlockJacobian base, set, expected;
+        model.stateJacobian(1.0, y.data(), base);
+        set = base;
+        for (auto part : {&BlockJacobian::lower, &BlockJacobian::diag, &BlockJacobian::upper})
+            for (auto& block : set.*part) block.bottomRows<6>().setConstant(7.0);  // stale q̈ rows
+        expected = base;
+        addExactSpringTangent(model, y.data(), 1.0, expected);
+        setExactSpringTangent(model, y.data(), 1.0, base, set);
+        // upper[n − 1] and lower[0] are reached by no SDE and left as they were
+        set.upper[n - 1] = expected.upper[n - 1], set.lower[0] = expected.lower[0];
+        EXPECT_EQ(test::denseJacobian(set), test::denseJacobian(expected)) << "retardation " << retardation;
+    }
+}
+
 using test::measureName;
 
 INSTANTIATE_TEST_SUITE_P(Measures, SpringTangent, ::testing::Values(SdeRotation::RotationVector, SdeRotation::EulerXyz),
