@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "packet_pair.hpp"
+
 namespace rfem {
 namespace {
 
@@ -12,35 +14,44 @@ using Vec6 = NewtonSystem::Vec6;
 // The inverse of a 6×6 block by Gauss–Jordan elimination with partial pivoting: Eigen's general
 // LU pays a blocked algorithm's overhead at this size (for complex blocks ~20× the flops).
 // (The complex matrices are factored on split parts: split_complex_block_lu.hpp.)
-// Row by row on contiguous rows, whole rows at a time as vectors (plain loops on double[6][6]
-// stayed scalar: more instructions, the same values).
 // In place (6 columns, not [A | I]'s 12): after step c, column c holds the column of the inverse
 // that [A | I] turns from a unit vector then, by the same operations on the same numbers (its
 // unit and zeros written first), so the values are the augmented form's; the row swaps are
-// undone on the columns at the end.
+// undone on the columns at the end. Each row is three packets, updated whole; the unit and the
+// zeros go into their lanes by register moves (packet_pair.hpp's setLane): written to memory one
+// by one, each was read back at once as part of its packet, a stalled load (the real LU took 1.7×
+// its share of instructions in time at n = 60).
 Block6 inverse6(const Block6& A) {
-    Eigen::Matrix<double, 6, 6, Eigen::RowMajor> m = A;
+    Pair m[6][3];
+    for (int r = 0; r < 6; ++r)
+        for (int k = 0; k < 3; ++k) m[r][k] = gatherPair(&A(r, 2 * k), &A(r, 2 * k + 1));
+    auto at = [&](int r, int c) { return m[r][c / 2][c % 2]; };
     int swappedWith[6];
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         for (int r = c + 1; r < 6; ++r)
-            if (std::abs(m(r, c)) > std::abs(m(pivot, c))) pivot = r;
+            if (std::abs(at(r, c)) > std::abs(at(pivot, c))) pivot = r;
         swappedWith[c] = pivot;
-        if (pivot != c) m.row(c).swap(m.row(pivot));
-        const double scale = 1.0 / m(c, c);
-        m(c, c) = 1.0;
-        m.row(c) *= scale;
-        const Eigen::Matrix<double, 1, 6> pivotRow = m.row(c);
+        if (pivot != c)
+            for (int k = 0; k < 3; ++k) std::swap(m[c][k], m[pivot][k]);
+        const Pair scale = Pair::Constant(1.0 / at(c, c));
+        m[c][c / 2] = setLane(m[c][c / 2], c % 2, 1.0);
+        for (int k = 0; k < 3; ++k) m[c][k] *= scale;
+        const Pair pivotRow[3] = {m[c][0], m[c][1], m[c][2]};
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
-            const double f = m(r, c);
-            m(r, c) = 0.0;
-            m.row(r) -= f * pivotRow;
+            const Pair f = Pair::Constant(at(r, c));
+            m[r][c / 2] = setLane(m[r][c / 2], c % 2, 0.0);
+            for (int k = 0; k < 3; ++k) m[r][k] -= f * pivotRow[k];
         }
     }
-    for (int c = 5; c >= 0; --c)
-        if (swappedWith[c] != c) m.col(c).swap(m.col(swappedWith[c]));
-    return m;
+    // the row swaps undone on the columns, last first: column j of the inverse is m's column[j]
+    int column[6] = {0, 1, 2, 3, 4, 5};
+    for (int c = 5; c >= 0; --c) std::swap(column[c], column[swappedWith[c]]);
+    Block6 inverse;
+    for (int j = 0; j < 6; ++j)
+        for (int r = 0; r < 6; ++r) inverse(r, j) = at(r, column[j]);
+    return inverse;
 }
 
 // Block LU of S = I − c1 D − c2 A in the scalar type of c1, c2: the blocks S_{i,i+1}, the

@@ -45,4 +45,19 @@ inline void scatterPair(double* low, double* high, const Pair& x) {
 #endif
 }
 
+// x with its lane `lane` (0 or 1) replaced by v, by register moves: a lane written to memory and
+// read back at once with its packet would stall the load
+inline Pair setLane(const Pair& x, int lane, double v) {
+#if defined(__SSE2__)
+    const __m128d p = _mm_load_pd(x.data()), value = _mm_set_sd(v);
+    Pair out;
+    _mm_store_pd(out.data(), lane == 0 ? _mm_move_sd(p, value) : _mm_unpacklo_pd(p, value));
+    return out;
+#else
+    Pair out = x;
+    out[lane] = v;
+    return out;
+#endif
+}
+
 }  // namespace rfem

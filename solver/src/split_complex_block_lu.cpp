@@ -1,6 +1,9 @@
 #include "split_complex_block_lu.hpp"
 
 #include <cmath>
+#include <utility>
+
+#include "packet_pair.hpp"
 
 namespace rfem {
 namespace {
@@ -45,40 +48,54 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
     // column of the inverse that [M | I] would have turned from a unit vector then, with the
     // same operations on the same numbers (its unit and zeros are written first), so the values
     // are those of the augmented form; the row swaps are undone on the columns at the end.
-    // Real and imaginary parts apart, in row-major blocks whose rows are updated as vectors
-    // (plain loops on double[6][6] stayed scalar: twice the instructions, the same values).
-    using Rows = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
-    using Row = Eigen::Matrix<double, 1, 6>;
-    Rows re = M.re, im = M.im;
+    // Real and imaginary parts apart, each row three packets updated whole; the unit and the
+    // zeros go into their lanes by register moves (setLane), as in newton_system.cpp's inverse6:
+    // stored one by one and read back at once with their packets, each load stalled.
+    Pair re[6][3], im[6][3];
+    for (int r = 0; r < 6; ++r)
+        for (int k = 0; k < 3; ++k) {
+            re[r][k] = gatherPair(&M.re(r, 2 * k), &M.re(r, 2 * k + 1));
+            im[r][k] = gatherPair(&M.im(r, 2 * k), &M.im(r, 2 * k + 1));
+        }
+    auto lane = [](const Pair (&row)[3], int c) { return row[c / 2][c % 2]; };
     int swappedWith[6];
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
-        double best = std::abs(re(c, c)) + std::abs(im(c, c));
+        double best = std::abs(lane(re[c], c)) + std::abs(lane(im[c], c));
         for (int r = c + 1; r < 6; ++r) {
-            const double size = std::abs(re(r, c)) + std::abs(im(r, c));
+            const double size = std::abs(lane(re[r], c)) + std::abs(lane(im[r], c));
             if (size > best) best = size, pivot = r;
         }
         swappedWith[c] = pivot;
-        if (pivot != c) re.row(c).swap(re.row(pivot)), im.row(c).swap(im.row(pivot));
+        if (pivot != c)
+            for (int k = 0; k < 3; ++k) std::swap(re[c][k], re[pivot][k]), std::swap(im[c][k], im[pivot][k]);
         // row c /= its pivot p: times conj(p)/|p|²; its column c becomes the inverse's unit 1/p
-        const double pr = re(c, c), pi = im(c, c), norm2 = pr * pr + pi * pi;
-        const double sr = pr / norm2, si = -pi / norm2;
-        re(c, c) = 1.0, im(c, c) = 0.0;
-        const Row a = re.row(c), b = im.row(c);
-        re.row(c) = a * sr - b * si;
-        im.row(c) = a * si + b * sr;
-        const Row pivotRe = re.row(c), pivotIm = im.row(c);
+        const double pr = lane(re[c], c), pi = lane(im[c], c), norm2 = pr * pr + pi * pi;
+        const Pair sr = Pair::Constant(pr / norm2), si = Pair::Constant(-pi / norm2);
+        re[c][c / 2] = setLane(re[c][c / 2], c % 2, 1.0), im[c][c / 2] = setLane(im[c][c / 2], c % 2, 0.0);
+        Pair pivotRe[3], pivotIm[3];
+        for (int k = 0; k < 3; ++k) {
+            const Pair a = re[c][k], b = im[c][k];
+            re[c][k] = pivotRe[k] = a * sr - b * si;
+            im[c][k] = pivotIm[k] = a * si + b * sr;
+        }
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
-            const double fr = re(r, c), fi = im(r, c);
-            re(r, c) = 0.0, im(r, c) = 0.0;  // the unit vector's zero there
-            re.row(r) -= fr * pivotRe - fi * pivotIm;
-            im.row(r) -= fr * pivotIm + fi * pivotRe;
+            const Pair fr = Pair::Constant(lane(re[r], c)), fi = Pair::Constant(lane(im[r], c));
+            re[r][c / 2] = setLane(re[r][c / 2], c % 2, 0.0), im[r][c / 2] = setLane(im[r][c / 2], c % 2, 0.0);
+            for (int k = 0; k < 3; ++k) {
+                re[r][k] -= fr * pivotRe[k] - fi * pivotIm[k];
+                im[r][k] -= fr * pivotIm[k] + fi * pivotRe[k];
+            }
         }
     }
-    for (int c = 5; c >= 0; --c)
-        if (swappedWith[c] != c) re.col(c).swap(re.col(swappedWith[c])), im.col(c).swap(im.col(swappedWith[c]));
-    return {re, im};
+    // the row swaps undone on the columns, last first: column j of the inverse is column[j]
+    int column[6] = {0, 1, 2, 3, 4, 5};
+    for (int c = 5; c >= 0; --c) std::swap(column[c], column[swappedWith[c]]);
+    SplitComplexBlock out;
+    for (int j = 0; j < 6; ++j)
+        for (int r = 0; r < 6; ++r) out.re(r, j) = lane(re[r], column[j]), out.im(r, j) = lane(im[r], column[j]);
+    return out;
 }
 
 void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2) {
