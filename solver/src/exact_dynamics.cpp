@@ -12,6 +12,7 @@
 #include "exact_sde.hpp"
 #include "exact_sde_jacobian.hpp"
 #include "exact_spring_pair.hpp"
+#include "packet_pair.hpp"
 #include "rfem/model.hpp"
 #include "rotation_vector.hpp"
 #include "scratch_buffer.hpp"
@@ -445,10 +446,11 @@ const std::vector<PairConstants>& pairConstants(std::uint64_t model, const LinkD
     return pairs;
 }
 
-// two RFEs' entries j, j + 1, j + 2 of state (12 per RFE) q in lanes
+// two RFEs' entries j, j + 1, j + 2 of state (12 per RFE) q in lanes, each column loaded
+// straight into its packet (packet_pair.hpp: built from scalars through the stack, its loads stalled)
 Lanes3 lanesAt(const double* q, int j) {
     Lanes3 out;
-    out << q[j], q[j + 1], q[j + 2], q[12 + j], q[13 + j], q[14 + j];
+    for (int k = 0; k < 3; ++k) storePair(out.col(k).data(), gatherPair(q + j + k, q + 12 + j + k));
     return out;
 }
 
@@ -482,10 +484,12 @@ Energies Model::exactEnergies(double t, const double* y) const {
         const Lanes3 u = lanesAt(q, 0);
         // lane 1's last RFE is lane 0's
         UnitQuaternionLanes lasts;
-        lasts.w << last.w, now.q.w[0];
-        lasts.v << last.v.transpose(), now.q.v.row(0);
         Lanes3 lastUs;
-        lastUs << lastU.transpose(), u.row(0);
+        lasts.w = joinLow(last.w, now.q.w);
+        for (int k = 0; k < 3; ++k) {
+            storePair(lasts.v.col(k).data(), joinLow(last.v[k], now.q.v.col(k)));
+            storePair(lastUs.col(k).data(), joinLow(lastU[k], u.col(k)));
+        }
         const PairConstants& pair = pairs[i / 2];
         rfeEnergies(lanes, pair.mass, pair.sde, measure, now, u, lanesAt(q, 6), lasts, lastUs, kinetic, elastic);
         last = lane(now.q, 1);

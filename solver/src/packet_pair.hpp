@@ -60,4 +60,15 @@ inline Pair setLane(const Pair& x, int lane, double v) {
 #endif
 }
 
+// (low, x's lane 0), by register moves
+inline Pair joinLow(double low, const Pair& x) {
+#if defined(__SSE2__)
+    Pair out;
+    _mm_store_pd(out.data(), _mm_unpacklo_pd(_mm_set_sd(low), _mm_load_pd(x.data())));
+    return out;
+#else
+    return Pair(low, x[0]);
+#endif
+}
+
 }  // namespace rfem
