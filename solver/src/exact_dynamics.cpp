@@ -258,12 +258,8 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const double alpha = def_.rayleigh.alpha;
     const InverseMasses& inverses = inverseMasses(instance_, div_);
-    for (int m = 0; m < n; ++m) {
-        out.diag[m].setZero();
-        out.lower[m].setZero();
-        out.upper[m].setZero();
-        out.diag[m].block<6, 6>(0, 6).setIdentity();  // the kinematic rows
-    }
+    // the blocks are zero (Model::stateJacobian assigns them): the kinematic rows' identity alone
+    for (int m = 0; m < n; ++m) out.diag[m].block<6, 6>(0, 6).setIdentity();
     auto block = [&](int row, int col) -> Eigen::Matrix<double, 12, 12>& {  // RFEs 1..n
         return col == row ? out.diag[row - 1] : (col < row ? out.lower[row - 1] : out.upper[row - 1]);
     };
@@ -354,6 +350,9 @@ bool Model::reparametrize(double* y) const {
     for (int i = 0; i < div_.n; ++i) {
         double* q = y + 12 * i;
         const Vec3 phi(q[3], q[4], q[5]);
+        // checked at every output: the square root only near the threshold (the same test)
+        constexpr double kWellInside2 = (1.25 * M_PI) * (1.25 * M_PI) * (1.0 - 1e-9);
+        if (phi.squaredNorm() <= kWellInside2) continue;
         const double angle = phi.norm();
         if (angle <= 1.25 * M_PI) continue;
         const Vec3 shadow = phi * (1.0 - 2.0 * M_PI / angle);

@@ -70,7 +70,11 @@ void springTangent(const Model& model, const double* y, double sign, const Block
         const Mat3 Einv =
             measure == SdeRotation::EulerXyz ? eulerXyzRateMatrix(def.theta) : rightJacobianInverse(def.theta);
         // B: rows (d, θ), columns (δx_l, δ_l, δx_p, δ_p)
-        Mat6x12 B = Mat6x12::Zero();
+        // block by block (a whole zeroing and a whole copy below were memset and memcpy calls
+        // of their own: their start-up cost was a quarter of this function's time)
+        Mat6x12 B;
+        B.block<3, 3>(3, 0).setZero();
+        B.block<3, 3>(3, 6).setZero();
         B.block<3, 3>(0, 0) = -L.R.transpose();
         B.block<3, 3>(0, 3) = crossMatrix(def.d + vec(sde.etaL));
         B.block<3, 3>(0, 6) = L.R.transpose();
@@ -79,9 +83,11 @@ void springTangent(const Model& model, const double* y, double sign, const Block
         B.block<3, 3>(3, 9) = Einv;
         // the columns to the state's coordinates, δ = J(φ) δφ (RFE 0 is clamped: its columns
         // drop out); the rows stay conjugate to δ, as the torques of the Euler equations are
-        Mat6x12 Bq = B;
-        Bq.block<6, 3>(0, 3) *= jr[l];
-        Bq.block<6, 3>(0, 9) *= jr[p];
+        Mat6x12 Bq;
+        Bq.block<6, 3>(0, 0) = B.block<6, 3>(0, 0);
+        Bq.block<6, 3>(0, 6) = B.block<6, 3>(0, 6);
+        Bq.block<6, 3>(0, 3) = B.block<6, 3>(0, 3) * jr[l];
+        Bq.block<6, 3>(0, 9) = B.block<6, 3>(0, 9) * jr[p];
         Eigen::Matrix<double, 6, 1> stiffness, damping;
         stiffness << vec(sde.c), vec(sde.k);
         damping << vec(sde.dc), vec(sde.dk);

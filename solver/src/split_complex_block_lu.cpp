@@ -44,6 +44,12 @@ void subtractProduct(SplitComplexBlock& x, const SplitComplexBlock& y, const Spl
 }  // namespace
 
 SplitComplexBlock inverse(const SplitComplexBlock& M) {
+    SplitComplexBlock out;
+    invert(M, out);
+    return out;
+}
+
+void invert(const SplitComplexBlock& M, SplitComplexBlock& out) {
     // Gauss–Jordan in place (half the work of one on [M | I]): after step c, column c holds the
     // column of the inverse that [M | I] would have turned from a unit vector then, with the
     // same operations on the same numbers (its unit and zeros are written first), so the values
@@ -92,10 +98,8 @@ SplitComplexBlock inverse(const SplitComplexBlock& M) {
     // the row swaps undone on the columns, last first: column j of the inverse is column[j]
     int column[6] = {0, 1, 2, 3, 4, 5};
     for (int c = 5; c >= 0; --c) std::swap(column[c], column[swappedWith[c]]);
-    SplitComplexBlock out;
     for (int j = 0; j < 6; ++j)
         for (int r = 0; r < 6; ++r) out.re(r, j) = lane(re[r], column[j]), out.im(r, j) = lane(im[r], column[j]);
-    return out;
 }
 
 void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1, std::complex<double> c2) {
@@ -117,7 +121,7 @@ void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1
             multiply(lower, pivotInverses[i - 1], eliminator[i]);
             subtractProduct(diag, eliminator[i], sUpper[i - 1]);
         }
-        pivotInverses[i] = inverse(diag);
+        invert(diag, pivotInverses[i]);  // in place: a returned block was copied by two memcpy calls
     }
 }
 

@@ -28,5 +28,7 @@ struct SplitComplexBlockLu {
 /// The inverse of a complex 6×6 block M = re + i im by Gauss–Jordan with partial pivoting (pivot
 /// size |Re| + |Im|).
 SplitComplexBlock inverse(const SplitComplexBlock& M);
+/// The same into `out` (which must not be M).
+void invert(const SplitComplexBlock& M, SplitComplexBlock& out);
 
 }  // namespace rfem
