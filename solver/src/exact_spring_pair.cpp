@@ -56,19 +56,32 @@ bool exactSpringWrenchPair(const SpringDampingElement& a, const ElementPose& la,
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i)
             T.m[i][j] = lt.m[0][i] * pR.m[0][j] + lt.m[1][i] * pR.m[1][j] + lt.m[2][i] * pR.m[2][j] + pt.m[i][j];
-    // θ = vectorOfTurn(Q − I) by its series: skew part s, sin² = |s|², cos = 1 + tr/2
+    // θ = vectorOfTurn(Q − I): by its series in lanes (skew part s, sin² = |s|², cos = 1 + tr/2)
+    // where both relative rotations are small, else lane by lane by vectorOfTurn itself
     const Lane s[3] = {0.5 * (T.m[2][1] - T.m[1][2]), 0.5 * (T.m[0][2] - T.m[2][0]), 0.5 * (T.m[1][0] - T.m[0][1])};
     const Lane sine2 = (s[0] * s[0] + s[1] * s[1]) + s[2] * s[2];
     const Lane cosine = 1.0 + 0.5 * (T.m[0][0] + (T.m[1][1] + T.m[2][2]));
-    if (!(sine2 < 0.05 * 0.05).all() || !(cosine > 0.0).all()) return false;
-    const Lane& x2 = sine2;
-    const Lane series =
-        1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))));
-    const Lane theta[3] = {series * s[0], series * s[1], series * s[2]};
-    // J(θ)⁻¹'s coefficient by its series (RightJacobianInverseAction)
+    Lane theta[3];
+    if ((sine2 < 0.05 * 0.05).all() && (cosine > 0.0).all()) {
+        const Lane& x2 = sine2;
+        const Lane series =
+            1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))));
+        for (int j = 0; j < 3; ++j) theta[j] = series * s[j];
+    } else {
+        Eigen::Vector3d perLane[2];
+        for (int k = 0; k < 2; ++k) {
+            Eigen::Matrix3d turn;
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) turn(i, j) = T.m[i][j][k];
+            perLane[k] = vectorOfTurn(turn);
+        }
+        for (int j = 0; j < 3; ++j) theta[j] = lanes(perLane[0][j], perLane[1][j]);
+    }
+    // J(θ)⁻¹'s coefficient (RightJacobianInverseAction): by its series in lanes, else lane by lane
     const Lane t2 = (theta[0] * theta[0] + theta[1] * theta[1]) + theta[2] * theta[2];
-    if (!(t2 < 0.05 * 0.05).all()) return false;
-    const Lane c = 1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 * (1.0 / 30240.0 + t2 * (1.0 / 1209600.0)));
+    const Lane c = (t2 < 0.05 * 0.05).all()
+                       ? Lane(1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 * (1.0 / 30240.0 + t2 * (1.0 / 1209600.0))))
+                       : lanes(RightJacobianInverseAction::coefficient(t2[0]), RightJacobianInverseAction::coefficient(t2[1]));
     Mat3Lanes Q = T;
     for (int i = 0; i < 3; ++i) Q.m[i][i] = T.m[i][i] + 1.0;
     Lane etaL[3], etaP[3], k[3], stiffness[3];

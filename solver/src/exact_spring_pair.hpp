@@ -9,9 +9,9 @@ namespace rfem {
 
 /// exactSdeWrenches of SDE a (between poses la, pa) and SDE b (lb, pb) without dampers on the
 /// rotation-vector measure, with the same values to the bit: every lane takes the operations of
-/// the one-SDE code in their order. For the usual SDE of a moving link: its l turned (not the
-/// clamp, not at rest) and a small relative rotation (|sin θ| < 0.05 and |θ| < 0.05, where the
-/// one-SDE code takes its series). Returns false, writing nothing, where a lane is not such.
+/// the one-SDE code in their order (a relative rotation past the series, |sin θ| or |θ| ≥ 0.05,
+/// by the one-SDE code's own functions, lane by lane). For SDEs whose l is turned (not the
+/// clamp, not at rest); returns false, writing nothing, where one's is not.
 bool exactSpringWrenchPair(const SpringDampingElement& a, const ElementPose& la, const ElementPose& pa,
                            const SpringDampingElement& b, const ElementPose& lb, const ElementPose& pb,
                            ExactSdeWrenches& wa, ExactSdeWrenches& wb);

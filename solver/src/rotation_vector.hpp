@@ -58,10 +58,13 @@ public:
     // inline with the series of a small rotation (an SDE's relative one, as a rule): called once
     // per SDE and evaluation, its Horner chain then overlaps the caller's work (out of line, the
     // call took 3× its share of instructions in time at n = 60)
-    explicit RightJacobianInverseAction(const Eigen::Vector3d& phi) : phi_(phi), t2_(phi.squaredNorm()) {
-        const double x = t2_;  // rotation_vector.cpp's inverseSeries, the same terms in the same order
-        c_ = x < 0.05 * 0.05 ? 1.0 / 12.0 + x * (1.0 / 720.0 + x * (1.0 / 30240.0 + x * (1.0 / 1209600.0)))
-                             : inverseCoefficientClosed(x);
+    explicit RightJacobianInverseAction(const Eigen::Vector3d& phi)
+        : phi_(phi), t2_(phi.squaredNorm()), c_(coefficient(t2_)) {}
+    /// J⁻¹'s c of |φ|² = t2 (the series below |φ| = 0.05: rotation_vector.cpp's inverseSeries,
+    /// the same terms in the same order)
+    static double coefficient(double x) {
+        return x < 0.05 * 0.05 ? 1.0 / 12.0 + x * (1.0 / 720.0 + x * (1.0 / 30240.0 + x * (1.0 / 1209600.0)))
+                               : inverseCoefficientClosed(x);
     }
     // inline: a call per SDE and evaluation, a few products each
     Eigen::Vector3d times(const Eigen::Vector3d& v) const { return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v); }

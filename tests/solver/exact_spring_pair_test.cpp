@@ -1,5 +1,6 @@
 // Two SDEs' spring wrenches in lanes (exact_spring_pair.hpp) against exactSdeWrenches one at a
-// time: the same bits where the pair applies, and nothing written where it does not.
+// time: the same bits at small and large relative rotations, and nothing written where the pair
+// does not apply.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -52,17 +53,18 @@ TEST(ExactSpringPair, SameBitsAsOneAtATime) {
     const SpringDampingElement &a = div.springs[3], &b = div.springs[4];
     std::mt19937 rng(7);
     const ElementVelocity rest;
-    int paired = 0;
-    for (int trial = 0; trial < 2000; ++trial) {
-        const std::vector<ElementPose> pose = randomChain(rng, a, b, 0.04);
-        ExactSdeWrenches wa, wb;
-        if (!exactSpringWrenchPair(a, pose[0], pose[1], b, pose[1], pose[2], wa, wb)) continue;
-        ++paired;
-        expectSameBits(wa, exactSdeWrenches(a, pose[0], pose[1], rest, rest, false, SdeRotation::RotationVector), trial);
-        expectSameBits(wb, exactSdeWrenches(b, pose[1], pose[2], rest, rest, false, SdeRotation::RotationVector), trial);
-        if (::testing::Test::HasFailure()) return;
+    // relative rotations within the one-SDE code's series (0.04 rad), past it (up to 0.5 rad:
+    // both lanes or one by the closed forms), and mixed
+    for (double relative : {0.04, 0.5, 0.07}) {
+        for (int trial = 0; trial < 1000; ++trial) {
+            const std::vector<ElementPose> pose = randomChain(rng, a, b, relative);
+            ExactSdeWrenches wa, wb;
+            ASSERT_TRUE(exactSpringWrenchPair(a, pose[0], pose[1], b, pose[1], pose[2], wa, wb));
+            expectSameBits(wa, exactSdeWrenches(a, pose[0], pose[1], rest, rest, false, SdeRotation::RotationVector), trial);
+            expectSameBits(wb, exactSdeWrenches(b, pose[1], pose[2], rest, rest, false, SdeRotation::RotationVector), trial);
+            if (::testing::Test::HasFailure()) return;
+        }
     }
-    EXPECT_EQ(paired, 2000);  // relative rotations below 0.04 rad: every pair takes the lanes
 }
 
 TEST(ExactSpringPair, DeclinesWhereTheOneSdeCodeBranches) {
@@ -71,16 +73,13 @@ TEST(ExactSpringPair, DeclinesWhereTheOneSdeCodeBranches) {
     std::mt19937 rng(8);
     ExactSdeWrenches wa, wb, untouched;
     untouched.onL.force = Vec3(1.0, 2.0, 3.0);
-    // a relative rotation past the series (0.3 rad) in one lane
-    std::vector<ElementPose> pose = randomChain(rng, a, b, 0.04);
-    const std::vector<ElementPose> bent = randomChain(rng, a, b, 0.3);
+    const std::vector<ElementPose> pose = randomChain(rng, a, b, 0.04);
+    // l at rest (the clamp's pose, or any RFE at t = 0), in either lane: the one-SDE code's own branch
     wa = wb = untouched;
-    EXPECT_FALSE(exactSpringWrenchPair(a, pose[0], pose[1], b, bent[1], bent[2], wa, wb));
+    EXPECT_FALSE(exactSpringWrenchPair(a, ElementPose{}, pose[1], b, pose[1], pose[2], wa, wb));
+    EXPECT_FALSE(exactSpringWrenchPair(a, pose[0], pose[1], b, ElementPose{}, pose[2], wa, wb));
     EXPECT_EQ(wa.onL.force, untouched.onL.force);
     EXPECT_EQ(wb.onL.force, untouched.onL.force);
-    // l at rest (the clamp's pose, or any RFE at t = 0): the one-SDE code's own branch
-    EXPECT_FALSE(exactSpringWrenchPair(a, ElementPose{}, pose[1], b, pose[1], pose[2], wa, wb));
-    EXPECT_EQ(wa.onL.force, untouched.onL.force);
 }
 
 }  // namespace
