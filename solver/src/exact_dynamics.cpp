@@ -104,7 +104,8 @@ void readChainTurns(const LinkDivision& div, const double* y, ChainState& s) {
     s.velocity[0] = {};
     for (int i = 1; i <= div.n; ++i) {
         const double* q = y + 12 * (i - 1);
-        const RotationVectorTurn& turn = s.turns[i] = rotationVectorTurn(Vec3(q[3], q[4], q[5]));
+        RotationVectorTurn& turn = s.turns[i];
+        rotationVectorTurn(Vec3(q[3], q[4], q[5]), turn);
         s.pose[i].turn = turn.turn;
         s.pose[i].R = Mat3::Identity() + turn.turn;
         s.pose[i].u = Vec3(q[0], q[1], q[2]);

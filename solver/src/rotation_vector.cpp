@@ -148,13 +148,17 @@ Eigen::Vector3d rightJacobianRate(const RotationVectorMaps& maps, const Eigen::V
 }
 
 RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi) {
+    RotationVectorTurn m;
+    rotationVectorTurn(phi, m);
+    return m;
+}
+
+void rotationVectorTurn(const Eigen::Vector3d& phi, RotationVectorTurn& m) {
     const double t2 = phi.squaredNorm();
     const MapCoefficients k = mapCoefficients(t2);
-    RotationVectorTurn m;
     m.turn = combination(0.0, k.sinc, phi, k.a, t2);
     m.phi = phi;
     m.a = k.a, m.b = k.b, m.c = k.c, m.aPrimeOverTheta = k.aPrimeOverTheta, m.bPrimeOverTheta = k.bPrimeOverTheta;
-    return m;
 }
 
 Eigen::Vector3d eulerXyzAngles(const Eigen::Matrix3d& R) {

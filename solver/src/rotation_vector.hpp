@@ -110,6 +110,8 @@ struct RotationVectorTurn {
     }
 };
 RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi);
+/// The same into m (the right-hand side's per-RFE store: no copy of a returned one).
+void rotationVectorTurn(const Eigen::Vector3d& phi, RotationVectorTurn& m);
 /// J̇ φ̇ from the turn's coefficients (inline: once per RFE and evaluation).
 inline Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot) {
     const Eigen::Vector3d& phi = turn.phi;
