@@ -62,10 +62,8 @@ bool exactSpringWrenchPair(const SpringDampingElement& a, const ElementPose& la,
     const Lane sine2 = (s[0] * s[0] + s[1] * s[1]) + s[2] * s[2];
     const Lane cosine = 1.0 + 0.5 * (T.m[0][0] + (T.m[1][1] + T.m[2][2]));
     Lane theta[3];
-    if ((sine2 < 0.05 * 0.05).all() && (cosine > 0.0).all()) {
-        const Lane& x2 = sine2;
-        const Lane series =
-            1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))));
+    if ((sine2 < kSmallRotation2).all() && (cosine > 0.0).all()) {
+        const Lane series = asinOverSineSeries(sine2);
         for (int j = 0; j < 3; ++j) theta[j] = series * s[j];
     } else {
         Eigen::Vector3d perLane[2];
@@ -79,8 +77,8 @@ bool exactSpringWrenchPair(const SpringDampingElement& a, const ElementPose& la,
     }
     // J(θ)⁻¹'s coefficient (RightJacobianInverseAction): by its series in lanes, else lane by lane
     const Lane t2 = (theta[0] * theta[0] + theta[1] * theta[1]) + theta[2] * theta[2];
-    const Lane c = (t2 < 0.05 * 0.05).all()
-                       ? Lane(1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 * (1.0 / 30240.0 + t2 * (1.0 / 1209600.0))))
+    const Lane c = (t2 < kSmallRotation2).all()
+                       ? inverseCoefficientSeries(t2)
                        : lanes(RightJacobianInverseAction::coefficient(t2[0]), RightJacobianInverseAction::coefficient(t2[1]));
     Mat3Lanes Q = T;
     for (int i = 0; i < 3; ++i) Q.m[i][i] = T.m[i][i] + 1.0;

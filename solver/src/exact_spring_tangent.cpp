@@ -33,10 +33,6 @@ Mat12 weightedGram(const Mat6x12& B, const Eigen::Matrix<double, 6, 1>& w, const
     return K;
 }
 
-}  // namespace
-
-namespace {
-
 // addExactSpringTangent into J, or with `base`, into J's q̈ rows taken from base's as each block is
 // first reached (the copy and the sum in one pass over the blocks)
 void springTangent(const Model& model, const double* y, double sign, const BlockJacobian* base, BlockJacobian& J) {

@@ -8,7 +8,7 @@
 namespace rfem {
 namespace {
 
-constexpr double kSeriesBelow = 0.05, kSeriesBelow2 = kSeriesBelow * kSeriesBelow;  // on |φ|, on |φ|²
+constexpr double kSeriesBelow = 0.05, kSeriesBelow2 = kSmallRotation2;  // on |φ|, on |φ|² (rotation_vector.hpp)
 
 // The coefficients of the maps as functions of θ = |φ|: R − I = sinc S + a S², J = I − a S + b S²,
 // J⁻¹ = I + S/2 + c S², with da/dθ / θ and db/dθ / θ for J̇. One sincos of θ/2 gives them all:
@@ -23,7 +23,7 @@ constexpr double series(double x, double c0, double c1, double c2, double c3) { 
 
 // J⁻¹'s c = 1/θ² − cot(θ/2)/(2θ) alone (an SDE's E⁻¹ needs no more), sh, ch = sin, cos θ/2; one
 // division, r = 1/(θ sh), gives 1/θ = sh r
-double inverseSeries(double t2) { return series(t2, 1.0 / 12.0, 1.0 / 720.0, 1.0 / 30240.0, 1.0 / 1209600.0); }
+double inverseSeries(double t2) { return inverseCoefficientSeries(t2); }
 double inverseClosed(double theta, double sh, double ch) {
     const double r = 1.0 / (theta * sh), inv = sh * r;
     return inv * inv - 0.5 * ch * r;

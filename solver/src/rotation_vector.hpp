@@ -26,6 +26,22 @@ Eigen::Matrix3d turnOfVector(const Eigen::Vector3d& phi);
 /// A rotation vector of R with |φ| ≤ π.
 Eigen::Vector3d vectorOfRotation(const Eigen::Matrix3d& R);
 
+/// The small-rotation series the maps share (below |φ| = 0.05, truncation below 1e-16), for one
+/// double or for two in the lanes of an Eigen::Array2d (exact_spring_pair.cpp): the same terms
+/// in the same order, so the same values either way.
+/// |φ|/sin|φ| = asin(x)/x by its series in x2 = x² = sin²|φ| (vectorOfTurn's).
+template <class T>
+inline T asinOverSineSeries(const T& x2) {
+    return T(1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0))))));
+}
+/// J(φ)⁻¹'s c = 1/θ² − cot(θ/2)/(2θ) by its series in t2 = θ² (RightJacobianInverseAction's).
+template <class T>
+inline T inverseCoefficientSeries(const T& t2) {
+    return T(1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 * (1.0 / 30240.0 + t2 * (1.0 / 1209600.0))));
+}
+/// Where the series apply: |φ|² (or sin²|φ|) below this.
+constexpr double kSmallRotation2 = 0.05 * 0.05;
+
 /// The rotation vector of R = I + T (|φ| ≤ π) from its turn T = R − I, with the digits of a
 /// small rotation kept (from the skew part of T, not from R).
 /// (Inline: an SDE's small relative rotation by the series, the rest by vectorOfLargerTurn.)
@@ -36,10 +52,7 @@ inline Eigen::Vector3d vectorOfTurn(const Eigen::Matrix3d& T) {
     const double sine2 = s.squaredNorm(), cosine = 1.0 + 0.5 * T.trace();
     // a small rotation (sin|φ| < 0.05, cos|φ| > 0, as an SDE's): |φ|/sin|φ| = asin(x)/x by its
     // series in x = sin|φ| (truncation below 1e-17), without the atan2 (nor a square root)
-    if (sine2 < 0.05 * 0.05 && cosine > 0.0) {
-        const double x2 = sine2;
-        return (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0 + x2 * (35.0 / 1152.0 + x2 * (63.0 / 2816.0)))))) * s;
-    }
+    if (sine2 < kSmallRotation2 && cosine > 0.0) return asinOverSineSeries(sine2) * s;
     return vectorOfLargerTurn(T, s, sine2, cosine);
 }
 
@@ -60,11 +73,9 @@ public:
     // call took 3× its share of instructions in time at n = 60)
     explicit RightJacobianInverseAction(const Eigen::Vector3d& phi)
         : phi_(phi), t2_(phi.squaredNorm()), c_(coefficient(t2_)) {}
-    /// J⁻¹'s c of |φ|² = t2 (the series below |φ| = 0.05: rotation_vector.cpp's inverseSeries,
-    /// the same terms in the same order)
-    static double coefficient(double x) {
-        return x < 0.05 * 0.05 ? 1.0 / 12.0 + x * (1.0 / 720.0 + x * (1.0 / 30240.0 + x * (1.0 / 1209600.0)))
-                               : inverseCoefficientClosed(x);
+    /// J⁻¹'s c of |φ|² = t2 (the series below |φ| = 0.05)
+    static double coefficient(double t2) {
+        return t2 < kSmallRotation2 ? inverseCoefficientSeries(t2) : inverseCoefficientClosed(t2);
     }
     // inline: a call per SDE and evaluation, a few products each
     Eigen::Vector3d times(const Eigen::Vector3d& v) const { return v + 0.5 * phi_.cross(v) + c_ * (phi_.dot(v) * phi_ - t2_ * v); }

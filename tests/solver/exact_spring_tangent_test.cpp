@@ -46,6 +46,14 @@ Eigen::VectorXd consistentState(const Model& model, const std::vector<Eigen::Vec
     return y;
 }
 
+// rotations φ_i growing along the link to `size` rad (random directions and sizes within it)
+std::vector<Eigen::Vector3d> growingRotations(int n, double size, std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Eigen::Vector3d> phi(n);
+    for (int i = 0; i < n; ++i) phi[i] = size * (i + 1) / n * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    return phi;
+}
+
 BlockJacobian zeroJacobian(int n) {
     BlockJacobian J;
     J.lower.assign(n, Eigen::Matrix<double, 12, 12>::Zero());
@@ -91,10 +99,7 @@ TEST_P(SpringTangent, CarriesTheDampersVelocityColumnsExactly) {
     const Model damped(def);
     const int n = damped.rfeCount();
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    std::vector<Eigen::Vector3d> phi(n);
-    for (int i = 0; i < n; ++i) phi[i] = 0.5 * (i + 1) / n * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    const Eigen::VectorXd y = consistentState(damped, phi, 1e-6, rng);
+    const Eigen::VectorXd y = consistentState(damped, growingRotations(n, 0.5, rng), 1e-6, rng);
     BlockJacobian jd, ju, td = zeroJacobian(n), tu = zeroJacobian(n);
     damped.stateJacobian(1.0, y.data(), jd);
     undamped.stateJacobian(1.0, y.data(), ju);
@@ -117,10 +122,7 @@ TEST_P(SpringTangent, SetIsTheCopyAndTheSumInOnePass) {
         const Model model(def);
         const int n = model.rfeCount();
         std::mt19937 rng(13);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        std::vector<Eigen::Vector3d> phi(n);
-        for (int i = 0; i < n; ++i) phi[i] = 0.5 * (i + 1) / n * Eigen::Vector3d(u(rng), u(rng), u(rng));
-        const Eigen::VectorXd y = consistentState(model, phi, 1e-6, rng);
+        const Eigen::VectorXd y = consistentState(model, growingRotations(n, 0.5, rng), 1e-6, rng);
         BlockJacobian base, set, expected;
         model.stateJacobian(1.0, y.data(), base);
         set = base;
