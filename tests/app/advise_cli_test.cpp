@@ -51,9 +51,11 @@ TEST_F(AdviseCli, NoModelInReachExitsFiveAndSaysWhatDominates) {
 
 // Without a truth (the exact runs over n cut short by the budget) advise exits 3, says so in the
 // runs' own words and asks for a larger --budget (AdvisorNoTruth in advisor_test: the failed runs'
-// case, which does not ask for it).
+// case, which does not ask for it). At n = 24 (exact probes at 12 … 96): the watchdog looks at the
+// runs' CPU every 20 ms, and the exact runs at the scene's n = 3 and 6 now take about 11 and 21 ms,
+// so they could end before it looked, leave a truth, and exit 5 (seen once in a fresh clone's run)
 TEST_F(AdviseCli, NoTruthExitsThreeAskingForABudgetWhereItCutRunsShort) {
-    const Process p = rfem("advise " + scene("spinup.toml") + " --tol 0.01 --budget 0.002");
+    const Process p = rfem("advise " + scene("spinup.toml") + " --set beam.n=24 --tol 0.01 --budget 0.002");
     EXPECT_EQ(p.status, 3) << p.out << p.err;
     EXPECT_NE(p.err.find("no truth to measure against; exact, n = "), std::string::npos) << p.err;
     EXPECT_NE(p.err.find("cancelled at t = "), std::string::npos) << p.err;
