@@ -105,12 +105,13 @@ void readChainTurns(const LinkDivision& div, const double* y, ChainState& s) {
     for (int i = 1; i <= div.n; ++i) {
         const double* q = y + 12 * (i - 1);
         RotationVectorTurn& turn = s.turns[i];
-        rotationVectorTurn(Vec3(q[3], q[4], q[5]), turn);
+        const Vec3 phi(q[3], q[4], q[5]);
+        rotationVectorTurn(phi, turn);
         s.pose[i].turn = turn.turn;
         s.pose[i].R = Mat3::Identity() + turn.turn;
         s.pose[i].u = Vec3(q[0], q[1], q[2]);
         s.velocity[i].v = Vec3(q[6], q[7], q[8]);
-        s.velocity[i].w = turn.jacobianTimes(Vec3(q[9], q[10], q[11]));
+        s.velocity[i].w = turn.jacobianTimes(phi, Vec3(q[9], q[10], q[11]));
     }
 }
 

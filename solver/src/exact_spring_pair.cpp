@@ -5,6 +5,8 @@
 //   dot products and squared norms ((a0 + a1) + a2); the trace T00 + (T11 + T22).
 #include "exact_spring_pair.hpp"
 
+#include "packet_pair.hpp"
+
 namespace rfem {
 namespace {
 
@@ -105,14 +107,25 @@ bool exactSpringWrenchPair(const SpringDampingElement& a, const ElementPose& la,
     Lane force[3], turnedTau[3];
     times(lR, translational, force);
     times(Q, tauQ, turnedTau);
+    Lane onP[3], onL[3], minusForce[3];
     for (int i = 0; i < 3; ++i) {
-        const Lane onP = -(tauQ[i] + crossEntry(etaP, qtT, i));
-        const Lane onL = turnedTau[i] + crossEntry(arm, translational, i);
-        wa.onP.force[i] = -force[i][0], wb.onP.force[i] = -force[i][1];
-        wa.onL.force[i] = force[i][0], wb.onL.force[i] = force[i][1];
-        wa.onP.torque[i] = onP[0], wb.onP.torque[i] = onP[1];
-        wa.onL.torque[i] = onL[0], wb.onL.torque[i] = onL[1];
+        onP[i] = -(tauQ[i] + crossEntry(etaP, qtT, i));
+        onL[i] = turnedTau[i] + crossEntry(arm, translational, i);
+        minusForce[i] = -force[i];
     }
+    // each vector's first two entries as one packet: sdeLoads reads them so, and a packet read
+    // right after two scalar stores stalls
+    auto store = [](const Lane (&x)[3], Eigen::Vector3d& ofA, Eigen::Vector3d& ofB) {
+        Lane first, second;
+        transposePairs(x[0], x[1], first, second);
+        storePair(ofA.data(), first);
+        storePair(ofB.data(), second);
+        ofA[2] = x[2][0], ofB[2] = x[2][1];
+    };
+    store(minusForce, wa.onP.force, wb.onP.force);
+    store(force, wa.onL.force, wb.onL.force);
+    store(onP, wa.onP.torque, wb.onP.torque);
+    store(onL, wa.onL.torque, wb.onL.torque);
     return true;
 }
 

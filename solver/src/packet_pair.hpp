@@ -71,4 +71,16 @@ inline Pair joinLow(double low, const Pair& x) {
 #endif
 }
 
+// (x0, y0) and (x1, y1) from packets x, y, by register moves: lanes stored one by one and read
+// back as packets would stall those loads
+inline void transposePairs(const Pair& x, const Pair& y, Pair& lows, Pair& highs) {
+#if defined(__SSE2__)
+    const __m128d a = _mm_load_pd(x.data()), b = _mm_load_pd(y.data());
+    _mm_store_pd(lows.data(), _mm_unpacklo_pd(a, b));
+    _mm_store_pd(highs.data(), _mm_unpackhi_pd(a, b));
+#else
+    lows = Pair(x[0], y[0]), highs = Pair(x[1], y[1]);
+#endif
+}
+
 }  // namespace rfem

@@ -111,9 +111,12 @@ struct RotationVectorTurn {
     Eigen::Vector3d phi;
     double a = 0.0, b = 0.0, c = 0.0, aPrimeOverTheta = 0.0, bPrimeOverTheta = 0.0;
     /// J(φ) v and J(φ)⁻¹ v.
-    Eigen::Vector3d jacobianTimes(const Eigen::Vector3d& v) const {
-        const Eigen::Vector3d pv = phi.cross(v);
-        return v - a * pv + b * phi.cross(pv);
+    Eigen::Vector3d jacobianTimes(const Eigen::Vector3d& v) const { return jacobianTimes(phi, v); }
+    /// The same with the caller's φ, equal to `phi`: read right after rotationVectorTurn wrote
+    /// it, the member's packets span two scalar stores, which stalls their loads.
+    Eigen::Vector3d jacobianTimes(const Eigen::Vector3d& phiCopy, const Eigen::Vector3d& v) const {
+        const Eigen::Vector3d pv = phiCopy.cross(v);
+        return v - a * pv + b * phiCopy.cross(pv);
     }
     Eigen::Vector3d jacobianInverseTimes(const Eigen::Vector3d& v) const {
         const Eigen::Vector3d pv = phi.cross(v);
