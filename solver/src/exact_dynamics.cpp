@@ -52,10 +52,12 @@ TimeMemo<FrameMotion>& baseMotionMemo() {
 Vec3 principalInertia(const RigidElement& el) { return {el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2}; }
 
 // 1/m and 1/I of every RFE of one model, per thread, formed when the model changes: the
-// right-hand side multiplies by them instead of dividing (a division costs what ~10 products do)
+// right-hand side multiplies by them instead of dividing (a division costs what ~10 products do);
+// and I itself (formed per RFE and evaluation, 26 instructions: 1 % of an exact run)
 struct InverseMasses {
     std::vector<double> mass;
     std::vector<Vec3> inertia;
+    std::vector<Vec3> principal;
 };
 
 const InverseMasses& inverseMasses(std::uint64_t model, const LinkDivision& div) {
@@ -64,9 +66,11 @@ const InverseMasses& inverseMasses(std::uint64_t model, const LinkDivision& div)
     if (of != model || inverses.mass.size() != div.elements.size()) {
         inverses.mass.resize(div.elements.size());
         inverses.inertia.resize(div.elements.size());
+        inverses.principal.resize(div.elements.size());
         for (size_t i = 0; i < div.elements.size(); ++i) {
             inverses.mass[i] = 1.0 / div.elements[i].m;
-            inverses.inertia[i] = principalInertia(div.elements[i]).cwiseInverse();
+            inverses.principal[i] = principalInertia(div.elements[i]);
+            inverses.inertia[i] = inverses.principal[i].cwiseInverse();
         }
         of = model;
     }
@@ -171,10 +175,9 @@ Vec3 jacobianRate(const RotationVectorMaps& maps, const Vec3& phi, const Vec3& p
 Vec3 jacobianRate(const RotationVectorTurn& turn, const Vec3&, const Vec3& phidot) { return rightJacobianRate(turn, phidot); }
 
 template <class Maps>
-Vec3 rotationalAcceleration(const RigidElement& el, const Vec3& inverseInertia, const Maps& maps, const Mat3& R,
+Vec3 rotationalAcceleration(const Vec3& inertia, const Vec3& inverseInertia, const Maps& maps, const Mat3& R,
                             const Vec3& w, const Vec3& phi, const Vec3& phidot, Vec3 torque, double alpha,
                             const FrameMotion& base) {
-    const Vec3 inertia = principalInertia(el);
     if (alpha != 0.0) torque -= alpha * inertia.cwiseProduct(w);
     const Vec3 omegaBody = R.transpose() * base.omega;
     const Vec3 a = omegaBody + w;
@@ -236,7 +239,7 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
             xdd[j] = force[j] * inverses.mass[i] - base.acceleration[j] - frame[j] - 2.0 * coriolis[j];
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = rotationalAcceleration(el, inverses.inertia[i], s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
+        const Vec3 phidd = rotationalAcceleration(inverses.principal[i], inverses.inertia[i], s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
                                                   def_.rayleigh.alpha, base);
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
@@ -299,7 +302,6 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
     }
     const double step = std::cbrt(std::numeric_limits<double>::epsilon());
     for (int i = 1; i <= n; ++i) {
-        const RigidElement& el = div_.elements[i];
         Eigen::Matrix<double, 12, 12>& D = out.diag[i - 1];
         // ẍ = f/m − a_O − Ω̇×x − Ω×(Ω×x) − 2Ω×ẋ, f ∋ −α m ẋ
         const Mat3 W = crossMatrix(base.omega);
@@ -311,7 +313,7 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
         auto phidd = [&](const Vec3& f, const Vec3& fd, const RotationVectorMaps& maps) {
             const Mat3 R = Mat3::Identity() + maps.turn;
             const Vec3 torque = sdeTorque + pointLoadTorque(def_, loadElement_, div_, i, R);
-            return rotationalAcceleration(el, inverses.inertia[i], maps, R, maps.J * fd, f, fd, torque, alpha, base);
+            return rotationalAcceleration(inverses.principal[i], inverses.inertia[i], maps, R, maps.J * fd, f, fd, torque, alpha, base);
         };
         for (int c = 0; c < 6; ++c) {
             const bool rate = c >= 3;

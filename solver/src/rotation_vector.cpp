@@ -30,7 +30,9 @@ double inverseClosed(double theta, double sh, double ch) {
 }
 
 // of t2 = |φ|²: the square root is taken for the closed forms alone
-MapCoefficients mapCoefficients(double t2) {
+// always inlined: returned through memory, its six scalars were read back as packets by the
+// callers (rotationVectorTurn: a stalled load per rotation vector)
+[[gnu::always_inline]] inline MapCoefficients mapCoefficients(double t2) {
     if (t2 < kSeriesBelow2)
         return {series(t2, 1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0),
                 series(t2, 0.5, -1.0 / 24.0, 1.0 / 720.0, -1.0 / 40320.0),
