@@ -12,9 +12,8 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
-using Local = Eigen::Matrix<double, 3, 24>;  // columns x_l, δ_l, v_l, w_l, x_p, δ_p, v_p, w_p
 
-constexpr int kX = 0, kDelta = 3, kV = 6, kW = 9, kP = 12;  // offsets; + kP for p
+constexpr int kX = 0, kDelta = 3, kV = 6, kW = 9;  // offsets in l's columns; p's follow them
 
 // ∂(E⁻¹(θ) g)/∂θ, or of E⁻ᵀ(θ) g with `transposed`
 Mat3 rateMatrixDerivative(const Vec3& theta, const Vec3& g, bool transposed, SdeRotation measure) {
@@ -58,8 +57,17 @@ Mat3 rightJacobianProductDerivative(const RotationVectorMaps& maps, const Vec3& 
            maps.bPrimeOverTheta * (phi * pv - v * phi.squaredNorm()) * phi.transpose();
 }
 
-Eigen::Matrix<double, 12, 24> exactSdeWrenchJacobian(const SpringDampingElement& sde, const ExactSdeEnd& l,
-                                                     const ExactSdeEnd& p, bool withDampers, SdeRotation measure) {
+namespace {
+
+// The derivative on local columns (x_l, δ_l, v_l, w_l, x_p, δ_p, v_p, w_p), or without dampers,
+// whose wrenches do not depend on the rates, on the poses' columns alone (x_l, δ_l, x_p, δ_p):
+// half the columns, the same values in those
+template <int Columns>
+Eigen::Matrix<double, 12, 24> wrenchJacobian(const SpringDampingElement& sde, const ExactSdeEnd& l, const ExactSdeEnd& p,
+                                             SdeRotation measure) {
+    constexpr bool withDampers = Columns == 24;
+    using Local = Eigen::Matrix<double, 3, Columns>;
+    constexpr int kP = Columns / 2;  // where p's columns start
     const ElementPose &L = *l.pose, &P = *p.pose;
     const Vec3 etaL = vec(sde.etaL), etaP = vec(sde.etaP);
     const Mat3 Q = L.R.transpose() * P.R, Rlt = L.R.transpose();
@@ -71,16 +79,16 @@ Eigen::Matrix<double, 12, 24> exactSdeWrenchJacobian(const SpringDampingElement&
 
     // ∂d, ∂θ (poses only)
     Local dd = Local::Zero(), dtheta = Local::Zero();
-    dd.block<3, 3>(0, kX) = -Rlt;
-    dd.block<3, 3>(0, kDelta) = crossMatrix(dEta);
-    dd.block<3, 3>(0, kP + kX) = Rlt;
-    dd.block<3, 3>(0, kP + kDelta) = -Q * crossMatrix(etaP);
-    dtheta.block<3, 3>(0, kDelta) = -Einv * Q.transpose();
-    dtheta.block<3, 3>(0, kP + kDelta) = Einv;
+    dd.template block<3, 3>(0, kX) = -Rlt;
+    dd.template block<3, 3>(0, kDelta) = crossMatrix(dEta);
+    dd.template block<3, 3>(0, kP + kX) = Rlt;
+    dd.template block<3, 3>(0, kP + kDelta) = -Q * crossMatrix(etaP);
+    dtheta.template block<3, 3>(0, kDelta) = -Einv * Q.transpose();
+    dtheta.template block<3, 3>(0, kP + kDelta) = Einv;
 
     Vec3 sigmaD = vec(sde.c).cwiseProduct(d), sigmaT = vec(sde.k).cwiseProduct(theta);
     Local dSigmaD = vec(sde.c).asDiagonal() * dd, dSigmaT = vec(sde.k).asDiagonal() * dtheta;
-    if (withDampers) {
+    if constexpr (withDampers) {
         const Vec3 &wl = l.velocity.w, &wp = p.velocity.w;
         const Vec3 g = wp - Q.transpose() * wl;
         const Vec3 dv = p.velocity.v - l.velocity.v;
@@ -89,18 +97,18 @@ Eigen::Matrix<double, 12, 24> exactSdeWrenchJacobian(const SpringDampingElement&
         const Vec3 dRate = Rlt * dv + Q * s + dEta.cross(wl);
         // ∂θ̇: through θ, through Qᵀ, and the rates
         Local dThetaRate = rateMatrixDerivative(theta, g, false, measure) * dtheta;
-        dThetaRate.block<3, 3>(0, kDelta) += Einv * Q.transpose() * crossMatrix(wl);
-        dThetaRate.block<3, 3>(0, kP + kDelta) -= Einv * crossMatrix(Q.transpose() * wl);
-        dThetaRate.block<3, 3>(0, kW) += -Einv * Q.transpose();
-        dThetaRate.block<3, 3>(0, kP + kW) += Einv;
+        dThetaRate.template block<3, 3>(0, kDelta) += Einv * Q.transpose() * crossMatrix(wl);
+        dThetaRate.template block<3, 3>(0, kP + kDelta) -= Einv * crossMatrix(Q.transpose() * wl);
+        dThetaRate.template block<3, 3>(0, kW) += -Einv * Q.transpose();
+        dThetaRate.template block<3, 3>(0, kP + kW) += Einv;
         // ∂ḋ
         Local dDRate = -crossMatrix(wl) * dd;
-        dDRate.block<3, 3>(0, kDelta) += crossMatrix(Rlt * dv) + crossMatrix(Q * s);
-        dDRate.block<3, 3>(0, kP + kDelta) -= Q * crossMatrix(s);
-        dDRate.block<3, 3>(0, kV) += -Rlt;
-        dDRate.block<3, 3>(0, kP + kV) += Rlt;
-        dDRate.block<3, 3>(0, kP + kW) += -Q * crossMatrix(etaP);
-        dDRate.block<3, 3>(0, kW) += crossMatrix(dEta);
+        dDRate.template block<3, 3>(0, kDelta) += crossMatrix(Rlt * dv) + crossMatrix(Q * s);
+        dDRate.template block<3, 3>(0, kP + kDelta) -= Q * crossMatrix(s);
+        dDRate.template block<3, 3>(0, kV) += -Rlt;
+        dDRate.template block<3, 3>(0, kP + kV) += Rlt;
+        dDRate.template block<3, 3>(0, kP + kW) += -Q * crossMatrix(etaP);
+        dDRate.template block<3, 3>(0, kW) += crossMatrix(dEta);
         sigmaD += vec(sde.dc).cwiseProduct(dRate);
         sigmaT += vec(sde.dk).cwiseProduct(thetaRate);
         dSigmaD += vec(sde.dc).asDiagonal() * dDRate;
@@ -109,33 +117,54 @@ Eigen::Matrix<double, 12, 24> exactSdeWrenchJacobian(const SpringDampingElement&
     const Vec3 h = Einv.transpose() * sigmaT;
     const Local dh = rateMatrixDerivative(theta, sigmaT, true, measure) * dtheta + Einv.transpose() * dSigmaT;
 
-    Eigen::Matrix<double, 12, 24> local;
-    auto dFl = local.block<3, 24>(0, 0);
-    auto dTl = local.block<3, 24>(3, 0);
-    auto dFp = local.block<3, 24>(6, 0);
-    auto dTp = local.block<3, 24>(9, 0);
+    Eigen::Matrix<double, 12, Columns> local;
+    auto dFl = local.template block<3, Columns>(0, 0);
+    auto dTl = local.template block<3, Columns>(3, 0);
+    auto dFp = local.template block<3, Columns>(6, 0);
+    auto dTp = local.template block<3, Columns>(9, 0);
     dFl = L.R * dSigmaD;
-    dFl.block<3, 3>(0, kDelta) -= L.R * crossMatrix(sigmaD);
+    dFl.template block<3, 3>(0, kDelta) -= L.R * crossMatrix(sigmaD);
     dFp = -dFl;
     dTl = Q * dh + crossMatrix(dEta) * dSigmaD - crossMatrix(sigmaD) * dd;
-    dTl.block<3, 3>(0, kDelta) += crossMatrix(Q * h);
-    dTl.block<3, 3>(0, kP + kDelta) -= Q * crossMatrix(h);
+    dTl.template block<3, 3>(0, kDelta) += crossMatrix(Q * h);
+    dTl.template block<3, 3>(0, kP + kDelta) -= Q * crossMatrix(h);
     const Mat3 etaPx = crossMatrix(etaP);
     dTp = -dh - etaPx * (Q.transpose() * dSigmaD);
-    dTp.block<3, 3>(0, kDelta) += etaPx * Q.transpose() * crossMatrix(sigmaD);
-    dTp.block<3, 3>(0, kP + kDelta) -= etaPx * crossMatrix(Q.transpose() * sigmaD);
+    dTp.template block<3, 3>(0, kDelta) += etaPx * Q.transpose() * crossMatrix(sigmaD);
+    dTp.template block<3, 3>(0, kP + kDelta) -= etaPx * crossMatrix(Q.transpose() * sigmaD);
 
     // to the state: ∂/∂φ = ∂/∂δ J + ∂/∂w ∂(Jφ̇)/∂φ, ∂/∂φ̇ = ∂/∂w J (the clamp: J = I, no rates)
-    Eigen::Matrix<double, 12, 24> out = local;
+    Eigen::Matrix<double, 12, 24> out;
+    if constexpr (withDampers) {
+        out = local;
+    } else {
+        out.setZero();  // no rates: the columns of u̇, φ̇ stay zero
+        for (int o : {0, kP}) {
+            out.block<12, 3>(0, 2 * o + kX) = local.template block<12, 3>(0, o + kX);
+            out.block<12, 3>(0, 2 * o + kDelta) = local.template block<12, 3>(0, o + kDelta);
+        }
+    }
     for (int e = 0; e < 2; ++e) {
         const ExactSdeEnd& end = e == 0 ? l : p;
-        const int o = e == 0 ? 0 : kP;
         if (end.maps == nullptr) continue;
-        const Mat3 dW = rightJacobianProductDerivative(*end.maps, end.phi, end.phidot, false);
-        out.block<12, 3>(0, o + kDelta) = local.block<12, 3>(0, o + kDelta) * end.maps->J + local.block<12, 3>(0, o + kW) * dW;
-        out.block<12, 3>(0, o + kW) = local.block<12, 3>(0, o + kW) * end.maps->J;
+        const int o = e == 0 ? 0 : kP, o24 = e == 0 ? 0 : 12;
+        if constexpr (withDampers) {
+            const Mat3 dW = rightJacobianProductDerivative(*end.maps, end.phi, end.phidot, false);
+            out.block<12, 3>(0, o24 + kDelta) =
+                local.template block<12, 3>(0, o + kDelta) * end.maps->J + local.template block<12, 3>(0, o + kW) * dW;
+            out.block<12, 3>(0, o24 + kW) = local.template block<12, 3>(0, o + kW) * end.maps->J;
+        } else {
+            out.block<12, 3>(0, o24 + kDelta) = local.template block<12, 3>(0, o + kDelta) * end.maps->J;
+        }
     }
     return out;
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 12, 24> exactSdeWrenchJacobian(const SpringDampingElement& sde, const ExactSdeEnd& l,
+                                                     const ExactSdeEnd& p, bool withDampers, SdeRotation measure) {
+    return withDampers ? wrenchJacobian<24>(sde, l, p, measure) : wrenchJacobian<12>(sde, l, p, measure);
 }
 
 }  // namespace rfem
