@@ -20,7 +20,10 @@ using Mat12 = Eigen::Matrix<double, 12, 12>;
 // t_k = (B_ki w_k) Bq_kj, so the values are the same to the bit. The columns of translations
 // (δx_l, δx_p) have no θ rows in Bq: t3..t5 are zeros there, and drop out.
 Mat12 weightedGram(const Mat6x12& B, const Eigen::Matrix<double, 6, 1>& w, const Mat6x12& Bq) {
-    const Eigen::Matrix<double, 12, 6> W = B.transpose() * w.asDiagonal();
+    // W = Bᵀ diag(w) entry by entry (Eigen's assignment of the product was a call of its own)
+    Eigen::Matrix<double, 12, 6> W;
+    for (int k = 0; k < 6; ++k)
+        for (int i = 0; i < 12; ++i) W(i, k) = B(k, i) * w[k];
     Mat12 K;
     for (int j = 0; j < 12; ++j) {
         auto t = [&](int k) { return W.col(k) * Bq(k, j); };
@@ -110,7 +113,17 @@ void springTangent(const Model& model, const double* y, double sign, const Block
                         col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]);
                     const auto k = K.block<6, 6>(6 * r, 6 * c);
                     block.block<3, 6>(6, column0) -= (sign / el.m) * k.topRows<3>();
-                    block.block<3, 6>(9, column0) -= sign * torqueToPhidd[rfe] * k.bottomRows<3>();
+                    // T k's rotation rows from k's entries one by one: K was just written in
+                    // packets of rows (0, 1), (2, 3), (4, 5), and Eigen's product read packets of
+                    // rows (3, 4), which stalled. Its sums: rows 0, 1 ((a0 + a1) + a2), row 2
+                    // a0 + (a1 + a2), a_m = sign T_im k_m (the same values to the bit)
+                    const Mat3 T = sign * torqueToPhidd[rfe];
+                    for (int j = 0; j < 6; ++j) {
+                        const double k0 = k(3, j), k1 = k(4, j), k2 = k(5, j);
+                        for (int i = 0; i < 2; ++i)
+                            block(9 + i, column0 + j) -= (T(i, 0) * k0 + T(i, 1) * k1) + T(i, 2) * k2;
+                        block(11, column0 + j) -= T(2, 0) * k0 + (T(2, 1) * k1 + T(2, 2) * k2);
+                    }
                 }
             }
         };
