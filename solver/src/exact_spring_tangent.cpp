@@ -46,7 +46,9 @@ void springTangent(const Model& model, const double* y, double sign, const Block
     // per thread, so that a turn allocates nothing
     thread_local std::vector<ElementPose> pose;
     thread_local std::vector<Mat3> jr, torqueToPhidd;
+    thread_local std::vector<double> forceToUdd;  // sign/m, formed once (a division per block stalled the scatter)
     pose.assign(n + 1, ElementPose{});
+    forceToUdd.assign(n + 1, 0.0);
     jr.assign(n + 1, Mat3::Identity());
     torqueToPhidd.assign(n + 1, Mat3::Zero());
     for (int i = 1; i <= n; ++i) {
@@ -59,6 +61,7 @@ void springTangent(const Model& model, const double* y, double sign, const Block
         const RigidElement& el = div.elements[i];
         const Vec3 inertia(el.h2 + el.h3, el.h1 + el.h3, el.h1 + el.h2);
         torqueToPhidd[i] = maps.Jinv * inertia.cwiseInverse().asDiagonal();
+        forceToUdd[i] = sign / el.m;
     }
     for (int s = 1; s <= n; ++s) {
         const SpringDampingElement& sde = div.springs[s - 1];
@@ -105,14 +108,13 @@ void springTangent(const Model& model, const double* y, double sign, const Block
             for (int r = 0; r < 2; ++r) {
                 const int rfe = r == 0 ? l : p;
                 if (rfe == 0) continue;
-                const RigidElement& el = div.elements[rfe];
                 for (int c = 0; c < 2; ++c) {
                     const int col = c == 0 ? l : p;
                     if (col == 0) continue;
                     Eigen::Matrix<double, 12, 12>& block =
                         col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]);
                     const auto k = K.block<6, 6>(6 * r, 6 * c);
-                    block.block<3, 6>(6, column0) -= (sign / el.m) * k.topRows<3>();
+                    block.block<3, 6>(6, column0) -= forceToUdd[rfe] * k.topRows<3>();
                     // T k's rotation rows from k's entries one by one: K was just written in
                     // packets of rows (0, 1), (2, 3), (4, 5), and Eigen's product read packets of
                     // rows (3, 4), which stalled. Its sums: rows 0, 1 ((a0 + a1) + a2), row 2
