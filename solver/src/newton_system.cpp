@@ -27,6 +27,7 @@ Block6 inverse6(const Block6& A) {
         for (int k = 0; k < 3; ++k) m[r][k] = gatherPair(&A(r, 2 * k), &A(r, 2 * k + 1));
     auto at = [&](int r, int c) { return m[r][c / 2][c % 2]; };
     int swappedWith[6];
+#pragma GCC unroll 6
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         for (int r = c + 1; r < 6; ++r)
@@ -38,6 +39,7 @@ Block6 inverse6(const Block6& A) {
         m[c][c / 2] = setLane(m[c][c / 2], c % 2, 1.0);
         for (int k = 0; k < 3; ++k) m[c][k] *= scale;
         const Pair pivotRow[3] = {m[c][0], m[c][1], m[c][2]};
+#pragma GCC unroll 6
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
             const Pair f = Pair::Constant(at(r, c));

@@ -65,6 +65,7 @@ void invert(const SplitComplexBlock& M, SplitComplexBlock& out) {
         }
     auto lane = [](const Pair (&row)[3], int c) { return row[c / 2][c % 2]; };
     int swappedWith[6];
+#pragma GCC unroll 6
     for (int c = 0; c < 6; ++c) {
         int pivot = c;
         double best = std::abs(lane(re[c], c)) + std::abs(lane(im[c], c));
@@ -85,6 +86,7 @@ void invert(const SplitComplexBlock& M, SplitComplexBlock& out) {
             re[c][k] = pivotRe[k] = a * sr - b * si;
             im[c][k] = pivotIm[k] = a * si + b * sr;
         }
+#pragma GCC unroll 6
         for (int r = 0; r < 6; ++r) {
             if (r == c) continue;
             const Pair fr = Pair::Constant(lane(re[r], c)), fi = Pair::Constant(lane(im[r], c));
