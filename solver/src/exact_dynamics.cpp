@@ -103,7 +103,9 @@ ChainState& chainState(int n) {
 }
 
 // the right-hand side's: of each φ its turn and J's coefficients alone, into s.turns
-void readChainTurns(const LinkDivision& div, const double* y, ChainState& s) {
+// (the angular velocities w only `withRates`, for the dampers: the Euler equations form them
+// with J̇ φ̇, which shares their cross products)
+void readChainTurns(const LinkDivision& div, const double* y, bool withRates, ChainState& s) {
     s.pose[0] = {};
     s.velocity[0] = {};
     for (int i = 1; i <= div.n; ++i) {
@@ -115,7 +117,7 @@ void readChainTurns(const LinkDivision& div, const double* y, ChainState& s) {
         s.pose[i].R = Mat3::Identity() + turn.turn;
         s.pose[i].u = Vec3(q[0], q[1], q[2]);
         s.velocity[i].v = Vec3(q[6], q[7], q[8]);
-        s.velocity[i].w = turn.jacobianTimes(phi, Vec3(q[9], q[10], q[11]));
+        if (withRates) s.velocity[i].w = turn.jacobianTimes(phi, Vec3(q[9], q[10], q[11]));
     }
 }
 
@@ -164,26 +166,20 @@ void sdeLoads(const LinkDivision& div, bool withDampers, SdeRotation measure, Ch
 
 // φ̈ of RFE i from its torque (SDEs and point loads, body axes): Euler's equations in the
 // absolute angular velocity a = RᵀΩ + w (body axes), ȧ = RᵀΩ̇ − w × RᵀΩ + ẇ
-// J⁻¹ x and J̇ φ̇ from full maps (the Jacobian's) or from a turn's coefficients (the right-hand side's)
-Vec3 jacobianInverseTimes(const RotationVectorMaps& maps, const Vec3&, const Vec3& x) { return maps.Jinv * x; }
-Vec3 jacobianInverseTimes(const RotationVectorTurn& turn, const Vec3&, const Vec3& x) {
-    return turn.jacobianInverseTimes(x);
-}
-Vec3 jacobianRate(const RotationVectorMaps& maps, const Vec3& phi, const Vec3& phidot) {
-    return rightJacobianRate(maps, phi, phidot);
-}
-Vec3 jacobianRate(const RotationVectorTurn& turn, const Vec3&, const Vec3& phidot) { return rightJacobianRate(turn, phidot); }
+// J⁻¹ x from full maps (the Jacobian's) or from a turn's coefficients (the right-hand side's);
+// jacobianRate = J̇ φ̇
+Vec3 jacobianInverseTimes(const RotationVectorMaps& maps, const Vec3& x) { return maps.Jinv * x; }
+Vec3 jacobianInverseTimes(const RotationVectorTurn& turn, const Vec3& x) { return turn.jacobianInverseTimes(x); }
 
 template <class Maps>
 Vec3 rotationalAcceleration(const Vec3& inertia, const Vec3& inverseInertia, const Maps& maps, const Mat3& R,
-                            const Vec3& w, const Vec3& phi, const Vec3& phidot, Vec3 torque, double alpha,
-                            const FrameMotion& base) {
+                            const Vec3& w, const Vec3& jacobianRate, Vec3 torque, double alpha, const FrameMotion& base) {
     if (alpha != 0.0) torque -= alpha * inertia.cwiseProduct(w);
     const Vec3 omegaBody = R.transpose() * base.omega;
     const Vec3 a = omegaBody + w;
     const Vec3 adot = (torque - a.cross(inertia.cwiseProduct(a))).cwiseProduct(inverseInertia);
     const Vec3 wdot = adot - R.transpose() * base.omegaDot + w.cross(omegaBody);
-    return jacobianInverseTimes(maps, phi, wdot - jacobianRate(maps, phi, phidot));
+    return jacobianInverseTimes(maps, wdot - jacobianRate);
 }
 
 // The torque of RFE i's point loads (body axes) at rotation R
@@ -203,7 +199,7 @@ Vec3 pointLoadTorque(const ModelDefinition& def, const std::vector<int>& loadEle
 void Model::exactStateDerivative(double t, const double* y, double* ydot) const {
     const int n = div_.n;
     ChainState& s = chainState(n);
-    readChainTurns(div_, y, s);
+    readChainTurns(div_, y, hasDamping_, s);
     sdeLoads(div_, hasDamping_, def_.sdeRotation, s);
     const FrameMotion base = baseMotionMemo().at(instance_, t, [this](double at) { return frameMotion(basePose(at)); });
     const Vec3 gravity = base.R0.transpose() * def_.gravity;  // g in {r} axes
@@ -239,8 +235,10 @@ void Model::exactStateDerivative(double t, const double* y, double* ydot) const 
             xdd[j] = force[j] * inverses.mass[i] - base.acceleration[j] - frame[j] - 2.0 * coriolis[j];
         const double* q = y + 12 * (i - 1);
         const Vec3 phi(q[3], q[4], q[5]), phidot(q[9], q[10], q[11]);
-        const Vec3 phidd = rotationalAcceleration(inverses.principal[i], inverses.inertia[i], s.turns[i], pose.R, vel.w, phi, phidot, s.load[i].torque,
-                                                  def_.rayleigh.alpha, base);
+        Vec3 bodyRate, jacobianRate;  // w = J φ̇ and J̇ φ̇
+        s.turns[i].rates(phi, phidot, bodyRate, jacobianRate);
+        const Vec3 phidd = rotationalAcceleration(inverses.principal[i], inverses.inertia[i], s.turns[i], pose.R, bodyRate,
+                                                  jacobianRate, s.load[i].torque, def_.rayleigh.alpha, base);
         double* out = ydot + 12 * (i - 1);
         for (int j = 0; j < 6; ++j) out[j] = q[6 + j];
         for (int j = 0; j < 3; ++j) {
@@ -313,7 +311,8 @@ void Model::exactStateJacobian(double t, const double* y, BlockJacobian& out) co
         auto phidd = [&](const Vec3& f, const Vec3& fd, const RotationVectorMaps& maps) {
             const Mat3 R = Mat3::Identity() + maps.turn;
             const Vec3 torque = sdeTorque + pointLoadTorque(def_, loadElement_, div_, i, R);
-            return rotationalAcceleration(inverses.principal[i], inverses.inertia[i], maps, R, maps.J * fd, f, fd, torque, alpha, base);
+            return rotationalAcceleration(inverses.principal[i], inverses.inertia[i], maps, R, maps.J * fd,
+                                          rightJacobianRate(maps, f, fd), torque, alpha, base);
         };
         for (int c = 0; c < 6; ++c) {
             const bool rate = c >= 3;

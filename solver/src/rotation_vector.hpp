@@ -118,6 +118,15 @@ struct RotationVectorTurn {
         const Eigen::Vector3d pv = phiCopy.cross(v);
         return v - a * pv + b * phiCopy.cross(pv);
     }
+    /// w = J(φ) φ̇ and J̇ φ̇ (rightJacobianRate's) at once: they share φ × φ̇ and φ × (φ × φ̇).
+    /// phiCopy as in jacobianTimes; the same values as the two apart.
+    void rates(const Eigen::Vector3d& phiCopy, const Eigen::Vector3d& phidot, Eigen::Vector3d& w,
+               Eigen::Vector3d& jacobianRate) const {
+        const Eigen::Vector3d pv = phiCopy.cross(phidot), ppv = phiCopy.cross(pv);
+        w = phidot - a * pv + b * ppv;
+        const double p = phiCopy.dot(phidot);
+        jacobianRate = -aPrimeOverTheta * p * pv + bPrimeOverTheta * p * ppv + b * phidot.cross(pv);
+    }
     Eigen::Vector3d jacobianInverseTimes(const Eigen::Vector3d& v) const {
         const Eigen::Vector3d pv = phi.cross(v);
         return v + 0.5 * pv + c * phi.cross(pv);

@@ -134,6 +134,11 @@ TEST(RotationVector, TurnsActionsAreTheMapsMatricesApplied) {
             EXPECT_LT((t.jacobianTimes(v) - m.J * v).norm(), 1e-14) << angle;
             EXPECT_LT((t.jacobianInverseTimes(v) - m.Jinv * v).norm(), (angle > 5.0 ? 1e-13 : 1e-14) * m.Jinv.norm()) << angle;
             EXPECT_LT((rightJacobianRate(t, phidot) - rightJacobianRate(m, phi, phidot)).norm(), 1e-14) << angle;
+            // both rates at once (the right-hand side's): the two actions' values to the bit
+            Eigen::Vector3d w, jacobianRate;
+            t.rates(phi, phidot, w, jacobianRate);
+            EXPECT_EQ(w, t.jacobianTimes(phidot)) << angle;
+            EXPECT_EQ(jacobianRate, rightJacobianRate(t, phidot)) << angle;
         }
     }
 }
