@@ -113,12 +113,31 @@ void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1
         out.re = -c1.real() * D - c2.real() * A;
         out.im = -c1.imag() * D - c2.imag() * A;
     };
+    // without dampers no RFE's q̈ depends on another's q̇: D is zero off the diagonal, so S's
+    // blocks there are a real A times −c2, and E = −c2 (A_l P⁻¹), E S_{i−1,i} = −c2 (E A_u) take two
+    // real products each instead of four
+    auto rateFree = [](const Eigen::Matrix<double, 12, 12>& b) { return b.block<6, 6>(6, 6).cwiseAbs().maxCoeff() == 0.0; };
+    const double c2r = c2.real(), c2i = c2.imag();
     SplitComplexBlock diag, lower;
+    Block6 positions, re, im;
     for (size_t i = 0; i < n; ++i) {
         s(J.diag[i], diag);
         diag.re.diagonal().array() += 1.0;
         s(J.upper[i], sUpper[i]);
-        if (i > 0) {
+        if (i > 0 && rateFree(J.lower[i]) && rateFree(J.upper[i - 1])) {
+            const SplitComplexBlock& P = pivotInverses[i - 1];
+            SplitComplexBlock& E = eliminator[i];
+            positions = J.lower[i].block<6, 6>(6, 0);
+            product<Into::assign>(positions, P.re, re);
+            product<Into::assign>(positions, P.im, im);
+            E.re = -(c2r * re - c2i * im);
+            E.im = -(c2r * im + c2i * re);
+            positions = J.upper[i - 1].block<6, 6>(6, 0);
+            product<Into::assign>(E.re, positions, re);
+            product<Into::assign>(E.im, positions, im);
+            diag.re += c2r * re - c2i * im;
+            diag.im += c2r * im + c2i * re;
+        } else if (i > 0) {
             s(J.lower[i], lower);
             multiply(lower, pivotInverses[i - 1], eliminator[i]);
             subtractProduct(diag, eliminator[i], sUpper[i - 1]);

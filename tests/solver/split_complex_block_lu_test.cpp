@@ -51,15 +51,20 @@ CMatrix denseS(const BlockJacobian& J, Complex c1, Complex c2) {
 TEST(SplitComplexBlockLu, ComplexNewtonSystemSolvesTheDenseSystems) {
     std::mt19937 rng(23);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (const char* variant : {"nonlinear", "exact"}) {
+    // with SDE dampers (Rayleigh β) S's blocks off the diagonal have a D part; without them they
+    // are a real A times −c2, which the factorisation takes by fewer products
+    for (const char* variant : {"nonlinear", "exact"})
+    for (const double beta : {1e-4, 0.0}) {
         Scene scene = loadScene(test::scenePath("spinup.toml"), {std::string("model.variant=") + variant, "beam.n=9"});
-        scene.model.rayleigh = {0.2, 1e-4};
+        scene.model.rayleigh = {0.2, beta};
         const Model model(scene.model);
         const int m = model.dofs();
         Eigen::VectorXd y(model.stateSize());
         for (int k = 0; k < y.size(); ++k) y[k] = 0.1 * u(rng);
         BlockJacobian J;
         model.stateJacobian(7.0, y.data(), J);
+        for (int i = 1; i < 9; ++i)
+            EXPECT_EQ((J.lower[i].block<6, 6>(6, 6).isZero(0.0)), beta == 0.0) << variant << " beta = " << beta << " block " << i;
         // radau5's complex eigenvalue pair of A⁻¹ is about 2.68 ± 3.05i: c = h/μ for h up to 0.1 s
         for (double h : {1e-4, 1e-2, 0.1}) {
             const Complex c = h / Complex(2.681, -3.050);
@@ -73,8 +78,8 @@ TEST(SplitComplexBlockLu, ComplexNewtonSystemSolvesTheDenseSystems) {
             const CMatrix S = denseS(J, c, c * c);
             const Eigen::VectorXcd reference = S.partialPivLu().solve(b);
             const double backward = (S * x - b).norm() / (S.norm() * x.norm());
-            EXPECT_LT(backward, 1e-14) << variant << " h = " << h;
-            EXPECT_LT((x - reference).norm(), 1e-9 * reference.norm()) << variant << " h = " << h;
+            EXPECT_LT(backward, 1e-14) << variant << " beta = " << beta << " h = " << h;
+            EXPECT_LT((x - reference).norm(), 1e-9 * reference.norm()) << variant << " beta = " << beta << " h = " << h;
         }
     }
 }
