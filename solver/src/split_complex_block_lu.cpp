@@ -120,11 +120,21 @@ void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1
     const double c2r = c2.real(), c2i = c2.imag();
     SplitComplexBlock diag, lower;
     Block6 positions, re, im;
+    bool lastUpperFree = false;  // J.upper[i − 1]'s D is zero
     for (size_t i = 0; i < n; ++i) {
         s(J.diag[i], diag);
         diag.re.diagonal().array() += 1.0;
-        s(J.upper[i], sUpper[i]);
-        if (i > 0 && rateFree(J.lower[i]) && rateFree(J.upper[i - 1])) {
+        const bool upperFree = rateFree(J.upper[i]);
+        if (upperFree) {  // −c2 A: the values of −c1 D − c2 A (±0 − x = −x)
+            const auto A = J.upper[i].block<6, 6>(6, 0);
+            sUpper[i].re = -(c2r * A);
+            sUpper[i].im = -(c2i * A);
+        } else {
+            s(J.upper[i], sUpper[i]);
+        }
+        const bool previousFree = lastUpperFree;
+        lastUpperFree = upperFree;
+        if (i > 0 && previousFree && rateFree(J.lower[i])) {
             const SplitComplexBlock& P = pivotInverses[i - 1];
             SplitComplexBlock& E = eliminator[i];
             positions = J.lower[i].block<6, 6>(6, 0);
