@@ -36,9 +36,22 @@ Mat12 weightedGram(const Mat6x12& B, const Eigen::Matrix<double, 6, 1>& w, const
     return K;
 }
 
+// The q̈ rows of a block: the bottom half of a Jacobian's 12 × 12, or an AccelerationRows block
+auto accelerationRows(Eigen::Matrix<double, 12, 12>& b) { return b.bottomRows<6>(); }
+auto accelerationRows(const Eigen::Matrix<double, 12, 12>& b) { return b.bottomRows<6>(); }
+Eigen::Matrix<double, 6, 12>& accelerationRows(Eigen::Matrix<double, 6, 12>& b) { return b; }
+const Eigen::Matrix<double, 6, 12>& accelerationRows(const Eigen::Matrix<double, 6, 12>& b) { return b; }
+// blocks 0: lower, 1: diag, 2: upper
+template <class Blocks>
+auto& part(Blocks& J, int which) {
+    return which == 0 ? J.lower : which == 1 ? J.diag : J.upper;
+}
+
 // addExactSpringTangent into J, or with `base`, into J's q̈ rows taken from base's as each block is
-// first reached (the copy and the sum in one pass over the blocks)
-void springTangent(const Model& model, const double* y, double sign, const BlockJacobian* base, BlockJacobian& J) {
+// first reached (the copy and the sum in one pass over the blocks); J and base a BlockJacobian or
+// AccelerationRows each
+template <class Base, class Out>
+void springTangent(const Model& model, const double* y, double sign, const Base* base, Out& J) {
     const LinkDivision& div = model.division();
     const SdeRotation measure = model.definition().sdeRotation;
     const int n = div.n;
@@ -96,11 +109,9 @@ void springTangent(const Model& model, const double* y, double sign, const Block
         // with a base, the blocks SDE s reaches first (every one but diag[l − 1], which SDE s − 1
         // reached as its p's) start from base's q̈ rows
         if (base) {
-            auto start = [&](std::vector<Eigen::Matrix<double, 12, 12>> BlockJacobian::*part, int k) {
-                (J.*part)[k].bottomRows<6>() = ((*base).*part)[k].bottomRows<6>();
-            };
-            if (l > 0) start(&BlockJacobian::upper, l - 1), start(&BlockJacobian::lower, p - 1);
-            start(&BlockJacobian::diag, p - 1);
+            auto start = [&](int which, int k) { accelerationRows(part(J, which)[k]) = accelerationRows(part(*base, which)[k]); };
+            if (l > 0) start(2, l - 1), start(0, p - 1);
+            start(1, p - 1);
         }
         // the generalised forces on (δx, δ) are −K δq; their rows to q̈ of RFE r, into the
         // columns of q (column0 = 0: the springs' K) or of q̇ (6: the dampers')
@@ -111,10 +122,10 @@ void springTangent(const Model& model, const double* y, double sign, const Block
                 for (int c = 0; c < 2; ++c) {
                     const int col = c == 0 ? l : p;
                     if (col == 0) continue;
-                    Eigen::Matrix<double, 12, 12>& block =
-                        col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]);
+                    auto&& rows =
+                        accelerationRows(col == rfe ? J.diag[rfe - 1] : (col < rfe ? J.lower[rfe - 1] : J.upper[rfe - 1]));
                     const auto k = K.block<6, 6>(6 * r, 6 * c);
-                    block.block<3, 6>(6, column0) -= forceToUdd[rfe] * k.topRows<3>();
+                    rows.template block<3, 6>(0, column0) -= forceToUdd[rfe] * k.topRows<3>();
                     // T k's rotation rows from k's entries one by one: K was just written in
                     // packets of rows (0, 1), (2, 3), (4, 5), and Eigen's product read packets of
                     // rows (3, 4), which stalled. Its sums: rows 0, 1 ((a0 + a1) + a2), row 2
@@ -123,8 +134,8 @@ void springTangent(const Model& model, const double* y, double sign, const Block
                     for (int j = 0; j < 6; ++j) {
                         const double k0 = k(3, j), k1 = k(4, j), k2 = k(5, j);
                         for (int i = 0; i < 2; ++i)
-                            block(9 + i, column0 + j) -= (T(i, 0) * k0 + T(i, 1) * k1) + T(i, 2) * k2;
-                        block(11, column0 + j) -= T(2, 0) * k0 + (T(2, 1) * k1 + T(2, 2) * k2);
+                            rows(3 + i, column0 + j) -= (T(i, 0) * k0 + T(i, 1) * k1) + T(i, 2) * k2;
+                        rows(5, column0 + j) -= T(2, 0) * k0 + (T(2, 1) * k1 + T(2, 2) * k2);
                     }
                 }
             }
@@ -135,20 +146,46 @@ void springTangent(const Model& model, const double* y, double sign, const Block
     }
 }
 
+// J's q̈ rows = base's, every block
+template <class Base, class Out>
+void copyAccelerationRows(const Base& base, Out& J) {
+    for (int which = 0; which < 3; ++which)
+        for (size_t k = 0; k < part(base, which).size(); ++k)
+            accelerationRows(part(J, which)[k]) = accelerationRows(part(base, which)[k]);
+}
+
 }  // namespace
 
 void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
     // a planar view's state and blocks are the in-plane ones, not the 12n this reads
     if (model.isPlanarView()) return addPlanarExactSpringTangent(model, y, sign, J);
-    springTangent(model, y, sign, nullptr, J);
+    springTangent(model, y, sign, static_cast<const BlockJacobian*>(nullptr), J);
 }
 
 void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, BlockJacobian& J) {
     if (model.isPlanarView()) {
-        for (auto part : {&BlockJacobian::lower, &BlockJacobian::diag, &BlockJacobian::upper})
-            for (size_t k = 0; k < (base.*part).size(); ++k) (J.*part)[k].bottomRows<6>() = (base.*part)[k].bottomRows<6>();
+        copyAccelerationRows(base, J);
         return addPlanarExactSpringTangent(model, y, sign, J);
     }
+    springTangent(model, y, sign, &base, J);
+}
+
+void setExactSpringTangent(const Model& model, const double* y, double sign, const AccelerationRows& base, BlockJacobian& J) {
+    if (model.isPlanarView()) {
+        copyAccelerationRows(base, J);
+        return addPlanarExactSpringTangent(model, y, sign, J);
+    }
+    springTangent(model, y, sign, &base, J);
+}
+
+void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, AccelerationRows& J) {
+    for (int which = 0; which < 3; ++which) part(J, which).resize(part(base, which).size());
+    if (model.isPlanarView()) {  // the planar tangent is added to whole blocks
+        BlockJacobian whole = base;
+        addPlanarExactSpringTangent(model, y, sign, whole);
+        return copyAccelerationRows(whole, J);
+    }
+    copyAccelerationRows(base, J);  // (the blocks no SDE reaches among them)
     springTangent(model, y, sign, &base, J);
 }
 

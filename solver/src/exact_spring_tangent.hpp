@@ -25,4 +25,15 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
 /// turn, whose J and base agree there).
 void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, BlockJacobian& J);
 
+/// The q̈ rows of a BlockJacobian's blocks alone (6 × 12 each: ∂q̈/∂q, ∂q̈/∂q̇), half its memory:
+/// what the collocation methods keep of J − T between turns (a whole second Jacobian crowded
+/// the L2 cache).
+struct AccelerationRows {
+    std::vector<Eigen::Matrix<double, 6, 12>> lower, diag, upper;
+};
+/// setExactSpringTangent from kept rows (the turn: J = base + T) ...
+void setExactSpringTangent(const Model& model, const double* y, double sign, const AccelerationRows& base, BlockJacobian& J);
+/// ... and into them (the refresh: J's rows − T, every block of J).
+void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, AccelerationRows& J);
+
 }  // namespace rfem

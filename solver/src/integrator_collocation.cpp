@@ -257,8 +257,7 @@ private:
         if (turning_) {
             const double t = interleavePredictedStage(h);
             model_.stateJacobian(t, state_.data(), jacobian_);
-            soft_ = jacobian_;
-            addExactSpringTangent(model_, state_.data(), -1.0, soft_);
+            setExactSpringTangent(model_, state_.data(), -1.0, jacobian_, soft_);
         } else {
             interleave(q0_, v0_);
             model_.stateJacobian(t0_, state_.data(), jacobian_);
@@ -661,7 +660,8 @@ private:
     Stages zq_, zv_, zvLast_, w_, dw_;
     Eigen::VectorXd state_, rate_;  // y and ẏ in the model's interleaved order
     Eigen::VectorXd stageStates_[3], stageRates_[3];  // the same at the three stages
-    BlockJacobian jacobian_, soft_;
+    BlockJacobian jacobian_;
+    AccelerationRows soft_;  // J − T's q̈ rows (exact_spring_tangent.hpp)
     NewtonSystem realSystem_;
     ComplexNewtonSystem complexSystem_;
     bool jacobianFresh_ = false, refreshNeeded_ = true;

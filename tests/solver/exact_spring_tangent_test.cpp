@@ -134,6 +134,22 @@ TEST_P(SpringTangent, SetIsTheCopyAndTheSumInOnePass) {
         // upper[n − 1] and lower[0] are reached by no SDE and left as they were
         set.upper[n - 1] = expected.upper[n - 1], set.lower[0] = expected.lower[0];
         EXPECT_EQ(test::denseJacobian(set), test::denseJacobian(expected)) << "retardation " << retardation;
+        // the same through kept q̈ rows, as the collocation methods keep J − T: into them
+        // (base − T), and from them back (+ T), bit for bit the whole-block forms
+        AccelerationRows kept;
+        setExactSpringTangent(model, y.data(), -1.0, base, kept);
+        BlockJacobian soft = base;
+        addExactSpringTangent(model, y.data(), -1.0, soft);
+        ASSERT_EQ(kept.diag.size(), soft.diag.size());
+        for (size_t k = 0; k < soft.diag.size(); ++k) {
+            EXPECT_EQ(kept.diag[k], soft.diag[k].bottomRows<6>()) << k;
+            EXPECT_EQ(kept.lower[k], soft.lower[k].bottomRows<6>()) << k;
+            EXPECT_EQ(kept.upper[k], soft.upper[k].bottomRows<6>()) << k;
+        }
+        BlockJacobian turned = base, turnedWhole = base;
+        setExactSpringTangent(model, y.data(), 1.0, kept, turned);
+        setExactSpringTangent(model, y.data(), 1.0, soft, turnedWhole);
+        EXPECT_EQ(test::denseJacobian(turned), test::denseJacobian(turnedWhole)) << "retardation " << retardation;
     }
 }
 
