@@ -118,8 +118,9 @@ struct RotationVectorTurn {
         const Eigen::Vector3d pv = phiCopy.cross(v);
         return v - a * pv + b * phiCopy.cross(pv);
     }
-    /// w = J(φ) φ̇ and J̇ φ̇ (rightJacobianRate's) at once: they share φ × φ̇ and φ × (φ × φ̇).
-    /// phiCopy as in jacobianTimes; the same values as the two apart.
+    /// w = J(φ) φ̇ and J̇ φ̇ from the turn's coefficients at once (the right-hand side's, once per
+    /// RFE and evaluation): they share φ × φ̇ and φ × (φ × φ̇). phiCopy as in jacobianTimes; w is
+    /// jacobianTimes(φ̇)'s value.
     void rates(const Eigen::Vector3d& phiCopy, const Eigen::Vector3d& phidot, Eigen::Vector3d& w,
                Eigen::Vector3d& jacobianRate) const {
         const Eigen::Vector3d pv = phiCopy.cross(phidot), ppv = phiCopy.cross(pv);
@@ -135,13 +136,6 @@ struct RotationVectorTurn {
 RotationVectorTurn rotationVectorTurn(const Eigen::Vector3d& phi);
 /// The same into m (the right-hand side's per-RFE store: no copy of a returned one).
 void rotationVectorTurn(const Eigen::Vector3d& phi, RotationVectorTurn& m);
-/// J̇ φ̇ from the turn's coefficients (inline: once per RFE and evaluation).
-inline Eigen::Vector3d rightJacobianRate(const RotationVectorTurn& turn, const Eigen::Vector3d& phidot) {
-    const Eigen::Vector3d& phi = turn.phi;
-    const double p = phi.dot(phidot);
-    const Eigen::Vector3d c = phi.cross(phidot);
-    return -turn.aPrimeOverTheta * p * c + turn.bPrimeOverTheta * p * phi.cross(c) + turn.b * phidot.cross(c);
-}
 
 /// The body-fixed X-Y-Z Euler angles θ of R = Rx(θ1) Ry(θ2) Rz(θ3), θ1, θ3 ∈ (−π, π],
 /// θ2 ∈ [−π/2, π/2].

@@ -133,12 +133,11 @@ TEST(RotationVector, TurnsActionsAreTheMapsMatricesApplied) {
             EXPECT_EQ(t.turn, m.turn) << angle;
             EXPECT_LT((t.jacobianTimes(v) - m.J * v).norm(), 1e-14) << angle;
             EXPECT_LT((t.jacobianInverseTimes(v) - m.Jinv * v).norm(), (angle > 5.0 ? 1e-13 : 1e-14) * m.Jinv.norm()) << angle;
-            EXPECT_LT((rightJacobianRate(t, phidot) - rightJacobianRate(m, phi, phidot)).norm(), 1e-14) << angle;
-            // both rates at once (the right-hand side's): the two actions' values to the bit
+            // both rates at once (the right-hand side's): w is J v's value to the bit
             Eigen::Vector3d w, jacobianRate;
             t.rates(phi, phidot, w, jacobianRate);
             EXPECT_EQ(w, t.jacobianTimes(phidot)) << angle;
-            EXPECT_EQ(jacobianRate, rightJacobianRate(t, phidot)) << angle;
+            EXPECT_LT((jacobianRate - rightJacobianRate(m, phi, phidot)).norm(), 1e-14) << angle;
         }
     }
 }
