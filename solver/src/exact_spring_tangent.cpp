@@ -154,6 +154,16 @@ void copyAccelerationRows(const Base& base, Out& J) {
             accelerationRows(part(J, which)[k]) = accelerationRows(part(base, which)[k]);
 }
 
+// setExactSpringTangent into a whole Jacobian, from whole blocks or kept rows
+template <class Base>
+void setIntoJacobian(const Model& model, const double* y, double sign, const Base& base, BlockJacobian& J) {
+    if (model.isPlanarView()) {
+        copyAccelerationRows(base, J);
+        return addPlanarExactSpringTangent(model, y, sign, J);
+    }
+    springTangent(model, y, sign, &base, J);
+}
+
 }  // namespace
 
 void addExactSpringTangent(const Model& model, const double* y, double sign, BlockJacobian& J) {
@@ -163,19 +173,11 @@ void addExactSpringTangent(const Model& model, const double* y, double sign, Blo
 }
 
 void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, BlockJacobian& J) {
-    if (model.isPlanarView()) {
-        copyAccelerationRows(base, J);
-        return addPlanarExactSpringTangent(model, y, sign, J);
-    }
-    springTangent(model, y, sign, &base, J);
+    setIntoJacobian(model, y, sign, base, J);
 }
 
 void setExactSpringTangent(const Model& model, const double* y, double sign, const AccelerationRows& base, BlockJacobian& J) {
-    if (model.isPlanarView()) {
-        copyAccelerationRows(base, J);
-        return addPlanarExactSpringTangent(model, y, sign, J);
-    }
-    springTangent(model, y, sign, &base, J);
+    setIntoJacobian(model, y, sign, base, J);
 }
 
 void setExactSpringTangent(const Model& model, const double* y, double sign, const BlockJacobian& base, AccelerationRows& J) {
@@ -185,7 +187,9 @@ void setExactSpringTangent(const Model& model, const double* y, double sign, con
         addPlanarExactSpringTangent(model, y, sign, whole);
         return copyAccelerationRows(whole, J);
     }
-    copyAccelerationRows(base, J);  // (the blocks no SDE reaches among them)
+    // the blocks no SDE reaches (springTangent takes the others' rows from base as it goes)
+    const size_t n = base.diag.size();
+    if (n > 0) J.lower[0] = accelerationRows(base.lower[0]), J.upper[n - 1] = accelerationRows(base.upper[n - 1]);
     springTangent(model, y, sign, &base, J);
 }
 
