@@ -120,7 +120,7 @@ void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1
     const double c2r = c2.real(), c2i = c2.imag();
     SplitComplexBlock diag, lower;
     Block6 positions, re, im;
-    bool lastUpperFree = false;  // J.upper[i − 1]'s D is zero
+    bool previousUpperFree = false;  // J.upper[i − 1]'s D is zero
     for (size_t i = 0; i < n; ++i) {
         s(J.diag[i], diag);
         diag.re.diagonal().array() += 1.0;
@@ -132,9 +132,7 @@ void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1
         } else {
             s(J.upper[i], sUpper[i]);
         }
-        const bool previousFree = lastUpperFree;
-        lastUpperFree = upperFree;
-        if (i > 0 && previousFree && rateFree(J.lower[i])) {
+        if (i > 0 && previousUpperFree && rateFree(J.lower[i])) {
             const SplitComplexBlock& P = pivotInverses[i - 1];
             SplitComplexBlock& E = eliminator[i];
             positions = J.lower[i].block<6, 6>(6, 0);
@@ -153,6 +151,7 @@ void SplitComplexBlockLu::factor(const BlockJacobian& J, std::complex<double> c1
             subtractProduct(diag, eliminator[i], sUpper[i - 1]);
         }
         invert(diag, pivotInverses[i]);  // in place: a returned block was copied by two memcpy calls
+        previousUpperFree = upperFree;
     }
 }
 
